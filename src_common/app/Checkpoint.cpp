@@ -1,0 +1,111 @@
+#include "app/Checkpoint.h"
+
+#include <fstream>
+#include <iterator>
+
+#include "io/AtomicFile.h"
+#include "io/BinaryStream.h"
+#include "io/SnapshotIO.h"
+
+namespace vrsph {
+
+namespace {
+constexpr const char* kMagic = "VRSPHCKP";
+constexpr std::uint32_t kVersion = 1;
+}  // namespace
+
+void writeCheckpoint(const std::string& path, const CheckpointData& c) {
+  writeFileAtomically(path, [&](const std::string& tmp) {
+    BinaryWriter w(tmp);
+    w.header(kMagic, kVersion);
+    w.pod(c.caseHash);
+    const DriverState& d = c.driver;
+    w.pod(d.time);
+    w.pod(d.globalSteps);
+    w.vector(d.localSteps);
+    w.pod(d.dtMinSeen);
+    w.pod(d.dtMaxSeen);
+    w.pod(d.dtSum);
+    w.pod(d.dtMinHits);
+    w.pod(static_cast<std::uint8_t>(d.primed));
+    w.pod(c.nextFrame);
+    w.pod(c.excludedTotal);
+    w.pod(static_cast<std::uint64_t>(c.excludedFirst.size()));
+    for (const ExcludedParticle& e : c.excludedFirst) {
+      w.pod(e.id);
+      w.pod(e.mk);
+      w.pod(e.subdomain);
+      w.pod(e.time);
+      w.string(e.reason);
+      w.pod(e.pos);
+      w.pod(e.vel);
+      w.pod(e.rho);
+    }
+    w.pod(static_cast<std::uint64_t>(c.subdomains.size()));
+    for (const SubdomainState& s : c.subdomains) {
+      writeSnapshotArrays(w, s.particles);
+      w.vector(s.velM1);
+      w.vector(s.rhoM1);
+      w.pod(s.stepCount);
+      w.pod(s.criteria);
+      w.pod(s.excludedCount);
+    }
+    w.close();
+  });
+}
+
+CheckpointData readCheckpoint(const std::string& path) {
+  BinaryReader r(path);
+  r.header(kMagic, kVersion);
+  CheckpointData c;
+  c.caseHash = r.pod<std::uint64_t>("case hash");
+  DriverState& d = c.driver;
+  d.time = r.pod<double>("time");
+  d.globalSteps = r.pod<std::int64_t>("global steps");
+  d.localSteps = r.vector<std::int64_t>("local steps");
+  d.dtMinSeen = r.pod<double>("dt min");
+  d.dtMaxSeen = r.pod<double>("dt max");
+  d.dtSum = r.pod<double>("dt sum");
+  d.dtMinHits = r.pod<std::int64_t>("dtmin hits");
+  d.primed = r.pod<std::uint8_t>("primed") != 0;
+  c.nextFrame = r.pod<int>("next frame");
+  c.excludedTotal = r.pod<std::uint64_t>("excluded total");
+  const auto ne = r.pod<std::uint64_t>("excluded count");
+  for (std::uint64_t i = 0; i < ne; ++i) {
+    ExcludedParticle e;
+    e.id = r.pod<std::uint32_t>("excluded id");
+    e.mk = r.pod<std::int32_t>("excluded mk");
+    e.subdomain = r.pod<int>("excluded subdomain");
+    e.time = r.pod<double>("excluded time");
+    e.reason = r.string("excluded reason");
+    e.pos = r.pod<Real3>("excluded pos");
+    e.vel = r.pod<Real3>("excluded vel");
+    e.rho = r.pod<real>("excluded rho");
+    c.excludedFirst.push_back(e);
+  }
+  const auto ns = r.pod<std::uint64_t>("subdomain count");
+  for (std::uint64_t i = 0; i < ns; ++i) {
+    SubdomainState s;
+    readSnapshotArrays(r, s.particles);
+    s.velM1 = r.vector<Real3>("velM1");
+    s.rhoM1 = r.vector<real>("rhoM1");
+    s.stepCount = r.pod<std::int64_t>("step count");
+    s.criteria = r.pod<StabilityCriteria>("criteria");
+    s.excludedCount = r.pod<std::uint64_t>("excluded count");
+    c.subdomains.push_back(std::move(s));
+  }
+  r.expectEnd();
+  return c;
+}
+
+std::uint64_t hashFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
+    h ^= static_cast<unsigned char>(*it);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace vrsph

@@ -1,0 +1,81 @@
+// `vrsph gencase`: the initial particles of a case, for inspection before a run.
+#include <omp.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/RunCommand.h"
+#include "case/CaseError.h"
+#include "case/ParticleGenerator.h"
+#include "case/XmlCaseReader.h"
+#include "core/SnapshotData.h"
+#include "io/AtomicFile.h"
+#include "io/SnapshotIO.h"
+#include "io/VtkParticleWriter.h"
+#include "physics/Eos.h"
+
+namespace vrsph {
+
+int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
+  try {
+    const CaseDef c = readCaseXml(caseFile);
+    for (const std::string& w : c.warnings) std::cerr << "warning: " << w << "\n";
+    const GeneratedCase g = generateCase(c);
+    for (const std::string& w : g.warnings) std::cerr << "warning: " << w << "\n";
+    std::filesystem::create_directories(outDir);
+    const ParticleSet& ps = g.particles;
+    const SimParams& p = g.params;
+    SnapshotData s;
+    s.pos = ps.pos;
+    s.vel = ps.vel;
+    s.rho = ps.rho;
+    s.mk = ps.mk;
+    s.id = ps.id;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      s.type.push_back(static_cast<std::uint8_t>(ps.type(i)));
+      s.press.push_back(taitPressure(ps.rho[i], p.rho0, p.B, p.gamma));
+    }
+    const std::string file = outDir + "/" + c.name + (vtkAvailable() ? "_gencase.vtp" : "_gencase.vrs");
+    if (vtkAvailable())
+      writeVtkParticles(file, s);
+    else
+      writeSnapshot(file, s);
+    nlohmann::json j = {{"case", c.name},
+                        {"dim", c.dim},
+                        {"dp", c.dp},
+                        {"particles", {{"bound", ps.nBound}, {"fluid", ps.nFluid()}, {"total", ps.size()}}},
+                        {"h", p.h},
+                        {"speedsound", p.c0},
+                        {"speedsystem", g.speedSystem},
+                        {"hswl", g.hswl},
+                        {"b", p.B},
+                        {"massfluid", p.massFluid},
+                        {"massbound", p.massBound},
+                        {"domain_min", {p.domainMin.x, p.domainMin.y, p.domainMin.z}},
+                        {"domain_max", {p.domainMax.x, p.domainMax.y, p.domainMax.z}},
+                        {"periodic", {p.periodic[0] != 0, p.periodic[1] != 0, p.periodic[2] != 0}},
+                        {"file", file}};
+    writeTextAtomically(outDir + "/gencase.json", j.dump(2) + "\n");
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  } catch (const CaseError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 4;
+  }
+}
+
+int infoCommand() {
+  std::cout << "VRSPH " << VRSPH_VERSION << "\n"
+            << "  precision:      " << (sizeof(real) == 8 ? "double" : "single") << "\n"
+            << "  OpenMP threads: " << omp_get_max_threads() << "\n"
+            << "  VTK output:     " << (vtkAvailable() ? "yes (.vtp + .pvd)" : "no (own .vrs snapshots)") << "\n"
+            << "  GPU backend:    not built in this version\n";
+  return 0;
+}
+
+}  // namespace vrsph

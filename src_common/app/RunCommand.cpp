@@ -1,0 +1,215 @@
+#include "app/RunCommand.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "app/Checkpoint.h"
+#include "app/FrameOutput.h"
+#include "app/Log.h"
+#include "app/RunSummary.h"
+#include "app/SolverSetup.h"
+#include "case/CaseError.h"
+#include "case/ParticleGenerator.h"
+#include "case/XmlCaseReader.h"
+#include "core/InstabilityError.h"
+#include "io/AtomicFile.h"
+
+namespace vrsph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::size_t kExcludedDetails = 200;  // excluded particles listed one by one in run.json
+
+std::string formatDuration(double s) {
+  char buf[32];
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) % 3600) / 60);
+  return buf;
+}
+
+/// Everything the run loop keeps besides the solver.
+struct RunContext {
+  const RunOptions& opt;
+  CaseDef c;
+  GeneratedCase g;
+  Solver solver;
+  Log log;
+  RunReport report;
+  std::vector<Subdomain*> sds;
+
+  std::vector<std::size_t> counts() const {
+    std::vector<std::size_t> n;
+    for (Subdomain* s : sds) n.push_back(s->particleCount());
+    return n;
+  }
+  void writeSummary() {
+    writeTextAtomically(opt.outDir + "/run.json",
+                        runSummaryJson(c, g, solver.driver->state(), counts(), report).dump(2) + "\n");
+  }
+  void checkpoint(int nextFrame) {
+    CheckpointData ck;
+    ck.caseHash = hashFile(c.file);
+    ck.driver = solver.driver->state();
+    ck.nextFrame = nextFrame;
+    ck.excludedTotal = report.excludedTotal;
+    ck.excludedFirst = report.excludedFirst;
+    for (Subdomain* s : sds) ck.subdomains.push_back(s->saveState());
+    writeCheckpoint(opt.outDir + "/checkpoint.vrc", ck);
+  }
+  void collectExcluded() {
+    for (Subdomain* s : sds) {
+      for (ExcludedParticle& e : s->takeExcluded()) {
+        ++report.excludedTotal;
+        ++report.excludedByReason[e.reason];
+        if (report.excludedFirst.size() < kExcludedDetails) report.excludedFirst.push_back(e);
+        if (report.excludedTotal <= 10) {
+          std::ostringstream m;
+          m << "excluded particle id " << e.id << " (" << e.reason << ") at t=" << e.time << " pos (" << e.pos.x
+            << "," << e.pos.y << "," << e.pos.z << ") rhop " << e.rho;
+          log.info(m.str());
+        }
+      }
+    }
+  }
+};
+
+void restore(RunContext& rc, FrameOutput& frames) {
+  const std::string path = rc.opt.restartDir + "/checkpoint.vrc";
+  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint to restart from: " + path);
+  CheckpointData ck = readCheckpoint(path);
+  if (ck.caseHash != hashFile(rc.c.file))
+    rc.log.warn("the case file changed since the checkpoint was written; continuing with the checkpoint's particles");
+  if (ck.subdomains.size() != rc.sds.size())
+    throw std::runtime_error(path + ": checkpoint has " + std::to_string(ck.subdomains.size()) +
+                             " subdomains, the case has " + std::to_string(rc.sds.size()));
+  for (std::size_t i = 0; i < rc.sds.size(); ++i) rc.sds[i]->loadState(ck.subdomains[i]);
+  rc.solver.driver->setState(ck.driver);
+  frames.setNextIndex(ck.nextFrame);
+  frames.resumeCollection(ck.driver.time);
+  rc.report.excludedTotal = ck.excludedTotal;
+  rc.report.excludedFirst = ck.excludedFirst;
+  for (const ExcludedParticle& e : ck.excludedFirst) ++rc.report.excludedByReason[e.reason];
+  rc.report.restartedFromStep = ck.driver.globalSteps;
+  rc.log.info("restarted from " + path + " at t=" + std::to_string(ck.driver.time) + " (global step " +
+              std::to_string(ck.driver.globalSteps) + ")");
+}
+
+void logCase(RunContext& rc) {
+  const SimParams& p = rc.g.params;
+  std::ostringstream m;
+  m << "case " << rc.c.name << ": " << rc.c.dim << "D, dp " << rc.c.dp << ", h " << p.h << ", particles "
+    << rc.g.particles.size() << " (" << rc.g.particles.nBound << " bound, " << rc.g.particles.nFluid()
+    << " fluid), c0 " << p.c0 << ", B " << p.B << ", TimeMax " << rc.c.params.timeMax << ", threads "
+    << omp_get_max_threads();
+  rc.log.info(m.str());
+  for (const std::string& w : rc.report.warnings) rc.log.warn(w);
+}
+
+int loop(RunContext& rc) {
+  const auto wall0 = Clock::now();
+  Driver& drv = *rc.solver.driver;
+  FrameOutput frames(rc.opt.outDir, rc.c.params.timeOut);
+  if (!rc.opt.restartDir.empty()) restore(rc, frames);
+  const double timeMax = rc.c.params.timeMax;
+  const std::size_t fluid0 = rc.g.particles.nFluid();
+  auto lastProgress = Clock::now(), lastCheckpoint = Clock::now();
+  double tLast = drv.time();
+  std::int64_t stepLast = drv.globalSteps();
+  auto output = [&]() {
+    const auto t0 = Clock::now();
+    frames.write(rc.sds, drv.time(), drv.globalSteps());
+    rc.report.outputSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  try {
+    if (frames.due(drv.time()) && drv.time() < timeMax) output();
+    while (drv.time() < timeMax) {
+      drv.advance();
+      rc.collectExcluded();
+      if (rc.report.excludedTotal >= fluid0)
+        throw InstabilityError("every fluid particle has been excluded (see excluded in run.json)");
+      if (frames.due(drv.time())) output();
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - lastProgress).count() >= rc.opt.progressEvery) {
+        const double dw = std::chrono::duration<double>(now - lastProgress).count();
+        const double rate = (drv.time() - tLast) / dw;
+        char line[200];
+        std::snprintf(line, sizeof line, "t = %.5g / %.5g s (%.1f%%)  step %lld  %.1f steps/s  left %s", drv.time(),
+                      timeMax, 100 * drv.time() / timeMax, static_cast<long long>(drv.globalSteps()),
+                      (drv.globalSteps() - stepLast) / dw,
+                      rate > 0 ? formatDuration((timeMax - drv.time()) / rate).c_str() : "?");
+        rc.log.progress(line);
+        lastProgress = now;
+        tLast = drv.time();
+        stepLast = drv.globalSteps();
+      }
+      if (std::chrono::duration<double>(now - lastCheckpoint).count() >= rc.opt.checkpointEvery) {
+        rc.checkpoint(frames.nextIndex());
+        lastCheckpoint = now;
+      }
+    }
+  } catch (const InstabilityError& e) {
+    rc.report.status = "unstable";
+    rc.report.diagnosis = std::string(e.what()) + " at t=" + std::to_string(drv.time()) + ", global step " +
+                          std::to_string(drv.globalSteps());
+    rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+    rc.report.phaseSeconds = drv.phaseSeconds();
+    rc.report.framesWritten = frames.framesWritten();
+    rc.log.error("run stopped, unstable: " + rc.report.diagnosis);
+    rc.log.error("the output written so far is kept in " + rc.opt.outDir);
+    rc.writeSummary();
+    return 3;
+  }
+  rc.checkpoint(frames.nextIndex());
+  rc.report.status = "done";
+  rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  rc.report.phaseSeconds = drv.phaseSeconds();
+  rc.report.framesWritten = frames.framesWritten();
+  rc.writeSummary();
+  char line[200];
+  std::snprintf(line, sizeof line, "done: t = %.6g s, %lld steps, %.2f s wall, %llu excluded; see %s/run.json",
+                drv.time(), static_cast<long long>(drv.globalSteps()), rc.report.wallSeconds,
+                static_cast<unsigned long long>(rc.report.excludedTotal), rc.opt.outDir.c_str());
+  rc.log.info(line);
+  return 0;
+}
+
+}  // namespace
+
+int runCommand(const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  RunContext rc{opt, {}, {}, {}, {}, {}, {}};
+  rc.log.setQuiet(opt.quiet);
+  try {
+    std::filesystem::create_directories(opt.outDir);
+    rc.log.open(opt.outDir + "/run.log", !opt.restartDir.empty());
+    rc.c = readCaseXml(opt.caseFile);
+    if (opt.timeMax) rc.c.params.timeMax = *opt.timeMax;
+    rc.g = generateCase(rc.c);
+    for (const auto* list : {&rc.c.warnings, &rc.g.warnings})
+      for (const std::string& w : *list)
+        if (std::find(rc.report.warnings.begin(), rc.report.warnings.end(), w) == rc.report.warnings.end())
+          rc.report.warnings.push_back(w);
+    logCase(rc);
+    rc.solver = makeCpuSolver(rc.c, rc.g);
+    for (auto& s : rc.solver.subdomains) rc.sds.push_back(s.get());
+    return loop(rc);
+  } catch (const CaseError& e) {
+    rc.log.error(e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    rc.log.error(e.what());
+    return 4;
+  }
+}
+
+}  // namespace vrsph

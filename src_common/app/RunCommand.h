@@ -1,0 +1,24 @@
+// The `vrsph run`, `vrsph gencase` and `vrsph info` commands.
+#pragma once
+#include <optional>
+#include <string>
+
+namespace vrsph {
+
+struct RunOptions {
+  std::string caseFile;
+  std::string outDir;
+  std::string restartDir;        // empty: fresh start
+  int threads = 0;               // 0: OpenMP default
+  std::optional<double> timeMax; // overrides the case's TimeMax
+  double checkpointEvery = 600;  // wall seconds between checkpoints (one is always written at the end)
+  double progressEvery = 5;      // wall seconds between progress lines
+  bool quiet = false;
+};
+
+/// Exit codes: 0 done, 2 bad case, 3 unstable run, 4 I/O or internal error.
+int runCommand(const RunOptions& o);
+int gencaseCommand(const std::string& caseFile, const std::string& outDir);
+int infoCommand();
+
+}  // namespace vrsph

@@ -1,0 +1,36 @@
+// run.json: what a run did, for the user and for scripts.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "case/CaseDef.h"
+#include "case/GeneratedCase.h"
+#include "core/ExcludedParticle.h"
+#include "core/Phase.h"
+#include "src_lts/Driver.h"
+
+namespace vrsph {
+
+struct RunReport {
+  std::string status = "running";  // running, done, unstable
+  std::string diagnosis;
+  double wallSeconds = 0;
+  std::array<double, kPhaseCount> phaseSeconds{};
+  double outputSeconds = 0;
+  int framesWritten = 0;
+  std::uint64_t excludedTotal = 0;
+  std::map<std::string, std::uint64_t> excludedByReason;
+  std::vector<ExcludedParticle> excludedFirst;  // the first ones, with details
+  std::vector<std::string> warnings;
+  std::int64_t restartedFromStep = -1;
+};
+
+nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const DriverState& d,
+                              const std::vector<std::size_t>& particlesPerSubdomain, const RunReport& r);
+
+}  // namespace vrsph

@@ -1,0 +1,40 @@
+// vrsph: command-line entry point.
+#include <CLI/CLI.hpp>
+
+#include "app/RunCommand.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"VRSPH: variable-resolution SPH with local time stepping"};
+  app.require_subcommand(1);
+
+  vrsph::RunOptions run;
+  double timeMax = -1;
+  CLI::App* runCmd = app.add_subcommand("run", "Run a case from its XML definition");
+  runCmd->add_option("case", run.caseFile, "Case XML file")->required()->check(CLI::ExistingFile);
+  runCmd->add_option("-o,--out", run.outDir, "Output folder")->required();
+  runCmd->add_option("--threads", run.threads, "OpenMP threads (default: all)")->check(CLI::NonNegativeNumber);
+  runCmd->add_option("--timemax", timeMax, "Simulated time to reach (overrides TimeMax)")
+      ->check(CLI::PositiveNumber);
+  runCmd->add_option("--restart", run.restartDir, "Continue from the checkpoint in this output folder")
+      ->check(CLI::ExistingDirectory);
+  runCmd->add_option("--checkpoint-every", run.checkpointEvery, "Wall seconds between checkpoints")
+      ->check(CLI::PositiveNumber);
+  runCmd->add_option("--progress-every", run.progressEvery, "Wall seconds between progress lines")
+      ->check(CLI::PositiveNumber);
+  runCmd->add_flag("-q,--quiet", run.quiet, "No progress on the console (the log still gets it)");
+
+  std::string genCase, genOut;
+  CLI::App* genCmd = app.add_subcommand("gencase", "Write a case's initial particles for inspection");
+  genCmd->add_option("case", genCase, "Case XML file")->required()->check(CLI::ExistingFile);
+  genCmd->add_option("-o,--out", genOut, "Output folder")->required();
+
+  app.add_subcommand("info", "Build features and version");
+
+  CLI11_PARSE(app, argc, argv);
+  if (runCmd->parsed()) {
+    if (timeMax > 0) run.timeMax = timeMax;
+    return vrsph::runCommand(run);
+  }
+  if (genCmd->parsed()) return vrsph::gencaseCommand(genCase, genOut);
+  return vrsph::infoCommand();
+}

@@ -1,0 +1,489 @@
+// Particle generation on a dense node grid: draw commands paint nodes in file order (a later
+// command overwrites an earlier one), then every painted node becomes one particle.
+#include "case/ParticleGenerator.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace vrsph {
+namespace {
+
+constexpr real kTol = 1e-6;  // lattice tolerance, in units of dp
+constexpr real kPi = 3.14159265358979323846;
+const char* const kAxis[3] = {"x", "y", "z"};
+
+// Node codes: 0 void, 1 + 2 mk boundary, 2 + 2 mk fluid.
+std::int32_t encode(bool fluid, int mk) {
+  return fluid ? 2 + 2 * mk : 1 + 2 * mk;
+}
+bool isFluidCode(std::int32_t c) {
+  return c > 0 && c % 2 == 0;
+}
+int mkOf(std::int32_t c) {
+  return (c - 1) / 2;
+}
+
+struct IndexRange {
+  long lo, hi;
+};
+
+// Bytes available to this process per /proc/meminfo, or 0 when it cannot be read.
+double memAvailableBytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (in >> key >> kb >> unit) {
+    if (key == "MemAvailable:") return kb * 1024.0;
+  }
+  return 0;
+}
+
+std::string gib(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << bytes / (1024.0 * 1024.0 * 1024.0) << " GiB";
+  return s.str();
+}
+
+std::array<long, 3> latticeDims(const CaseDef& def, std::array<double, 3>* exact = nullptr) {
+  std::array<long, 3> n{1, 1, 1};
+  for (int a = 0; a < 3; ++a) {
+    if (a == 1 && def.dim == 2) continue;
+    const double cells =
+        std::floor((component(def.pointMax, a) - component(def.pointMin, a)) / def.dp + kTol);
+    if (exact) (*exact)[a] = cells + 1;
+    n[a] = static_cast<long>(std::min(cells + 1, 1e15));  // the memory check refuses anything this big
+  }
+  if (exact && def.dim == 2) (*exact)[1] = 1;
+  return n;
+}
+
+class Generator {
+ public:
+  explicit Generator(const CaseDef& def) : def_(def), dp_(def.dp), origin_(def.pointMin) {}
+
+  GeneratedCase run() {
+    allocate();
+    for (const GeoCommand& c : def_.commands) apply(c);
+    survey();
+    derive();
+    emit();
+    domain();
+    out_.warnings = def_.warnings;
+    out_.warnings.insert(out_.warnings.end(), warnings_.begin(), warnings_.end());
+    return std::move(out_);
+  }
+
+ private:
+  // Refuses the case before allocating anything when the grid and particles cannot fit.
+  void allocate() {
+    std::array<double, 3> exact{};
+    n_ = latticeDims(def_, &exact);
+    const double nodes = exact[0] * exact[1] * exact[2];
+    std::ostringstream num, count;
+    num.precision(16);
+    num << nodes;
+    count.precision(16);
+    count << num.str() << " lattice nodes (" << exact[0] << " x " << exact[1] << " x " << exact[2] << ")";
+    const double bytes = nodes * (sizeof(std::int32_t) + estimateBytesPerParticle());
+    const double avail = memAvailableBytes();
+    if (avail > 0 && bytes > 0.8 * avail)
+      throw CaseError(def_.definitionLoc,
+                      "case too large for this machine: " + count.str() + ", up to " + num.str() +
+                          " particles, about " + gib(bytes) + " needed but " + gib(avail) +
+                          " available (limit 80%); increase dp or shrink the definition box");
+    if (nodes > double(std::numeric_limits<std::uint32_t>::max()))
+      throw CaseError(def_.definitionLoc,
+                      "case too large: " + count.str() + " exceeds the 32-bit particle ids");
+    code_.assign(static_cast<std::size_t>(nodes), 0);
+  }
+
+  std::size_t index(long i, long j, long k) const {
+    return (static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i;
+  }
+  Real3 node(long i, long j, long k) const { return origin_ + dp_ * Real3{real(i), real(j), real(k)}; }
+
+  // Indices of nodes with lo <= x <= hi on axis a, not clamped to the grid, except that values far
+  // outside are cut to [-2, n+1] (which keeps "outside" outside and avoids overflow).
+  IndexRange span(int a, real lo, real hi) const {
+    const real o = component(origin_, a);
+    const auto cut = [&](real v) { return static_cast<long>(std::clamp<real>(v, -2, real(n_[a] + 1))); };
+    return {cut(std::ceil((lo - o) / dp_ - kTol)), cut(std::floor((hi - o) / dp_ + kTol))};
+  }
+
+  template <class F>
+  void forNodes(Real3 lo, Real3 hi, F f) {
+    IndexRange r[3];
+    for (int a = 0; a < 3; ++a) {
+      r[a] = span(a, component(lo, a), component(hi, a));
+      r[a].lo = std::max(r[a].lo, 0L);
+      r[a].hi = std::min(r[a].hi, n_[a] - 1);
+    }
+    for (long k = r[2].lo; k <= r[2].hi; ++k)
+      for (long j = r[1].lo; j <= r[1].hi; ++j)
+        for (long i = r[0].lo; i <= r[0].hi; ++i) f(i, j, k, node(i, j, k));
+  }
+
+  void checkInsideDefinition(const GeoCommand& c, Real3 lo, Real3 hi) const {
+    const real tol = kTol * dp_;
+    for (int a = 0; a < 3; ++a) {
+      if (component(hi, a) < component(def_.pointMin, a) - tol ||
+          component(lo, a) > component(def_.pointMax, a) + tol)
+        throw CaseError(
+            c.loc, "the shape lies entirely outside the definition box (axis " + std::string(kAxis[a]) + ")");
+    }
+  }
+
+  void paint(const GeoCommand& c, std::size_t idx) {
+    if (!penSet_) {
+      warnings_.push_back("<" + c.loc.element + "> at " + c.loc.file + ":" + std::to_string(c.loc.line) +
+                          " comes before any setmkfluid/setmkbound and draws void");
+      penSet_ = true;
+    }
+    code_[idx] = pen_;
+  }
+
+  void apply(const GeoCommand& c) {
+    switch (c.kind) {
+      case GeoCommandKind::SetDrawMode:
+        mode_ = c.mode;
+        break;
+      case GeoCommandKind::SetMkFluid:
+        pen_ = encode(true, c.mk), penSet_ = true;
+        break;
+      case GeoCommandKind::SetMkBound:
+        pen_ = encode(false, c.mk), penSet_ = true;
+        break;
+      case GeoCommandKind::SetMkVoid:
+        pen_ = 0, penSet_ = true;
+        break;
+      case GeoCommandKind::DrawBox:
+        drawBox(c);
+        break;
+      case GeoCommandKind::FillBox:
+        fillBox(c);
+        break;
+      case GeoCommandKind::DrawCylinder:
+        drawCylinder(c);
+        break;
+      case GeoCommandKind::DrawSphere:
+        drawSphere(c);
+        break;
+      case GeoCommandKind::ShapeOut:
+        warnings_.push_back("shapeout: not written (no shape export yet)");
+        break;
+    }
+  }
+
+  // boxfill governs the box; the draw mode applies to curved shapes only.
+  void drawBox(const GeoCommand& c) {
+    const Real3 hi = c.point + c.size;
+    checkInsideDefinition(c, c.point, hi);
+    if (c.faces & kFaceSolid) {
+      forNodes(c.point, hi, [&](long i, long j, long k, Real3) { paint(c, index(i, j, k)); });
+      return;
+    }
+    IndexRange r[3];
+    for (int a = 0; a < 3; ++a) r[a] = span(a, component(c.point, a), component(hi, a));
+    const bool is3d = def_.dim == 3;
+    forNodes(c.point, hi, [&](long i, long j, long k, Real3) {
+      const bool on = ((c.faces & kFaceLeft) && i == r[0].lo) || ((c.faces & kFaceRight) && i == r[0].hi) ||
+                      (is3d && (c.faces & kFaceFront) && j == r[1].lo) ||
+                      (is3d && (c.faces & kFaceBack) && j == r[1].hi) ||
+                      ((c.faces & kFaceBottom) && k == r[2].lo) || ((c.faces & kFaceTop) && k == r[2].hi);
+      if (on) paint(c, index(i, j, k));
+    });
+  }
+
+  // Iterative flood fill of void nodes from the node nearest the seed, limited to the box.
+  void fillBox(const GeoCommand& c) {
+    const Real3 hi = c.point + c.size;
+    checkInsideDefinition(c, c.point, hi);
+    IndexRange r[3];
+    long s[3];
+    for (int a = 0; a < 3; ++a) {
+      r[a] = span(a, component(c.point, a), component(hi, a));
+      r[a].lo = std::max(r[a].lo, 0L);
+      r[a].hi = std::min(r[a].hi, n_[a] - 1);
+      s[a] = std::lround((component(c.seed, a) - component(origin_, a)) / dp_);
+      if (a == 1 && def_.dim == 2) s[a] = 0;
+      if (s[a] < r[a].lo || s[a] > r[a].hi)
+        throw CaseError(c.loc, "the seed point (x, y, z attributes) lies outside the fillbox box on axis " +
+                                   std::string(kAxis[a]));
+    }
+    if (code_[index(s[0], s[1], s[2])] != 0) {
+      warnings_.push_back("fillbox at " + c.loc.file + ":" + std::to_string(c.loc.line) +
+                          ": the seed node is not void, nothing filled");
+      return;
+    }
+    if (pen_ == 0) return;  // filling void with void changes nothing
+    std::vector<std::array<long, 3>> stack{{s[0], s[1], s[2]}};
+    paint(c, index(s[0], s[1], s[2]));
+    while (!stack.empty()) {
+      const auto p = stack.back();
+      stack.pop_back();
+      for (int a = 0; a < 3; ++a) {
+        for (int d = -1; d <= 1; d += 2) {
+          auto q = p;
+          q[a] += d;
+          if (q[a] < r[a].lo || q[a] > r[a].hi) continue;
+          const std::size_t idx = index(q[0], q[1], q[2]);
+          if (code_[idx] != 0) continue;
+          paint(c, idx);
+          stack.push_back(q);
+        }
+      }
+    }
+  }
+
+  bool surfaceOnly() const { return mode_ == DrawMode::Face || mode_ == DrawMode::Wire; }
+
+  void drawCylinder(const GeoCommand& c) {
+    const Real3 axis = c.point2 - c.point;
+    const real len = norm(axis);
+    const Real3 u = (1 / len) * axis;
+    Real3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      setComponent(lo, a, std::min(component(c.point, a), component(c.point2, a)) - c.radius);
+      setComponent(hi, a, std::max(component(c.point, a), component(c.point2, a)) + c.radius);
+    }
+    checkInsideDefinition(c, lo, hi);
+    const real tol = kTol * dp_;
+    // In 2D a cylinder along y is a disc: its end caps are not part of the drawn surface.
+    const bool caps = !(def_.dim == 2 && std::abs(u.y) > 1 - 1e-9);
+    forNodes(lo, hi, [&](long i, long j, long k, Real3 x) {
+      const Real3 d = x - c.point;
+      const real t = dot(d, u);
+      const real dist = std::sqrt(std::max<real>(0, norm2(d) - t * t));
+      if (t < -tol || t > len + tol || dist > c.radius + tol) return;
+      if (surfaceOnly()) {
+        const real shell = dp_ * (1 - kTol);
+        const bool near = c.radius - dist < shell || (caps && (t < shell || len - t < shell));
+        if (!near) return;
+      }
+      paint(c, index(i, j, k));
+    });
+  }
+
+  void drawSphere(const GeoCommand& c) {
+    const Real3 rr{c.radius, c.radius, c.radius};
+    checkInsideDefinition(c, c.point - rr, c.point + rr);
+    const real tol = kTol * dp_;
+    forNodes(c.point - rr, c.point + rr, [&](long i, long j, long k, Real3 x) {
+      const real dist = norm(x - c.point);
+      if (dist > c.radius + tol) return;
+      if (surfaceOnly() && c.radius - dist >= dp_ * (1 - kTol)) return;
+      paint(c, index(i, j, k));
+    });
+  }
+
+  // Counts particles and finds the fluid extent and column tops that the constants depend on.
+  void survey() {
+    colTop_.assign(static_cast<std::size_t>(n_[0] * n_[1]), -1);
+    zMinF_ = std::numeric_limits<real>::max();
+    zMaxF_ = std::numeric_limits<real>::lowest();
+    for (long k = 0; k < n_[2]; ++k)
+      for (long j = 0; j < n_[1]; ++j)
+        for (long i = 0; i < n_[0]; ++i) {
+          const std::int32_t cd = code_[index(i, j, k)];
+          if (cd == 0) continue;
+          if (!isFluidCode(cd)) {
+            ++nBound_;
+            continue;
+          }
+          ++nFluid_;
+          ++fluidPerMk_[mkOf(cd)];
+          const real z = node(i, j, k).z;
+          zMinF_ = std::min(zMinF_, z);
+          zMaxF_ = std::max(zMaxF_, z);
+          colTop_[static_cast<std::size_t>(j * n_[0] + i)] = k;  // k grows: the last one is the top
+        }
+    if (nFluid_ == 0) throw CaseError(def_.definitionLoc, "case has no fluid particles");
+  }
+
+  void derive();
+  void emit();
+  void domain();
+
+  const CaseDef& def_;
+  const real dp_;
+  const Real3 origin_;
+  std::array<long, 3> n_{1, 1, 1};
+  std::vector<std::int32_t> code_;
+  std::int32_t pen_ = 0;
+  bool penSet_ = false;
+  DrawMode mode_ = DrawMode::Full;
+  std::size_t nBound_ = 0, nFluid_ = 0;
+  std::map<int, std::size_t> fluidPerMk_;
+  std::vector<long> colTop_;
+  real zMinF_ = 0, zMaxF_ = 0;
+  std::vector<std::string> warnings_;
+  GeneratedCase out_;
+};
+
+void Generator::derive() {
+  const Constants& c = def_.constants;
+  const Parameters& pr = def_.params;
+  SimParams& p = out_.params;
+  const int dim = def_.dim;
+  p.dim = dim;
+  p.dp = dp_;
+  p.h = !c.hAuto ? c.h : (c.hdp > 0 ? c.hdp * dp_ : c.coefh * std::sqrt(real(dim)) * dp_);
+  p.support = 2 * p.h;
+  const real h = p.h;
+  if (pr.kernel == KernelType::Wendland)
+    p.kernelNorm = dim == 2 ? 7 / (4 * kPi * h * h) : 21 / (16 * kPi * h * h * h);
+  else
+    p.kernelNorm = dim == 2 ? 10 / (7 * kPi * h * h) : 1 / (kPi * h * h * h);
+  p.rho0 = c.rho0;
+  p.gamma = c.gamma;
+  p.gravity = c.gravity;
+  out_.hswl = c.hswlAuto ? zMaxF_ - zMinF_ : c.hswl;
+  out_.speedSystem = c.speedSystemAuto ? std::sqrt(norm(c.gravity) * out_.hswl) : c.speedSystem;
+  p.c0 = c.speedSoundAuto ? c.coefSound * out_.speedSystem : c.speedSound;
+  if (!(p.c0 > 0))
+    throw CaseError(
+        c.loc.line > 0 ? c.loc : def_.definitionLoc,
+        "the automatic speed of sound is zero (coefsound * sqrt(|g| * hswl) with no gravity or no "
+        "water height); set <speedsound value=\"...\" auto=\"false\"/> in <constantsdef>");
+  p.B = c.bAuto ? p.c0 * p.c0 * c.rho0 / c.gamma : c.b;
+  const real cellVolume = dim == 2 ? dp_ * dp_ : dp_ * dp_ * dp_;
+  p.massFluid = c.massFluidAuto ? c.rho0 * cellVolume : c.massFluid;
+  p.massBound = c.massBoundAuto ? c.rho0 * cellVolume : c.massBound;
+  p.cfl = c.cflNumber;
+  p.alpha = pr.viscoType == ViscoType::Artificial ? pr.visco : 0;
+  p.nu = pr.viscoType == ViscoType::Laminar ? pr.visco : 0;
+  p.viscoBoundFactor = pr.viscoBoundFactor;
+  p.eta2 = real(0.01) * h * h;
+  p.ddtCoef = pr.densityDT == DensityDiffusionType::None ? 0 : 2 * pr.densityDTValue * h * p.c0;
+  p.shiftA = pr.shifting == ShiftingMode::None ? 0 : std::abs(pr.shiftCoef);
+  p.shiftTFS = pr.shiftTFS > 0 ? pr.shiftTFS : (dim == 2 ? real(1.5) : real(2.75));
+  p.shiftCap = real(0.1) * dp_;
+  for (int a = 0; a < 3; ++a) p.periodic[a] = pr.periodic[a] ? 1 : 0;
+  p.rhopOutMin = pr.rhopOutMin;
+  p.rhopOutMax = pr.rhopOutMax;
+}
+
+void Generator::emit() {
+  const Constants& c = def_.constants;
+  const SimParams& p = out_.params;
+  const real g = norm(c.gravity);
+  const auto hydro = [&](real depth) {
+    return c.rho0 * std::pow(1 + c.rho0 * g * std::max<real>(depth, 0) / p.B, 1 / c.gamma);
+  };
+  std::map<int, Real3> velocity;
+  for (const VelocityInit& v : def_.initials.velocities) {
+    if (!fluidPerMk_.count(v.mkFluid))
+      throw CaseError(v.loc, "no fluid particles with mkfluid=" + std::to_string(v.mkFluid));
+    velocity[v.mkFluid] = v.velocity;
+  }
+  const TaylorGreenInit& tg = def_.initials.taylorGreen;
+  if (tg.enabled && !fluidPerMk_.count(tg.mkFluid))
+    throw CaseError(tg.loc, "no fluid particles with mkfluid=" + std::to_string(tg.mkFluid));
+
+  ParticleSet& ps = out_.particles;
+  const std::size_t total = nBound_ + nFluid_;
+  ps.pos.reserve(total), ps.vel.reserve(total), ps.rho.reserve(total), ps.mk.reserve(total),
+      ps.id.reserve(total);
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool fluid = pass == 1;
+    for (long k = 0; k < n_[2]; ++k)
+      for (long j = 0; j < n_[1]; ++j)
+        for (long i = 0; i < n_[0]; ++i) {
+          const std::int32_t cd = code_[index(i, j, k)];
+          if (cd == 0 || isFluidCode(cd) != fluid) continue;
+          const Real3 x = node(i, j, k);
+          const int mk = mkOf(cd);
+          real rho = c.rho0;
+          Real3 v;
+          if (c.rhopGradient == 3 || (c.rhopGradient == 2 && !fluid)) {
+            rho = hydro(zMaxF_ - x.z);
+          } else if (c.rhopGradient == 2) {
+            rho = hydro(dp_ * real(colTop_[static_cast<std::size_t>(j * n_[0] + i)] - k));
+          }
+          if (fluid) {
+            if (const auto it = velocity.find(mk); it != velocity.end()) v = it->second;
+            if (tg.enabled && mk == tg.mkFluid) {
+              const real kx = 2 * kPi * x.x / tg.length, kz = 2 * kPi * x.z / tg.length;
+              v = Real3{-tg.u0 * std::cos(kx) * std::sin(kz), 0, tg.u0 * std::sin(kx) * std::cos(kz)};
+              const real press = -(c.rho0 * tg.u0 * tg.u0 / 4) * (std::cos(2 * kx) + std::cos(2 * kz));
+              if (1 + press / p.B <= 0)
+                throw CaseError(tg.loc, "the Taylor-Green pressure is below -B: raise the speed of sound");
+              rho = c.rho0 * std::pow(1 + press / p.B, 1 / c.gamma);
+            }
+          }
+          ps.id.push_back(static_cast<std::uint32_t>(ps.pos.size()));
+          ps.pos.push_back(x);
+          ps.vel.push_back(v);
+          ps.rho.push_back(rho);
+          ps.mk.push_back(mk);
+        }
+    if (!fluid) ps.nBound = ps.pos.size();
+  }
+  std::vector<std::int32_t>().swap(code_);  // the grid is not needed any more
+}
+
+void Generator::domain() {
+  const ParticleSet& ps = out_.particles;
+  SimParams& p = out_.params;
+  const DomainSpec& spec = def_.params.domain;
+  const SourceLoc& loc = spec.loc.line > 0 ? spec.loc : def_.definitionLoc;
+  for (int a = 0; a < 3; ++a) {
+    real lo = std::numeric_limits<real>::max(), hi = std::numeric_limits<real>::lowest();
+    for (const Real3& x : ps.pos) {
+      lo = std::min(lo, component(x, a));
+      hi = std::max(hi, component(x, a));
+    }
+    const real size = hi - lo;
+    const bool periodic = p.periodic[a] != 0;
+    const real margin = periodic ? dp_ / 2 : p.h;  // periodic: the period is the extent plus dp
+    const auto bound = [&](const DomainBound& b, real def, real outward) {
+      if (!b.useDefault) return b.value;
+      return def + outward * (b.percent ? b.value / 100 * size : b.value);
+    };
+    const real dmin = bound(spec.posMin[a], lo - margin, -1);
+    const real dmax = bound(spec.posMax[a], hi + margin, 1);
+    if (!(dmax > dmin)) throw CaseError(loc, std::string("simulation domain is empty on axis ") + kAxis[a]);
+    if (periodic && dmax - dmin < 3 * p.support)
+      throw CaseError(loc, std::string("periodic length on axis ") + kAxis[a] +
+                               " is below 3 kernel supports (" + std::to_string(dmax - dmin) + " < " +
+                               std::to_string(3 * p.support) + ")");
+    const real tol = kTol * dp_;
+    for (std::size_t i = ps.nBound; i < ps.size(); ++i) {
+      const real x = component(ps.pos[i], a);
+      if (x < dmin - tol || x > dmax + tol)
+        throw CaseError(loc, std::string("fluid particles lie outside the simulation domain on axis ") +
+                                 kAxis[a] + " (domain [" + std::to_string(dmin) + ", " +
+                                 std::to_string(dmax) + "])");
+    }
+    setComponent(p.domainMin, a, dmin);
+    setComponent(p.domainMax, a, dmax);
+  }
+}
+
+}  // namespace
+
+std::size_t estimateBytesPerParticle() {
+  return 200;
+}
+
+std::uint64_t latticeNodeCount(const CaseDef& def) {
+  const auto n = latticeDims(def);
+  return static_cast<std::uint64_t>(n[0]) * static_cast<std::uint64_t>(n[1]) *
+         static_cast<std::uint64_t>(n[2]);
+}
+
+GeneratedCase generateCase(const CaseDef& def) {
+  if (!(def.dp > 0)) throw CaseError(def.definitionLoc, "dp must be > 0");
+  return Generator(def).run();
+}
+
+}  // namespace vrsph

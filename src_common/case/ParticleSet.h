@@ -1,0 +1,26 @@
+// Particles as generated from a case, on the host, before a backend takes them.
+// Boundary particles come first, then fluid: the solvers keep the two ranges apart.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "physics/Real3.h"
+
+namespace vrsph {
+
+enum class ParticleType : std::uint8_t { Bound = 0, Fluid = 1 };
+
+struct ParticleSet {
+  std::vector<Real3> pos;
+  std::vector<Real3> vel;
+  std::vector<real> rho;
+  std::vector<std::int32_t> mk;
+  std::vector<std::uint32_t> id;
+  std::size_t nBound = 0;  // particles [0, nBound) are boundary, [nBound, size) fluid
+
+  std::size_t size() const { return pos.size(); }
+  std::size_t nFluid() const { return pos.size() - nBound; }
+  ParticleType type(std::size_t i) const { return i < nBound ? ParticleType::Bound : ParticleType::Fluid; }
+};
+
+}  // namespace vrsph

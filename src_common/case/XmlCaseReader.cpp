@@ -1,0 +1,684 @@
+// Reader of DualSPHysics-style case XML (TinyXML2). Every value is checked where it is read, so
+// that an error points at the element that holds it; cross-field rules are left to the generator.
+#include "case/XmlCaseReader.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <iterator>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vrsph {
+namespace {
+
+using tinyxml2::XMLElement;
+using Names = std::initializer_list<const char*>;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Strict: the whole trimmed text must be one finite number ("1.2.3", "abc", "" are rejected).
+// from_chars, unlike strtod, ignores the locale, so "0.5" reads the same everywhere.
+bool parseNumber(const std::string& text, real& out) {
+  const std::string s = trim(text);
+  const char* b = s.data();
+  const char* e = b + s.size();
+  if (b != e && *b == '+') {
+    ++b;
+    if (b != e && *b == '-') return false;
+  }
+  if (b == e) return false;
+  double v = 0;
+  const auto [p, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || p != e || !std::isfinite(v)) return false;
+  out = static_cast<real>(v);
+  return true;
+}
+
+bool isComment(const XMLElement* e) {
+  return e->Name()[0] == '_';
+}
+
+// Reads elements of one file; every problem becomes a CaseError pointing at its element.
+class Reader {
+ public:
+  using Handler = std::function<void(const XMLElement*)>;
+  struct Entry {
+    const char* name;
+    Handler handle;
+    bool listed = true;  // named in "expected one of" (false for known-but-unsupported names)
+  };
+
+  Reader(const std::string& file, std::vector<std::string>& warnings) : file_(file), warnings_(warnings) {}
+
+  SourceLoc loc(const XMLElement* e) const { return SourceLoc{file_, e->GetLineNum(), e->Name()}; }
+  [[noreturn]] void fail(const XMLElement* e, const std::string& what) const {
+    throw CaseError(loc(e), what);
+  }
+  void warn(const XMLElement* e, const std::string& what) {
+    warnings_.push_back(what + " (" + file_ + ":" + std::to_string(e->GetLineNum()) + ")");
+  }
+  void ignore(const XMLElement* e, const std::string& what = "") {
+    warn(e, "ignored: " + (what.empty() ? std::string(e->Name()) : what));
+  }
+  Handler ignorer(const std::string& what = "") {
+    return [this, what](const XMLElement* e) { ignore(e, what); };
+  }
+  Handler unsupported(const std::string& what) {
+    return [this, what](const XMLElement* e) { fail(e, "<" + std::string(e->Name()) + "> " + what); };
+  }
+
+  // Runs the handler of every child of parent by name; `_name` children are comments.
+  void forChildren(const XMLElement* parent, std::initializer_list<Entry> entries) const {
+    for (const XMLElement* c = parent->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (isComment(c)) continue;
+      const auto it = std::find_if(entries.begin(), entries.end(),
+                                   [&](const Entry& en) { return std::string(en.name) == c->Name(); });
+      if (it != entries.end()) {
+        it->handle(c);
+        continue;
+      }
+      std::string expected;
+      for (const Entry& en : entries) {
+        if (!en.listed) continue;
+        expected += (expected.empty() ? "" : ", ") + std::string("<") + en.name + ">";
+      }
+      fail(c, "unknown element <" + std::string(c->Name()) + "> in <" + parent->Name() +
+                  ">; expected one of: " + expected);
+    }
+  }
+
+  const XMLElement* requiredChild(const XMLElement* parent, const char* name) const {
+    if (const XMLElement* c = parent->FirstChildElement(name)) return c;
+    fail(parent, "missing element <" + std::string(name) + ">");
+  }
+
+  // Attributes other than `allowed` (and comment, units_comment) are errors: they are typos.
+  void checkAttributes(const XMLElement* e, Names allowed) const {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::string n = a->Name();
+      if (n == "comment" || n == "units_comment") continue;
+      if (std::any_of(allowed.begin(), allowed.end(), [&](const char* s) { return n == s; })) continue;
+      std::string list;
+      for (const char* s : allowed) list += (list.empty() ? "" : ", ") + std::string(s);
+      fail(e, "unknown attribute '" + n + "'; expected " + (list.empty() ? "none" : "one of: " + list));
+    }
+  }
+
+  bool has(const XMLElement* e, const char* name) const { return e->Attribute(name) != nullptr; }
+
+  std::string text(const XMLElement* e, const char* name) const {
+    const char* v = e->Attribute(name);
+    if (!v) fail(e, "missing attribute '" + std::string(name) + "'");
+    return v;
+  }
+
+  real number(const XMLElement* e, const char* name, const std::string& context = "") const {
+    const std::string s = text(e, name);
+    real v = 0;
+    if (!parseNumber(s, v)) fail(e, "bad number '" + s + "' for attribute " + name + context);
+    return v;
+  }
+  real number(const XMLElement* e, const char* name, real def) const {
+    return has(e, name) ? number(e, name) : def;
+  }
+
+  int integer(const XMLElement* e, const char* name, int lo, int hi, const std::string& context = "") const {
+    const real v = number(e, name, context);
+    if (v != std::floor(v) || v < lo || v > hi)
+      fail(e, "attribute " + std::string(name) + context + " must be an integer in [" + std::to_string(lo) +
+                  ", " + std::to_string(hi) + "], got '" + text(e, name) + "'");
+    return static_cast<int>(v);
+  }
+
+  bool flag(const XMLElement* e, const char* name, bool def) const {
+    if (!has(e, name)) return def;
+    const std::string s = lower(trim(text(e, name)));
+    if (s == "true" || s == "1") return true;
+    if (s == "false" || s == "0") return false;
+    fail(e, "bad boolean '" + text(e, name) + "' for attribute " + name + "; expected true or false");
+  }
+
+  Real3 xyz(const XMLElement* e) const { return {number(e, "x"), number(e, "y"), number(e, "z")}; }
+  Real3 xyzChild(const XMLElement* parent, const char* name) const {
+    const XMLElement* c = requiredChild(parent, name);
+    checkAttributes(c, {"x", "y", "z"});
+    return xyz(c);
+  }
+
+  // value/auto pairs of constantsdef: auto defaults to "no value given".
+  void valueAuto(const XMLElement* e, real& value, bool& isAuto) const {
+    checkAttributes(e, {"value", "auto"});
+    isAuto = flag(e, "auto", !has(e, "value"));
+    if (!isAuto || has(e, "value")) value = number(e, "value");
+  }
+
+  void require(const XMLElement* e, bool ok, const std::string& what) const {
+    if (!ok) fail(e, what);
+  }
+
+ private:
+  std::string file_;
+  std::vector<std::string>& warnings_;
+};
+
+// Reads one <simulationdomain> bound: "default", "default + 0.1", "default - 10%" or a number.
+DomainBound parseDomainBound(const Reader& r, const XMLElement* e, const char* axis) {
+  DomainBound b;
+  if (!r.has(e, axis)) return b;
+  const std::string raw = r.text(e, axis);
+  const std::string s = trim(raw);
+  const auto bad = [&]() {
+    r.fail(e, "bad domain value '" + raw + "' for attribute " + axis +
+                  "; expected default, default + X, default + X% or a number");
+  };
+  if (lower(s).rfind("default", 0) != 0) {
+    b.useDefault = false;
+    if (!parseNumber(s, b.value)) bad();
+    return b;
+  }
+  std::string rest = trim(s.substr(7));
+  if (rest.empty()) return b;
+  if (rest[0] != '+' && rest[0] != '-') bad();
+  const real sign = rest[0] == '-' ? -1 : 1;
+  rest = trim(rest.substr(1));
+  if (!rest.empty() && rest.back() == '%') {
+    b.percent = true;
+    rest = trim(rest.substr(0, rest.size() - 1));
+  }
+  if (rest.empty() || rest[0] == '-' || rest[0] == '+' || !parseNumber(rest, b.value)) bad();
+  b.value *= sign;
+  return b;
+}
+
+class CaseReader {
+ public:
+  CaseReader(const std::string& path, CaseDef& def) : r_(path, def.warnings), def_(def) {}
+
+  void readCase(const XMLElement* root) {
+    if (std::string(root->Name()) != "case") r_.fail(root, "root element must be <case>");
+    bool haveCasedef = false;
+    r_.forChildren(root, {{"casedef",
+                           [&](const XMLElement* e) {
+                             haveCasedef = true;
+                             readCasedef(e);
+                           }},
+                          {"execution", [&](const XMLElement* e) { readExecution(e); }}});
+    if (!haveCasedef) r_.fail(root, "missing element <casedef>");
+    Parameters& p = def_.params;
+    if (p.visco == 0) p.viscoType = ViscoType::None;
+    if (p.rhopOutMin >= p.rhopOutMax) throw CaseError(paramsLoc_, "RhopOutMin must be below RhopOutMax");
+  }
+
+ private:
+  void readCasedef(const XMLElement* casedef) {
+    bool haveGeometry = false;
+    r_.forChildren(casedef, {{"constantsdef", [&](const XMLElement* e) { readConstants(e); }},
+                             {"mkconfig",
+                              [&](const XMLElement* e) {
+                                r_.checkAttributes(e, {"boundcount", "fluidcount"});
+                                if (r_.has(e, "boundcount")) r_.integer(e, "boundcount", 0, 1 << 20);
+                                if (r_.has(e, "fluidcount")) r_.integer(e, "fluidcount", 0, 1 << 20);
+                              }},
+                             {"geometry",
+                              [&](const XMLElement* e) {
+                                haveGeometry = true;
+                                readGeometry(e);
+                              }},
+                             {"initials", [&](const XMLElement* e) { readInitials(e); }},
+                             {"normals", r_.ignorer()},
+                             {"vres", r_.ignorer()},
+                             {"motion", r_.ignorer()},
+                             {"floatings", r_.ignorer()},
+                             {"properties", r_.ignorer()}});
+    if (!haveGeometry) r_.fail(casedef, "missing element <geometry>");
+  }
+
+  void readConstants(const XMLElement* cd) {
+    Constants& c = def_.constants;
+    c.loc = r_.loc(cd);
+    const auto positive = [&](real& v) {
+      return [&](const XMLElement* e) {
+        r_.checkAttributes(e, {"value"});
+        v = r_.number(e, "value");
+        r_.require(e, v > 0, "value must be > 0");
+      };
+    };
+    // Given (auto="false") values must be positive; auto ones are computed later.
+    const auto autoValue = [&](real& v, bool& isAuto, bool allowZero) {
+      return [&, allowZero](const XMLElement* e) {
+        r_.valueAuto(e, v, isAuto);
+        if (!isAuto)
+          r_.require(e, allowZero ? v >= 0 : v > 0, allowZero ? "value must be >= 0" : "value must be > 0");
+      };
+    };
+    r_.forChildren(cd, {{"lattice",
+                         [&](const XMLElement* e) {
+                           r_.checkAttributes(e, {"bound", "fluid"});
+                           for (const char* a : {"bound", "fluid"}) {
+                             if (r_.has(e, a) && r_.integer(e, a, 1, 2) != 1)
+                               r_.fail(e, std::string("lattice ") + a +
+                                              "=2 (body-centred) is not supported; use 1 (cubic)");
+                           }
+                         }},
+                        {"gravity",
+                         [&](const XMLElement* e) {
+                           r_.checkAttributes(e, {"x", "y", "z"});
+                           c.gravity = r_.xyz(e);
+                         }},
+                        {"rhop0", positive(c.rho0)},
+                        {"rhopgradient",
+                         [&](const XMLElement* e) {
+                           r_.checkAttributes(e, {"value"});
+                           c.rhopGradient = r_.integer(e, "value", 1, 3);
+                         }},
+                        {"hswl", autoValue(c.hswl, c.hswlAuto, true)},
+                        {"gamma", positive(c.gamma)},
+                        {"speedsystem", autoValue(c.speedSystem, c.speedSystemAuto, true)},
+                        {"coefsound", positive(c.coefSound)},
+                        {"speedsound", autoValue(c.speedSound, c.speedSoundAuto, false)},
+                        {"coefh", positive(c.coefh)},
+                        {"hdp", positive(c.hdp)},
+                        {"cflnumber",
+                         [&](const XMLElement* e) {
+                           r_.checkAttributes(e, {"value"});
+                           c.cflNumber = r_.number(e, "value");
+                           r_.require(e, c.cflNumber > 0 && c.cflNumber <= 1, "cflnumber must be in (0, 1]");
+                         }},
+                        {"h", autoValue(c.h, c.hAuto, false)},
+                        {"b", autoValue(c.b, c.bAuto, false)},
+                        {"massbound", autoValue(c.massBound, c.massBoundAuto, false)},
+                        {"massfluid", autoValue(c.massFluid, c.massFluidAuto, false)},
+                        {"eps", r_.ignorer("constantsdef/eps (XSPH)")}});
+  }
+
+  void readGeometry(const XMLElement* geo) {
+    bool haveDefinition = false, haveCommands = false;
+    r_.forChildren(
+        geo, {{"definition",
+               [&](const XMLElement* e) {
+                 haveDefinition = true;
+                 readDefinition(e);
+               }},
+              {"commands", [&](const XMLElement* e) {
+                 haveCommands = true;
+                 r_.forChildren(
+                     e, {{"mainlist", [&](const XMLElement* m) { readMainlist(m); }},
+                         {"list", r_.unsupported("(named command lists) is not supported yet"), false}});
+               }}});
+    if (!haveDefinition) r_.fail(geo, "missing element <definition>");
+    if (!haveCommands) r_.fail(geo, "missing element <commands>");
+  }
+
+  void readDefinition(const XMLElement* e) {
+    r_.checkAttributes(e, {"dp"});
+    def_.dp = r_.number(e, "dp");
+    r_.require(e, def_.dp > 0, "dp must be > 0");
+    def_.definitionLoc = r_.loc(e);
+    r_.forChildren(e, {{"pointmin", [](const XMLElement*) {}}, {"pointmax", [](const XMLElement*) {}}});
+    def_.pointMin = r_.xyzChild(e, "pointmin");
+    def_.pointMax = r_.xyzChild(e, "pointmax");
+    for (int a = 0; a < 3; ++a) {
+      if (component(def_.pointMax, a) < component(def_.pointMin, a))
+        r_.fail(e, std::string("pointmax.") + "xyz"[a] + " is below pointmin." + "xyz"[a]);
+    }
+    def_.dim = def_.pointMin.y == def_.pointMax.y ? 2 : 3;
+  }
+
+  GeoCommand command(const XMLElement* e, GeoCommandKind kind) const {
+    GeoCommand c;
+    c.kind = kind;
+    c.loc = r_.loc(e);
+    return c;
+  }
+
+  // point/size children of drawbox and fillbox; the size must span something.
+  void readBoxGeometry(const XMLElement* e, GeoCommand& c) const {
+    c.point = r_.xyzChild(e, "point");
+    c.size = r_.xyzChild(e, "size");
+    const Real3 s = c.size;
+    r_.require(e, s.x >= 0 && s.y >= 0 && s.z >= 0, "size must be >= 0 on every axis");
+    r_.require(e, s.x > 0 || s.y > 0 || s.z > 0, "size must not be zero on every axis");
+  }
+
+  void readMainlist(const XMLElement* list) {
+    auto& cmds = def_.commands;
+    const auto setMk = [&](GeoCommandKind kind) {
+      return [&, kind](const XMLElement* e) {
+        r_.checkAttributes(e, {"mk"});
+        GeoCommand c = command(e, kind);
+        c.mk = r_.integer(e, "mk", 0, 1000000);
+        cmds.push_back(c);
+      };
+    };
+    const auto notYet = r_.unsupported("is a DualSPHysics command that VRSPH does not support yet");
+    r_.forChildren(
+        list, {{"setshapemode", r_.ignorer()},
+               {"setdrawmode",
+                [&](const XMLElement* e) {
+                  r_.checkAttributes(e, {"mode"});
+                  GeoCommand c = command(e, GeoCommandKind::SetDrawMode);
+                  const std::string m = lower(trim(r_.text(e, "mode")));
+                  if (m == "full")
+                    c.mode = DrawMode::Full;
+                  else if (m == "solid")
+                    c.mode = DrawMode::Solid;
+                  else if (m == "face")
+                    c.mode = DrawMode::Face;
+                  else if (m == "wire")
+                    c.mode = DrawMode::Wire;
+                  else
+                    r_.fail(e, "bad draw mode '" + m + "'; expected one of: full, solid, face, wire");
+                  cmds.push_back(c);
+                }},
+               {"setmkfluid", setMk(GeoCommandKind::SetMkFluid)},
+               {"setmkbound", setMk(GeoCommandKind::SetMkBound)},
+               {"setmkvoid",
+                [&](const XMLElement* e) {
+                  r_.checkAttributes(e, {});
+                  cmds.push_back(command(e, GeoCommandKind::SetMkVoid));
+                }},
+               {"drawbox",
+                [&](const XMLElement* e) {
+                  r_.checkAttributes(e, {"objname"});
+                  GeoCommand c = command(e, GeoCommandKind::DrawBox);
+                  r_.forChildren(e, {{"boxfill", [&](const XMLElement* f) { c.faces = parseBoxFill(f); }},
+                                     {"point", [](const XMLElement*) {}},
+                                     {"size", [](const XMLElement*) {}}});
+                  readBoxGeometry(e, c);
+                  cmds.push_back(c);
+                }},
+               {"fillbox",
+                [&](const XMLElement* e) {
+                  r_.checkAttributes(e, {"x", "y", "z", "objname"});
+                  GeoCommand c = command(e, GeoCommandKind::FillBox);
+                  c.seed = r_.xyz(e);
+                  r_.forChildren(e, {{"modefill",
+                                      [&](const XMLElement* f) {
+                                        const std::string m = trim(f->GetText() ? f->GetText() : "");
+                                        if (lower(m) != "void")
+                                          r_.fail(f, "modefill '" + m + "' is not supported; expected void");
+                                      }},
+                                     {"point", [](const XMLElement*) {}},
+                                     {"size", [](const XMLElement*) {}}});
+                  readBoxGeometry(e, c);
+                  cmds.push_back(c);
+                }},
+               {"drawcylinder",
+                [&](const XMLElement* e) {
+                  r_.checkAttributes(e, {"radius", "objname"});
+                  GeoCommand c = command(e, GeoCommandKind::DrawCylinder);
+                  c.radius = r_.number(e, "radius");
+                  r_.require(e, c.radius > 0, "radius must be > 0");
+                  int n = 0;
+                  r_.forChildren(e, {{"point", [&](const XMLElement* p) {
+                                        r_.checkAttributes(p, {"x", "y", "z"});
+                                        if (n >= 2) r_.fail(p, "<drawcylinder> takes exactly two <point>");
+                                        (n++ == 0 ? c.point : c.point2) = r_.xyz(p);
+                                      }}});
+                  r_.require(e, n == 2, "<drawcylinder> needs two <point> elements (the ends of its axis)");
+                  r_.require(e, norm(c.point2 - c.point) > 0, "the two points of <drawcylinder> coincide");
+                  cmds.push_back(c);
+                }},
+               {"drawsphere",
+                [&](const XMLElement* e) {
+                  r_.checkAttributes(e, {"radius", "objname"});
+                  GeoCommand c = command(e, GeoCommandKind::DrawSphere);
+                  c.radius = r_.number(e, "radius");
+                  r_.require(e, c.radius > 0, "radius must be > 0");
+                  r_.forChildren(e, {{"point", [](const XMLElement*) {}}});
+                  c.point = r_.xyzChild(e, "point");
+                  cmds.push_back(c);
+                }},
+               {"shapeout",
+                [&](const XMLElement* e) {
+                  r_.checkAttributes(e, {"file", "reset"});
+                  GeoCommand c = command(e, GeoCommandKind::ShapeOut);
+                  if (r_.has(e, "file")) c.file = r_.text(e, "file");
+                  cmds.push_back(c);
+                }},
+               {"setfrdrawmode", r_.ignorer()},
+               {"move", notYet, false},
+               {"rotate", notYet, false},
+               {"rotateline", notYet, false},
+               {"scale", notYet, false},
+               {"matrixreset", notYet, false},
+               {"matrixsave", notYet, false},
+               {"matrixload", notYet, false},
+               {"drawpoint", notYet, false},
+               {"drawpoints", notYet, false},
+               {"drawline", notYet, false},
+               {"drawtriangle", notYet, false},
+               {"drawpyramid", notYet, false},
+               {"drawprism", notYet, false},
+               {"drawbeach", notYet, false},
+               {"drawfilestl", notYet, false},
+               {"drawfileply", notYet, false},
+               {"drawfilevtk", notYet, false},
+               {"drawextrude", notYet, false},
+               {"drawpolygon", notYet, false},
+               {"fillpoint", notYet, false},
+               {"redraw", notYet, false},
+               {"redrawnear", notYet, false},
+               {"runlist", notYet, false}});
+  }
+
+  unsigned parseBoxFill(const XMLElement* e) const {
+    const std::string t = lower(trim(e->GetText() ? e->GetText() : ""));
+    if (t == "solid") return kFaceSolid;
+    if (t == "all") return kFaceAll;
+    unsigned faces = 0;
+    std::size_t start = 0;
+    while (start <= t.size()) {
+      const std::size_t bar = std::min(t.find('|', start), t.size());
+      const std::string f = trim(t.substr(start, bar - start));
+      static const std::map<std::string, unsigned> kFaces = {{"bottom", kFaceBottom}, {"top", kFaceTop},
+                                                             {"left", kFaceLeft},     {"right", kFaceRight},
+                                                             {"front", kFaceFront},   {"back", kFaceBack}};
+      const auto it = kFaces.find(f);
+      if (it == kFaces.end())
+        r_.fail(e, "bad boxfill '" + f +
+                       "'; expected solid or faces joined by |: bottom, top, left, right, front, back");
+      faces |= it->second;
+      start = bar + 1;
+    }
+    return faces;
+  }
+
+  void readInitials(const XMLElement* in) {
+    Initials& ini = def_.initials;
+    r_.forChildren(
+        in, {{"velocity",
+              [&](const XMLElement* e) {
+                r_.checkAttributes(e, {"mkfluid", "x", "y", "z"});
+                VelocityInit v;
+                v.mkFluid = r_.integer(e, "mkfluid", 0, 1000000);
+                v.velocity = Real3{r_.number(e, "x", 0.0), r_.number(e, "y", 0.0), r_.number(e, "z", 0.0)};
+                v.loc = r_.loc(e);
+                ini.velocities.push_back(v);
+              }},
+             {"taylorgreen", [&](const XMLElement* e) {
+                r_.checkAttributes(e, {"mkfluid", "u0", "length"});
+                TaylorGreenInit& tg = ini.taylorGreen;
+                if (tg.enabled) r_.fail(e, "only one <taylorgreen> is allowed");
+                tg.enabled = true;
+                tg.mkFluid = r_.has(e, "mkfluid") ? r_.integer(e, "mkfluid", 0, 1000000) : 0;
+                tg.u0 = r_.number(e, "u0");
+                tg.length = r_.number(e, "length");
+                r_.require(e, tg.length > 0, "length must be > 0");
+                tg.loc = r_.loc(e);
+              }}});
+  }
+
+  void readExecution(const XMLElement* ex) {
+    r_.forChildren(ex, {{"special",
+                         [&](const XMLElement* sp) {
+                           for (const XMLElement* c = sp->FirstChildElement(); c; c = c->NextSiblingElement())
+                             if (!isComment(c)) r_.ignore(c, "special/" + std::string(c->Name()));
+                         }},
+                        {"parameters", [&](const XMLElement* e) { readParameters(e); }},
+                        // Local time stepping options: read by the LTS layer, not part of CaseDef.
+                        {"lts", [](const XMLElement*) {}}});
+  }
+
+  void readParameters(const XMLElement* ps);
+  void readParameter(const XMLElement* e);
+
+  Reader r_;
+  CaseDef& def_;
+  SourceLoc paramsLoc_;
+};
+
+void CaseReader::readParameters(const XMLElement* ps) {
+  paramsLoc_ = r_.loc(ps);
+  r_.forChildren(ps, {{"parameter", [&](const XMLElement* e) { readParameter(e); }},
+                      {"simulationdomain", [&](const XMLElement* e) {
+                         DomainSpec& d = def_.params.domain;
+                         d.loc = r_.loc(e);
+                         const auto bounds = [&](std::array<DomainBound, 3>& b) {
+                           return [&](const XMLElement* p) {
+                             r_.checkAttributes(p, {"x", "y", "z"});
+                             for (int a = 0; a < 3; ++a)
+                               b[a] = parseDomainBound(r_, p, a == 0 ? "x" : a == 1 ? "y" : "z");
+                           };
+                         };
+                         r_.forChildren(e, {{"posmin", bounds(d.posMin)}, {"posmax", bounds(d.posMax)}});
+                       }}});
+}
+
+void CaseReader::readParameter(const XMLElement* e) {
+  r_.checkAttributes(e, {"key", "value"});
+  const std::string key = r_.text(e, "key");
+  const std::string ctx = " of parameter " + key;
+  Parameters& p = def_.params;
+  const auto num = [&]() { return r_.number(e, "value", ctx); };
+  const auto nonNeg = [&]() {
+    const real v = num();
+    r_.require(e, v >= 0, "parameter " + key + " must be >= 0");
+    return v;
+  };
+  const auto positive = [&]() {
+    const real v = num();
+    r_.require(e, v > 0, "parameter " + key + " must be > 0");
+    return v;
+  };
+  const auto integer = [&](int lo, int hi) { return r_.integer(e, "value", lo, hi, ctx); };
+  using Setter = std::function<void()>;
+  const std::map<std::string, Setter> keys = {
+      {"StepAlgorithm", [&] { p.stepAlgorithm = static_cast<StepAlgorithm>(integer(1, 2)); }},
+      {"VerletSteps", [&] { p.verletSteps = integer(1, 1 << 30); }},
+      {"Kernel", [&] { p.kernel = static_cast<KernelType>(integer(1, 2)); }},
+      {"ViscoTreatment",
+       [&] {
+         const int v = integer(1, 3);
+         if (v == 3) r_.fail(e, "ViscoTreatment 3 (laminar + SPS) is not supported; use 1 or 2");
+         p.viscoType = static_cast<ViscoType>(v);
+       }},
+      {"Visco", [&] { p.visco = nonNeg(); }},
+      {"ViscoBoundFactor", [&] { p.viscoBoundFactor = nonNeg(); }},
+      {"DensityDT", [&] { p.densityDT = static_cast<DensityDiffusionType>(integer(0, 3)); }},
+      {"DensityDTvalue", [&] { p.densityDTValue = nonNeg(); }},
+      {"DeltaSPH",  // DualSPHysics 4 spelling of Molteni-Colagrossi diffusion
+       [&] {
+         p.densityDTValue = nonNeg();
+         p.densityDT = p.densityDTValue > 0 ? DensityDiffusionType::Molteni : DensityDiffusionType::None;
+       }},
+      {"Shifting", [&] { p.shifting = static_cast<ShiftingMode>(integer(0, 3)); }},
+      {"ShiftCoef", [&] { p.shiftCoef = num(); }},
+      {"ShiftTFS", [&] { p.shiftTFS = nonNeg(); }},
+      {"Boundary",
+       [&] {
+         if (integer(1, 2) == 2) r_.fail(e, "mDBC not supported yet (Boundary=2); use Boundary=1 (DBC)");
+         p.boundary = BoundaryMethod::DBC;
+       }},
+      {"TimeMax", [&] { p.timeMax = positive(); }},
+      {"TimeOut", [&] { p.timeOut = positive(); }},
+      {"RhopOutMin", [&] { p.rhopOutMin = num(); }},
+      {"RhopOutMax", [&] { p.rhopOutMax = num(); }},
+      {"DtIni", [&] { p.dtIni = nonNeg(); }},
+      {"DtMin", [&] { p.dtMin = nonNeg(); }},
+      {"DtFixed", [&] { p.dtFixed = nonNeg(); }},
+      {"CoefDtMin", [&] { p.coefDtMin = nonNeg(); }},
+      {"CFLnumber",
+       [&] {
+         def_.constants.cflNumber = num();
+         r_.require(e, def_.constants.cflNumber > 0 && def_.constants.cflNumber <= 1,
+                    "CFLnumber must be in (0, 1]");
+       }},
+      {"IncZ",  // old DualSPHysics: grow the domain upwards by a fraction of its height
+       [&] {
+         p.domain.posMax[2] = DomainBound{true, nonNeg() * 100, true};
+       }},
+      {"DtFixedFile",
+       [&] {
+         if (lower(trim(r_.text(e, "value"))) != "none") r_.ignore(e, "parameter DtFixedFile");
+       }},
+  };
+  // Harmless here: double positions are the default, and the mDBC options only matter with mDBC.
+  static const char* const kHarmless[] = {"SavePosDouble", "PosDouble",      "WrnPartsOut",  "SlipMode",
+                                          "NoPenetration", "MdbcFastSingle", "MdbcThreshold"};
+  static const char* const kIgnored[] = {
+      "RigidAlgorithm",  "FtPause",         "FtIgnoreRadius",  "DtAllParticles",  "PartsOutMax",
+      "MinFluidStop",    "NstepsBreak",     "SvTimers",        "DomainFixed",     "DomainFixedXmin",
+      "DomainFixedXmax", "DomainFixedYmin", "DomainFixedYmax", "DomainFixedZmin", "DomainFixedZmax"};
+  if (const auto it = keys.find(key); it != keys.end()) {
+    it->second();
+    return;
+  }
+  // XPeriodicIncY and kin: the first letter is the periodic axis.
+  if (key.size() == 13 && key.compare(1, 11, "PeriodicInc") == 0 && key[0] >= 'X' && key[0] <= 'Z' &&
+      key[12] >= 'X' && key[12] <= 'Z' && key[0] != key[12]) {
+    p.periodic[key[0] - 'X'] = true;
+    if (num() != 0) r_.fail(e, "periodic increments not supported (" + key + " must be 0)");
+    return;
+  }
+  const auto in = [&](const auto& list) {
+    return std::any_of(std::begin(list), std::end(list), [&](const char* k) { return key == k; });
+  };
+  if (in(kHarmless)) return;
+  if (in(kIgnored) || key.rfind("VRes", 0) == 0) {  // VRes options belong to <vres>, read elsewhere
+    r_.ignore(e, "parameter " + key);
+    return;
+  }
+  std::string expected;
+  for (const auto& kv : keys) expected += (expected.empty() ? "" : ", ") + kv.first;
+  r_.fail(e,
+          "unknown parameter key '" + key + "'; expected one of: " + expected +
+              ", XPeriodicIncY, XPeriodicIncZ, YPeriodicIncX, YPeriodicIncZ, ZPeriodicIncX, ZPeriodicIncY");
+}
+
+}  // namespace
+
+CaseDef readCaseXml(const std::string& path) {
+  CaseDef def;
+  def.file = path;
+  def.name = std::filesystem::path(path).stem().string();
+  tinyxml2::XMLDocument doc;
+  const tinyxml2::XMLError err = doc.LoadFile(path.c_str());
+  if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
+    throw CaseError(SourceLoc{path, 0, ""}, "cannot open the case file");
+  if (err != tinyxml2::XML_SUCCESS)
+    throw CaseError(SourceLoc{path, doc.ErrorLineNum(), ""},
+                    std::string("XML syntax error: ") + doc.ErrorStr());
+  if (!doc.RootElement()) throw CaseError(SourceLoc{path, 0, ""}, "the file has no root element");
+  CaseReader(path, def).readCase(doc.RootElement());
+  return def;
+}
+
+}  // namespace vrsph

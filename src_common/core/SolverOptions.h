@@ -1,0 +1,19 @@
+// Runtime options of a solver backend, chosen from the case once.
+#pragma once
+#include "physics/PhysicsOptions.h"
+
+namespace vrsph {
+
+enum class Integrator { Symplectic, Verlet };
+
+struct SolverOptions {
+  KernelType kernel = KernelType::Wendland;
+  ViscoType visco = ViscoType::Artificial;
+  DensityDiffusionType ddt = DensityDiffusionType::None;
+  bool shifting = false;
+  bool shiftWithBound = false;  // boundary particles enter grad C (DualSPHysics Shifting=3)
+  Integrator integrator = Integrator::Symplectic;
+  int verletSteps = 40;
+};
+
+}  // namespace vrsph

@@ -1,0 +1,176 @@
+#include "cpu/OmpPolicy.h"
+#include "cpu/CpuSubdomain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/GridGeometry.h"
+#include "core/InstabilityError.h"
+#include "physics/Eos.h"
+#include "physics/Integrator.h"
+
+namespace vrsph {
+
+CpuSubdomain::CpuSubdomain(int index, const SimParams& params, const SolverOptions& options,
+                           const ParticleSet& particles)
+    : index_(index), p_(params), opt_(options), grid_(makeGridGeometry(params)) {
+  const std::size_t nb = particles.nBound;
+  const std::size_t n = particles.size();
+  bPos_.assign(particles.pos.begin(), particles.pos.begin() + nb);
+  bVel_.assign(nb, Real3{});
+  bRho_.assign(particles.rho.begin(), particles.rho.begin() + nb);
+  bMk_.assign(particles.mk.begin(), particles.mk.begin() + nb);
+  bId_.assign(particles.id.begin(), particles.id.begin() + nb);
+  pos_.assign(particles.pos.begin() + nb, particles.pos.end());
+  vel_.assign(particles.vel.begin() + nb, particles.vel.end());
+  rho_.assign(particles.rho.begin() + nb, particles.rho.end());
+  mk_.assign(particles.mk.begin() + nb, particles.mk.end());
+  id_.assign(particles.id.begin() + nb, particles.id.end());
+  (void)n;
+  p_.shiftBoundFactor = opt_.shiftWithBound ? 1 : 0;
+
+  // Boundary particles do not move: sort them by cell once.
+  CellSort bsort;
+  bsort.build(grid_, bPos_.data(), static_cast<int>(nb));
+  bsort.apply(bPos_, scratch3_);
+  bsort.apply(bRho_, scratchR_);
+  bsort.apply(bMk_, scratchI_);
+  bsort.apply(bId_, scratchU_);
+  bCellStart_ = bsort.cellStart();
+  bPress_.resize(nb);
+  bDrho_.assign(nb, 0);
+  bRho0_.resize(nb);
+  if (opt_.integrator == Integrator::Verlet) {
+    velM1_ = vel_;
+    rhoM1_ = rho_;
+    bRhoM1_ = bRho_;
+  }
+  selectInteraction();
+}
+
+void CpuSubdomain::forceAllFeatures() {
+  if (opt_.visco == ViscoType::None) opt_.visco = ViscoType::Artificial, p_.alpha = 0;
+  if (opt_.ddt == DensityDiffusionType::None) opt_.ddt = DensityDiffusionType::Fourtakas, p_.ddtCoef = 0;
+  if (!opt_.shifting) opt_.shifting = true, p_.shiftA = 0;
+  selectInteraction();
+}
+
+void CpuSubdomain::sortFluid() {
+  const int n = static_cast<int>(pos_.size());
+  sort_.build(grid_, pos_.data(), n);
+  sort_.apply(pos_, scratch3_);
+  sort_.apply(vel_, scratch3_);
+  sort_.apply(rho_, scratchR_);
+  sort_.apply(mk_, scratchI_);
+  sort_.apply(id_, scratchU_);
+  if (opt_.integrator == Integrator::Verlet) {
+    sort_.apply(velM1_, scratch3_);
+    sort_.apply(rhoM1_, scratchR_);
+  }
+  // Per-step work arrays follow the fluid count; only the features in use are allocated.
+  ace_.resize(n);
+  drho_.resize(n);
+  viscDt_.resize(n);
+  press_.resize(n);
+  if (opt_.integrator == Integrator::Symplectic) {
+    pos0_.resize(n);
+    vel0_.resize(n);
+    rho0_.resize(n);
+  }
+  if (opt_.shifting) {
+    gradC_.resize(n);
+    divR_.resize(n);
+  }
+}
+
+void CpuSubdomain::computePressure() {
+  const int nf = static_cast<int>(pos_.size());
+  const int nb = static_cast<int>(bPos_.size());
+#pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
+  for (int i = 0; i < nf; ++i) press_[i] = taitPressure(rho_[i], p_.rho0, p_.B, p_.gamma);
+#pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
+  for (int i = 0; i < nb; ++i) bPress_[i] = taitPressure(bRho_[i], p_.rho0, p_.B, p_.gamma);
+}
+
+void CpuSubdomain::predict(real dt) {
+  const int nf = static_cast<int>(pos_.size());
+  const int nb = static_cast<int>(bPos_.size());
+  const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
+  if (opt_.integrator == Integrator::Symplectic) {
+#pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
+    for (int i = 0; i < nf; ++i) {
+      pos0_[i] = pos_[i];
+      vel0_[i] = vel_[i];
+      rho0_[i] = rho_[i];
+      symplecticPredict(dt, pos0_[i], vel0_[i], rho0_[i], ace_[i], drho_[i], pos_[i], vel_[i], rho_[i]);
+    }
+#pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
+    for (int i = 0; i < nb; ++i) {
+      bRho0_[i] = bRho_[i];
+      bRho_[i] = std::max(rhoMinBound, bRho0_[i] + real(0.5) * dt * bDrho_[i]);
+    }
+    return;
+  }
+  const bool euler = (stepCount_ + 1) % opt_.verletSteps == 0;
+#pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
+  for (int i = 0; i < nf; ++i)
+    verletUpdate(dt, euler, ace_[i], drho_[i], pos_[i], vel_[i], rho_[i], velM1_[i], rhoM1_[i]);
+#pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
+  for (int i = 0; i < nb; ++i) {
+    const real rhoN = bRho_[i];
+    bRho_[i] = std::max(rhoMinBound, (euler ? rhoN : bRhoM1_[i]) + (euler ? dt : 2 * dt) * bDrho_[i]);
+    bRhoM1_[i] = rhoN;
+  }
+  ++stepCount_;
+  checkFinite("Verlet update");
+}
+
+void CpuSubdomain::correct(real dt, double tEnd) {
+  if (opt_.integrator == Integrator::Verlet) {  // one-stage integrator: the step ended in PRE
+    excludeAndWrap(tEnd);
+    return;
+  }
+  const int nf = static_cast<int>(pos_.size());
+  const int nb = static_cast<int>(bPos_.size());
+  const bool shift = opt_.shifting;
+#pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
+  for (int i = 0; i < nf; ++i) {
+    const Real3 d = shift ? shiftingDisplacement(p_.shiftA, p_.h, dt, p_.shiftCap, p_.shiftTFS, vel_[i],
+                                                 gradC_[i], divR_[i])
+                          : Real3{};
+    symplecticCorrect(dt, pos0_[i], vel0_[i], rho0_[i], ace_[i], drho_[i], d, pos_[i], vel_[i], rho_[i]);
+  }
+#pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
+  for (int i = 0; i < nb; ++i)
+    bRho_[i] = std::max(p_.rho0, symplecticDensity(dt, bRho0_[i], bRho_[i], bDrho_[i]));
+  ++stepCount_;
+  checkFinite("symplectic corrector");
+  excludeAndWrap(tEnd);
+}
+
+void CpuSubdomain::checkFinite(const char* where) const {
+  const int nf = static_cast<int>(pos_.size());
+  int bad = -1;
+#pragma omp parallel for reduction(max : bad) if (nf >= kOmpMinLight)
+  for (int i = 0; i < nf; ++i) {
+    const bool ok = std::isfinite(pos_[i].x) && std::isfinite(pos_[i].y) && std::isfinite(pos_[i].z) &&
+                    std::isfinite(vel_[i].x) && std::isfinite(vel_[i].y) && std::isfinite(vel_[i].z) &&
+                    std::isfinite(rho_[i]);
+    if (!ok) bad = std::max(bad, i);
+  }
+  if (bad < 0) return;
+  std::ostringstream s;
+  s << "non-finite particle state after the " << where << " in subdomain " << index_ << " (local step "
+    << stepCount_ << "); particles:";
+  int shown = 0;
+  for (int i = 0; i < nf && shown < 5; ++i) {
+    if (std::isfinite(pos_[i].x + pos_[i].y + pos_[i].z + vel_[i].x + vel_[i].y + vel_[i].z + rho_[i])) continue;
+    s << " [id " << id_[i] << " pos (" << pos_[i].x << "," << pos_[i].y << "," << pos_[i].z << ") vel ("
+      << vel_[i].x << "," << vel_[i].y << "," << vel_[i].z << ") rho " << rho_[i] << "]";
+    ++shown;
+  }
+  throw InstabilityError(s.str());
+}
+
+}  // namespace vrsph

@@ -1,0 +1,89 @@
+// The CPU (OpenMP) backend of one subdomain. Loops over particles call the shared host-device
+// physics; each particle gathers from its neighbours, so the force loop needs no atomics.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "case/ParticleSet.h"
+#include "core/SolverOptions.h"
+#include "core/Subdomain.h"
+#include "cpu/CellSort.h"
+#include "physics/ParticleInteraction.h"
+
+namespace vrsph {
+
+class CpuSubdomain : public Subdomain {
+ public:
+  CpuSubdomain(int index, const SimParams& params, const SolverOptions& options, const ParticleSet& particles);
+
+  int index() const override { return index_; }
+  const SimParams& params() const override { return p_; }
+  int stages() const override { return opt_.integrator == Integrator::Symplectic ? 2 : 1; }
+
+  void interact(Phase phase) override;
+  void predict(real dt) override;
+  void correct(real dt, double tEnd) override;
+
+  StabilityCriteria criteria() const override { return crit_; }
+  void resetCriteria() override { crit_ = StabilityCriteria{}; }
+
+  std::size_t particleCount() const override { return bPos_.size() + pos_.size(); }
+  std::size_t fluidCount() const override { return pos_.size(); }
+  std::uint64_t takePairCount() override;
+  std::vector<ExcludedParticle> takeExcluded() override;
+
+  SnapshotData snapshot(double time, std::int64_t step) const override;
+  SubdomainState saveState() const override;
+  void loadState(const SubdomainState& s) override;
+
+  /// Count neighbour pairs at each interaction (a separate pass; for benchmarks).
+  void setPairCounting(bool on) { countPairs_ = on; }
+  /// Force every optional inner-loop feature on (benchmark of what the skipping saves).
+  void forceAllFeatures();
+
+ private:
+  template <class F>
+  void interactWith();
+  void selectInteraction();
+  void sortFluid();
+  void computePressure();
+  void countPairs(const InteractionView& v);
+  void excludeAndWrap(double tEnd);
+  void checkFinite(const char* where) const;
+  InteractionView view() const;
+
+  int index_;
+  SimParams p_;
+  SolverOptions opt_;
+  GridView grid_;  // geometry only; particle pointers are set per interaction
+  void (CpuSubdomain::*interactFn_)() = nullptr;
+
+  // Boundary particles: fixed, sorted by cell once.
+  std::vector<Real3> bPos_, bVel_;
+  std::vector<real> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
+  std::vector<std::int32_t> bMk_;
+  std::vector<std::uint32_t> bId_;
+  std::vector<int> bCellStart_;
+
+  // Fluid particles, re-sorted by cell at every IP.
+  std::vector<Real3> pos_, vel_, pos0_, vel0_, ace_, velM1_;
+  std::vector<real> rho_, rho0_, press_, drho_, viscDt_, rhoM1_;
+  std::vector<Real3> gradC_;  // shifting only
+  std::vector<real> divR_;    // shifting only
+  std::vector<std::int32_t> mk_;
+  std::vector<std::uint32_t> id_;
+  CellSort sort_;
+  std::vector<Real3> scratch3_;
+  std::vector<real> scratchR_;
+  std::vector<std::int32_t> scratchI_;
+  std::vector<std::uint32_t> scratchU_;
+
+  StabilityCriteria crit_;
+  std::int64_t stepCount_ = 0;
+  bool countPairs_ = false;
+  std::uint64_t pairs_ = 0;
+  std::uint64_t excludedCount_ = 0;
+  std::vector<ExcludedParticle> excluded_;
+};
+
+}  // namespace vrsph

@@ -1,0 +1,140 @@
+// Exclusion, periodic wrap, snapshots and checkpoint state of the CPU backend.
+#include <cmath>
+#include <stdexcept>
+
+#include "cpu/OmpPolicy.h"
+#include "cpu/CpuSubdomain.h"
+#include "physics/Eos.h"
+
+namespace vrsph {
+
+namespace {
+/// Keeps the entries whose flag is 0, in order.
+template <class T>
+void compact(std::vector<T>& a, const std::vector<char>& out) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!out[i]) a[k++] = a[i];
+  a.resize(k);
+}
+}  // namespace
+
+void CpuSubdomain::excludeAndWrap(double tEnd) {
+  const int nf = static_cast<int>(pos_.size());
+  std::vector<char> out(nf, 0);
+  int nOut = 0;
+#pragma omp parallel for reduction(+ : nOut) schedule(static) if (nf >= kOmpMinLight)
+  for (int i = 0; i < nf; ++i) {
+    Real3& x = pos_[i];
+    char why = 0;
+    for (int d = 0; d < 3; ++d) {
+      const real lo = component(p_.domainMin, d), hi = component(p_.domainMax, d);
+      real c = component(x, d);
+      if (p_.periodic[d]) {
+        const real len = hi - lo;
+        if (c < lo || c >= hi) setComponent(x, d, c - len * std::floor((c - lo) / len));
+      } else if (c < lo || c > hi) {
+        why = 1;
+      }
+    }
+    if (!why && rho_[i] < p_.rhopOutMin) why = 2;
+    if (!why && rho_[i] > p_.rhopOutMax) why = 3;
+    out[i] = why;
+    nOut += why != 0;
+  }
+  if (nOut == 0) return;
+  static const char* kReason[] = {"", "position", "rhopmin", "rhopmax"};
+  for (int i = 0; i < nf; ++i) {
+    if (!out[i]) continue;
+    excluded_.push_back(ExcludedParticle{id_[i], mk_[i], index_, tEnd, kReason[int(out[i])], pos_[i], vel_[i], rho_[i]});
+  }
+  excludedCount_ += nOut;
+  compact(pos_, out);
+  compact(vel_, out);
+  compact(rho_, out);
+  compact(mk_, out);
+  compact(id_, out);
+  if (opt_.integrator == Integrator::Verlet) {
+    compact(velM1_, out);
+    compact(rhoM1_, out);
+  }
+}
+
+std::vector<ExcludedParticle> CpuSubdomain::takeExcluded() {
+  std::vector<ExcludedParticle> e;
+  e.swap(excluded_);
+  return e;
+}
+
+std::uint64_t CpuSubdomain::takePairCount() {
+  const std::uint64_t n = pairs_;
+  pairs_ = 0;
+  return n;
+}
+
+SnapshotData CpuSubdomain::snapshot(double time, std::int64_t step) const {
+  SnapshotData s;
+  s.subdomain = index_;
+  s.time = time;
+  s.step = step;
+  const std::size_t nb = bPos_.size(), nf = pos_.size();
+  s.pos = bPos_;
+  s.pos.insert(s.pos.end(), pos_.begin(), pos_.end());
+  s.vel = bVel_;
+  s.vel.insert(s.vel.end(), vel_.begin(), vel_.end());
+  s.rho = bRho_;
+  s.rho.insert(s.rho.end(), rho_.begin(), rho_.end());
+  s.mk = bMk_;
+  s.mk.insert(s.mk.end(), mk_.begin(), mk_.end());
+  s.id = bId_;
+  s.id.insert(s.id.end(), id_.begin(), id_.end());
+  s.type.assign(nb, 0);
+  s.type.insert(s.type.end(), nf, 1);
+  s.press.resize(nb + nf);
+  for (std::size_t i = 0; i < nb + nf; ++i) s.press[i] = taitPressure(s.rho[i], p_.rho0, p_.B, p_.gamma);
+  return s;
+}
+
+SubdomainState CpuSubdomain::saveState() const {
+  SubdomainState st;
+  st.particles = snapshot(0, 0);
+  if (opt_.integrator == Integrator::Verlet) {
+    st.velM1 = velM1_;
+    st.rhoM1 = bRhoM1_;
+    st.rhoM1.insert(st.rhoM1.end(), rhoM1_.begin(), rhoM1_.end());
+  }
+  st.stepCount = stepCount_;
+  st.criteria = crit_;
+  st.excludedCount = excludedCount_;
+  return st;
+}
+
+void CpuSubdomain::loadState(const SubdomainState& st) {
+  const SnapshotData& s = st.particles;
+  const std::size_t nb = bPos_.size();
+  if (s.size() < nb) throw std::runtime_error("checkpoint: fewer particles than boundary particles");
+  for (std::size_t i = 0; i < nb; ++i)
+    if (s.type[i] != 0) throw std::runtime_error("checkpoint: boundary particles do not match the case");
+  auto split = [nb](const auto& all, auto& bound, auto& fluid) {
+    bound.assign(all.begin(), all.begin() + nb);
+    fluid.assign(all.begin() + nb, all.end());
+  };
+  split(s.pos, bPos_, pos_);
+  split(s.vel, bVel_, vel_);
+  split(s.rho, bRho_, rho_);
+  split(s.mk, bMk_, mk_);
+  split(s.id, bId_, id_);
+  if (opt_.integrator == Integrator::Verlet) {
+    velM1_ = st.velM1;
+    split(st.rhoM1, bRhoM1_, rhoM1_);
+  }
+  stepCount_ = st.stepCount;
+  crit_ = st.criteria;
+  excludedCount_ = st.excludedCount;
+  // The boundary cell table depends only on positions, which the checkpoint restores unchanged.
+  CellSort bsort;
+  bsort.build(grid_, bPos_.data(), static_cast<int>(nb));
+  bCellStart_ = bsort.cellStart();
+}
+
+}  // namespace vrsph

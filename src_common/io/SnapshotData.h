@@ -1,0 +1,3 @@
+// The snapshot type lives in core (the solvers produce it); io writes it.
+#pragma once
+#include "core/SnapshotData.h"

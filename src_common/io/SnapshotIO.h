@@ -1,0 +1,28 @@
+// VRSPH's own binary particle snapshot: exact (bit for bit) and fast, for restarts and tools,
+// unlike the VTK files, which are for looking at.
+#pragma once
+#include <string>
+
+#include "core/SnapshotData.h"
+
+namespace vrsph {
+
+class BinaryWriter;
+class BinaryReader;
+
+inline constexpr char kSnapshotMagic[] = "VRSPHSNP";
+inline constexpr std::uint32_t kSnapshotVersion = 1;
+
+// Header, then the block of writeSnapshotArrays; written atomically.
+void writeSnapshot(const std::string& path, const SnapshotData& data);
+// Throws std::runtime_error naming the file on a wrong magic or version, truncation, arrays of
+// inconsistent length, a real size other than this build's, or trailing bytes.
+SnapshotData readSnapshot(const std::string& path);
+
+// The snapshot block without the file header, so a checkpoint can embed it: subdomain, time,
+// step, count, sizeof(real), then pos, vel, rho, press, mk, id, type. All arrays must have
+// data.size() elements (std::invalid_argument otherwise).
+void writeSnapshotArrays(BinaryWriter& out, const SnapshotData& data);
+void readSnapshotArrays(BinaryReader& in, SnapshotData& data);
+
+}  // namespace vrsph

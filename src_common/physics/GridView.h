@@ -1,0 +1,72 @@
+// The cell-linked list as both backends see it: particles sorted by cell, cellStart[c] the first
+// particle of cell c (cellStart has ncell + 1 entries). forEachNeighbour is the one neighbour loop
+// of the project; periodic axes wrap by cell with a position shift, never per pair.
+#pragma once
+#include "physics/HostDevice.h"
+#include "physics/Real3.h"
+
+namespace vrsph {
+
+struct GridView {
+  const int* cellStart = nullptr;
+  const Real3* pos = nullptr;   // positions in cell order
+  int nc[3] = {1, 1, 1};
+  Real3 origin;                 // domain minimum
+  real invCell[3] = {0, 0, 0};  // 1 / cell size per axis
+  real period[3] = {0, 0, 0};   // domain length on periodic axes, 0 elsewhere
+  real support2 = 0;            // (kernel support)^2
+
+  VRSPH_HD int cellCoord(real x, int axis) const {
+    int c = static_cast<int>((x - component(origin, axis)) * invCell[axis]);
+    c = c < 0 ? 0 : c;
+    return c >= nc[axis] ? nc[axis] - 1 : c;
+  }
+  VRSPH_HD int cellOf(Real3 p) const {
+    return (cellCoord(p.z, 2) * nc[1] + cellCoord(p.y, 1)) * nc[0] + cellCoord(p.x, 0);
+  }
+  VRSPH_HD int cellCount() const { return nc[0] * nc[1] * nc[2]; }
+};
+
+/// Calls f(j, rab, r2) for every particle j of the grid within the support of point pa
+/// (j == self included when pa is one of the grid's particles; the pair terms vanish at r = 0).
+template <class F>
+VRSPH_HD void forEachNeighbour(const GridView& g, Real3 pa, F&& f) {
+  const int c[3] = {g.cellCoord(pa.x, 0), g.cellCoord(pa.y, 1), g.cellCoord(pa.z, 2)};
+  int lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) {
+    const bool wrap = g.period[d] > 0;
+    lo[d] = (wrap || c[d] > 0) ? -1 : 0;
+    hi[d] = (wrap || c[d] < g.nc[d] - 1) ? 1 : 0;
+    if (g.nc[d] == 1) lo[d] = hi[d] = 0;
+  }
+  for (int dz = lo[2]; dz <= hi[2]; ++dz) {
+    int cz = c[2] + dz;
+    real sz = 0;
+    if (cz < 0) cz += g.nc[2], sz = -g.period[2];
+    if (cz >= g.nc[2]) cz -= g.nc[2], sz = g.period[2];
+    for (int dy = lo[1]; dy <= hi[1]; ++dy) {
+      int cy = c[1] + dy;
+      real sy = 0;
+      if (cy < 0) cy += g.nc[1], sy = -g.period[1];
+      if (cy >= g.nc[1]) cy -= g.nc[1], sy = g.period[1];
+      // The x-neighbours of one row are contiguous in memory unless the row wraps.
+      for (int dx = lo[0]; dx <= hi[0]; ++dx) {
+        int cx = c[0] + dx;
+        real sx = 0;
+        if (cx < 0) cx += g.nc[0], sx = -g.period[0];
+        if (cx >= g.nc[0]) cx -= g.nc[0], sx = g.period[0];
+        const int cell = (cz * g.nc[1] + cy) * g.nc[0] + cx;
+        const int end = g.cellStart[cell + 1];
+        // b seen from a through the periodic image: rab = pa - (pb + shift)
+        const Real3 paShift = make3(pa.x - sx, pa.y - sy, pa.z - sz);
+        for (int j = g.cellStart[cell]; j < end; ++j) {
+          const Real3 rab = paShift - g.pos[j];
+          const real r2 = norm2(rab);
+          if (r2 < g.support2) f(j, rab, r2);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace vrsph

@@ -1,0 +1,88 @@
+// The pair terms of the WCSPH equations (DESIGN.md section 2), for one particle a and one
+// neighbour b, accumulated into a's sums. r_ab = r_a - r_b, v_ab = v_a - v_b,
+// grad_a W_ab = fac * r_ab.
+#pragma once
+#include <cmath>
+
+#include "physics/Features.h"
+#include "physics/Kernels.h"
+#include "physics/SimParams.h"
+
+namespace vrsph {
+
+/// What a pair reads of one side.
+struct PairSide {
+  Real3 vel;
+  real rho, press, mass;
+};
+
+/// Sums over a fluid particle's neighbours.
+struct FluidSums {
+  Real3 ace;        // pressure + viscous acceleration (gravity added by the caller)
+  real drho = 0;    // d rho / dt
+  real viscDt = 0;  // max_b |h v_ab.r_ab / (r^2 + eta^2)|
+  Real3 gradC;      // concentration gradient (shifting)
+  real divR = 0;    // divergence of position (free-surface detection)
+};
+
+/// Hydrostatic density difference rho^H_b - rho^H_a under gravity (Fourtakas et al. 2019).
+VRSPH_HD real hydrostaticDensityJump(const SimParams& p, Real3 rab) {
+  const real dpress = -p.rho0 * dot(p.gravity, rab);  // p_b - p_a in a still fluid
+  return p.rho0 * (std::pow(1 + dpress / p.B, 1 / p.gamma) - 1);
+}
+
+/// a fluid, b fluid (kBound false) or a boundary particle (kBound true).
+template <class F, bool kBound>
+VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& a, const PairSide& b,
+                        FluidSums& s) {
+  const real r = std::sqrt(r2);
+  const real fac = Kernel<F::kernel>::gradFactor(r / p.h, p.h, p.kernelNorm);
+  const Real3 vab = a.vel - b.vel;
+  const real vr = dot(vab, rab);
+  const real volB = b.mass / b.rho;
+
+  // Momentum: symmetric pressure gradient.
+  real acc = -b.mass * (a.press + b.press) / (a.rho * b.rho) * fac;
+
+  const real mu = p.h * vr / (r2 + p.eta2);
+  s.viscDt = fmax(s.viscDt, fabs(mu));
+  const real viscFactor = kBound ? p.viscoBoundFactor : real(1);
+  if constexpr (F::visco == ViscoType::Artificial) {
+    if (vr < 0) acc += b.mass * viscFactor * p.alpha * p.c0 * mu / (real(0.5) * (a.rho + b.rho)) * fac;
+  }
+  s.ace += acc * rab;
+  if constexpr (F::visco == ViscoType::Laminar) {
+    const real lam = b.mass * viscFactor * 4 * p.nu * fac * r2 / ((a.rho + b.rho) * (r2 + p.eta2));
+    s.ace += lam * vab;
+  }
+
+  // Continuity, plus delta-SPH density diffusion between fluid particles (and walls when full).
+  real drho = a.rho * volB * vr * fac;
+  constexpr bool ddtHere = F::ddt != DensityDiffusionType::None &&
+                           (!kBound || F::ddt == DensityDiffusionType::FourtakasFull);
+  if constexpr (ddtHere) {
+    real jump = a.rho - b.rho;
+    if constexpr (F::ddt != DensityDiffusionType::Molteni) jump += hydrostaticDensityJump(p, rab);
+    drho += p.ddtCoef * jump * fac * r2 / (r2 + p.eta2) * volB;
+  }
+  s.drho += drho;
+
+  if constexpr (F::shifting) {
+    s.gradC += ((kBound ? p.shiftBoundFactor : real(1)) * volB * fac) * rab;
+    s.divR -= volB * fac * r2;
+  }
+}
+
+/// Continuity of a boundary particle a (DBC) from a fluid neighbour b.
+template <class F>
+VRSPH_HD real boundPairDrho(const SimParams& p, Real3 rab, real r2, const PairSide& a, const PairSide& b) {
+  const real fac = Kernel<F::kernel>::gradFactor(std::sqrt(r2) / p.h, p.h, p.kernelNorm);
+  real drho = a.rho * (b.mass / b.rho) * dot(a.vel - b.vel, rab) * fac;
+  if constexpr (F::ddt == DensityDiffusionType::FourtakasFull) {
+    const real jump = a.rho - b.rho + hydrostaticDensityJump(p, rab);
+    drho += p.ddtCoef * jump * fac * r2 / (r2 + p.eta2) * (b.mass / b.rho);
+  }
+  return drho;
+}
+
+}  // namespace vrsph

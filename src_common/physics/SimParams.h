@@ -1,0 +1,36 @@
+// Constants of one subdomain that the physics functions read. Plain data, copied to the device
+// as a kernel argument.
+#pragma once
+#include "physics/Real3.h"
+
+namespace vrsph {
+
+struct SimParams {
+  int dim = 3;
+  real dp = 0;
+  real h = 0;
+  real support = 0;     // kernel support radius (2h)
+  real kernelNorm = 0;  // aD of the kernel (dimension dependent)
+  real rho0 = 1000;
+  real gamma = 7;
+  real B = 0;           // Tait coefficient rho0 c0^2 / gamma
+  real c0 = 0;
+  real cfl = 0.2;
+  Real3 gravity;
+  real massFluid = 0;
+  real massBound = 0;
+  real alpha = 0;       // artificial viscosity
+  real nu = 0;          // laminar kinematic viscosity
+  real viscoBoundFactor = 1;
+  real eta2 = 0;        // 0.01 h^2
+  real ddtCoef = 0;     // 2 delta h c0 of the density diffusion term
+  real shiftA = 2;      // Fickian shifting coefficient (positive)
+  real shiftTFS = 1.5;  // free-surface threshold on div r
+  real shiftCap = 0;    // max shift per step (0.1 dp)
+  real shiftBoundFactor = 0;  // 1: boundary particles enter grad C (Shifting=3, full)
+  int periodic[3] = {0, 0, 0};
+  Real3 domainMin, domainMax;  // outside: excluded (periodic axes wrap instead)
+  real rhopOutMin = 0, rhopOutMax = 0;
+};
+
+}  // namespace vrsph

@@ -1,0 +1,74 @@
+#include "src_lts/Driver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "physics/TimeStep.h"
+
+namespace vrsph {
+
+Driver::Driver(std::vector<Subdomain*> subdomains, Coupler* coupler, DriverConfig config)
+    : sd_(std::move(subdomains)), coupler_(coupler), cfg_(config) {
+  st_.localSteps.assign(sd_.size(), 0);
+  levels_.assign(sd_.size(), 0);
+}
+
+std::vector<double> Driver::stableSteps() {
+  std::vector<double> dt(sd_.size());
+  for (std::size_t i = 0; i < sd_.size(); ++i) {
+    if (cfg_.dtFixed > 0) {
+      dt[i] = cfg_.dtFixed;
+      continue;
+    }
+    dt[i] = stableTimeStep(sd_[i]->params(), sd_[i]->criteria());
+    if (dt[i] < cfg_.dtMin) {
+      dt[i] = cfg_.dtMin;
+      ++st_.dtMinHits;
+    }
+  }
+  return dt;
+}
+
+double Driver::advance() {
+  using Clock = std::chrono::steady_clock;
+  if (!st_.primed) {
+    // The first step's stability comes from an interaction at t = 0; later steps use the data
+    // gathered during the previous global step (restored from a checkpoint on restart).
+    for (Subdomain* s : sd_) s->interact(Phase::IP);
+    st_.primed = true;
+  }
+  const std::vector<double> dt = stableSteps();
+  const double dtMin = *std::min_element(dt.begin(), dt.end());
+  const int stages = sd_.front()->stages();
+  levels_ = assignLevels(dt, cfg_.lts && stages == 2, cfg_.rule, cfg_.maxLevel);
+  const std::vector<Event> events = buildSchedule(levels_, stages, coupler_ != nullptr);
+  for (Subdomain* s : sd_) s->resetCriteria();
+
+  const double tickLen = 0.5 * dtMin;
+  for (const Event& e : events) {
+    const auto t0 = Clock::now();
+    Subdomain* s = e.subdomain >= 0 ? sd_[e.subdomain] : nullptr;
+    const real dtLocal = static_cast<real>(dtMin * std::ldexp(1.0, e.level));
+    switch (e.phase) {
+      case Phase::IP:
+      case Phase::IC: s->interact(e.phase); break;
+      case Phase::PRE: s->predict(dtLocal); break;
+      case Phase::COR:
+        s->correct(dtLocal, st_.time + tickLen * static_cast<double>(e.tick));
+        ++st_.localSteps[e.subdomain];
+        break;
+      case Phase::VR: coupler_->couple(e.tick); break;
+    }
+    phaseSeconds_[static_cast<int>(e.phase)] += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  const double dtG = tickLen * static_cast<double>(ticksPerGlobalStep(levels_));
+  st_.time += dtG;
+  ++st_.globalSteps;
+  st_.dtMinSeen = std::min(st_.dtMinSeen, dtG);
+  st_.dtMaxSeen = std::max(st_.dtMaxSeen, dtG);
+  st_.dtSum += dtG;
+  return dtG;
+}
+
+}  // namespace vrsph

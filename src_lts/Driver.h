@@ -1,0 +1,62 @@
+// Executes global steps: levels from the subdomains' stability data, the schedule built from
+// them, and each event dispatched to a subdomain hook or the coupler. Time inside a global step
+// is an integer tick count; the driver never sums local dts.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/Coupler.h"
+#include "core/Subdomain.h"
+#include "src_lts/Schedule.h"
+
+namespace vrsph {
+
+struct DriverConfig {
+  bool lts = false;
+  LevelRule rule = LevelRule::Floor;
+  int maxLevel = 8;
+  double dtFixed = 0;  // > 0: every step uses it
+  double dtMin = 0;    // lower bound on a subdomain's step (DualSPHysics DtMin)
+};
+
+/// What a checkpoint keeps of the driver.
+struct DriverState {
+  double time = 0;
+  std::int64_t globalSteps = 0;
+  std::vector<std::int64_t> localSteps;
+  double dtMinSeen = std::numeric_limits<double>::infinity();
+  double dtMaxSeen = 0;
+  double dtSum = 0;  // over global steps (statistics only)
+  std::int64_t dtMinHits = 0;
+  bool primed = false;
+};
+
+class Driver {
+ public:
+  Driver(std::vector<Subdomain*> subdomains, Coupler* coupler, DriverConfig config);
+
+  /// Runs one global step and returns its length dt_g.
+  double advance();
+
+  double time() const { return st_.time; }
+  std::int64_t globalSteps() const { return st_.globalSteps; }
+  const DriverState& state() const { return st_; }
+  void setState(const DriverState& s) { st_ = s; }
+  const std::vector<int>& levels() const { return levels_; }
+  /// Wall seconds spent in each phase, indexed by Phase.
+  const std::array<double, kPhaseCount>& phaseSeconds() const { return phaseSeconds_; }
+
+ private:
+  std::vector<double> stableSteps();
+
+  std::vector<Subdomain*> sd_;
+  Coupler* coupler_;
+  DriverConfig cfg_;
+  DriverState st_;
+  std::vector<int> levels_;
+  std::array<double, kPhaseCount> phaseSeconds_{};
+};
+
+}  // namespace vrsph

@@ -1,0 +1,31 @@
+// Local time stepping as data: levels in, the ordered list of phase events of one global step
+// out (DESIGN.md section 4). A pure function, tested on its own.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/Phase.h"
+
+namespace vrsph {
+
+enum class LevelRule { Floor, Round };
+
+struct Event {
+  Phase phase;
+  int subdomain;      // -1 for VR
+  std::int64_t tick;  // time reached by this phase, in ticks of dt_min / 2 from the step start
+  int level;          // level of the subdomain (VR: 0)
+};
+
+/// k_i = floor (or round) of log2(dt_i / dt_min), capped at maxLevel; 0 for all when lts is off.
+std::vector<int> assignLevels(const std::vector<double>& dt, bool lts, LevelRule rule, int maxLevel);
+
+/// Events of one global step of dt_min * 2^K, K = max level. stages: 2 symplectic, 1 Verlet.
+/// With one level this is exactly the uniform loop: IP, PRE, IC, COR (and VR when coupled);
+/// Verlet has IP, PRE (the update) and COR (the step end: exclusion, periodic wrap).
+std::vector<Event> buildSchedule(const std::vector<int>& levels, int stages, bool coupled);
+
+/// Ticks in one global step: 2^(K+1).
+std::int64_t ticksPerGlobalStep(const std::vector<int>& levels);
+
+}  // namespace vrsph

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every tests/test_*.cpp is one executable; labels: "unit" or "physics" by file name prefix.
+file(GLOB VRSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${VRSPH_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${VRSPH_WARNINGS})
+  target_link_libraries(${name} PRIVATE vrsph_app GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE VRSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             VRSPH_BINARY="$<TARGET_FILE:vrsph>")
+  add_dependencies(${name} vrsph)
+  if(name MATCHES "^test_physics_")
+    set(label physics)
+  else()
+    set(label unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endforeach()
