@@ -1,5 +1,7 @@
 #include "app/SolverSetup.h"
 
+#include <algorithm>
+
 #include "cpu/CpuSubdomain.h"
 
 namespace vrsph {
@@ -20,7 +22,11 @@ SolverOptions solverOptionsFor(const CaseDef& c) {
 DriverConfig driverConfigFor(const CaseDef& c, const SimParams& p) {
   DriverConfig d;
   d.dtFixed = c.params.dtFixed;
-  d.dtMin = c.params.dtMin > 0 ? c.params.dtMin : c.params.coefDtMin * p.h / p.c0;
+  // DualSPHysics' floor CoefDtMin * h / c0, taken against the viscous limit too where that is
+  // the smaller one (low-Reynolds flows), so that the floor never overrides a stability bound.
+  double floorDt = p.h / p.c0;
+  if (p.nu > 0) floorDt = std::min(floorDt, 0.125 * p.h * p.h / p.nu);
+  d.dtMin = c.params.dtMin > 0 ? c.params.dtMin : c.params.coefDtMin * floorDt;
   return d;
 }
 

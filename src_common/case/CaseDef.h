@@ -120,6 +120,7 @@ struct Parameters {
   ViscoType viscoType = ViscoType::Artificial;
   real visco = 0.01;  // alpha (artificial) or kinematic viscosity nu (laminar)
   real viscoBoundFactor = 1;
+  bool wallNoSlip = false;  // VRSPH key WallNoSlip: no-slip wall velocity for viscous terms (DBC)
   DensityDiffusionType densityDT = DensityDiffusionType::None;
   real densityDTValue = 0.1;
   ShiftingMode shifting = ShiftingMode::None;

@@ -362,6 +362,7 @@ void Generator::derive() {
   p.alpha = pr.viscoType == ViscoType::Artificial ? pr.visco : 0;
   p.nu = pr.viscoType == ViscoType::Laminar ? pr.visco : 0;
   p.viscoBoundFactor = pr.viscoBoundFactor;
+  p.wallNoSlip = pr.wallNoSlip ? 1 : 0;
   p.eta2 = real(0.01) * h * h;
   p.ddtCoef = pr.densityDT == DensityDiffusionType::None ? 0 : 2 * pr.densityDTValue * h * p.c0;
   p.shiftA = pr.shifting == ShiftingMode::None ? 0 : std::abs(pr.shiftCoef);

@@ -18,7 +18,8 @@ InteractionView CpuSubdomain::view() const {
   v.boundGrid = grid_;
   v.boundGrid.cellStart = bCellStart_.data();
   v.boundGrid.pos = bPos_.data();
-  v.bound = ParticleFields{bVel_.data(), bRho_.data(), bPress_.data(), static_cast<int>(bPos_.size())};
+  v.bound = ParticleFields{bVel_.data(), bRho_.data(), bPress_.data(), static_cast<int>(bPos_.size()),
+                           bViscVel_.data()};
   return v;
 }
 
@@ -32,12 +33,12 @@ void CpuSubdomain::interactWith() {
     out.gradC = gradC_.data();
     out.divR = divR_.data();
   }
+  if (nb > 0) {  // first: the fluid pass reads the walls' no-slip velocity
+#pragma omp parallel for schedule(dynamic, 256) if (nb >= kOmpMinHeavy)
+    for (int a = 0; a < nb; ++a) interactBoundParticle<F>(a, v, bDrho_.data(), bViscVel_.data());
+  }
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinHeavy)
   for (int a = 0; a < nf; ++a) interactFluidParticle<F>(a, v, out);
-  if (nb > 0) {
-#pragma omp parallel for schedule(dynamic, 256) if (nb >= kOmpMinHeavy)
-    for (int a = 0; a < nb; ++a) interactBoundParticle<F>(a, v, bDrho_.data());
-  }
   real aceMax = 0, viscMax = 0;
 #pragma omp parallel for reduction(max : aceMax, viscMax) schedule(static) if (nf >= kOmpMinLight)
   for (int a = 0; a < nf; ++a) {

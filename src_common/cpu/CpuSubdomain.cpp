@@ -19,6 +19,7 @@ CpuSubdomain::CpuSubdomain(int index, const SimParams& params, const SolverOptio
   const std::size_t n = particles.size();
   bPos_.assign(particles.pos.begin(), particles.pos.begin() + nb);
   bVel_.assign(nb, Real3{});
+  bViscVel_ = bVel_;
   bRho_.assign(particles.rho.begin(), particles.rho.begin() + nb);
   bMk_.assign(particles.mk.begin(), particles.mk.begin() + nb);
   bId_.assign(particles.id.begin(), particles.id.begin() + nb);

@@ -59,7 +59,7 @@ class CpuSubdomain : public Subdomain {
   void (CpuSubdomain::*interactFn_)() = nullptr;
 
   // Boundary particles: fixed, sorted by cell once.
-  std::vector<Real3> bPos_, bVel_;
+  std::vector<Real3> bPos_, bVel_, bViscVel_;
   std::vector<real> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
   std::vector<std::int32_t> bMk_;
   std::vector<std::uint32_t> bId_;

@@ -121,6 +121,7 @@ void CpuSubdomain::loadState(const SubdomainState& st) {
   };
   split(s.pos, bPos_, pos_);
   split(s.vel, bVel_, vel_);
+  bViscVel_ = bVel_;
   split(s.rho, bRho_, rho_);
   split(s.mk, bMk_, mk_);
   split(s.id, bId_, id_);

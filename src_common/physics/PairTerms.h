@@ -14,6 +14,7 @@ namespace vrsph {
 struct PairSide {
   Real3 vel;
   real rho, press, mass;
+  Real3 viscVel;  // velocity seen by the viscous terms: vel, or a wall's no-slip velocity
 };
 
 /// Sums over a fluid particle's neighbours.
@@ -44,16 +45,18 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
   // Momentum: symmetric pressure gradient.
   real acc = -b.mass * (a.press + b.press) / (a.rho * b.rho) * fac;
 
-  const real mu = p.h * vr / (r2 + p.eta2);
-  s.viscDt = fmax(s.viscDt, fabs(mu));
+  s.viscDt = fmax(s.viscDt, fabs(p.h * vr / (r2 + p.eta2)));
   const real viscFactor = kBound ? p.viscoBoundFactor : real(1);
+  const Real3 vabVisc = kBound ? a.vel - b.viscVel : vab;
   if constexpr (F::visco == ViscoType::Artificial) {
-    if (vr < 0) acc += b.mass * viscFactor * p.alpha * p.c0 * mu / (real(0.5) * (a.rho + b.rho)) * fac;
+    const real vrVisc = dot(vabVisc, rab);
+    const real mu = p.h * vrVisc / (r2 + p.eta2);
+    if (vrVisc < 0) acc += b.mass * viscFactor * p.alpha * p.c0 * mu / (real(0.5) * (a.rho + b.rho)) * fac;
   }
   s.ace += acc * rab;
   if constexpr (F::visco == ViscoType::Laminar) {
     const real lam = b.mass * viscFactor * 4 * p.nu * fac * r2 / ((a.rho + b.rho) * (r2 + p.eta2));
-    s.ace += lam * vab;
+    s.ace += lam * vabVisc;
   }
 
   // Continuity, plus delta-SPH density diffusion between fluid particles (and walls when full).

@@ -12,6 +12,7 @@ struct ParticleFields {
   const real* rho = nullptr;
   const real* press = nullptr;
   int count = 0;
+  const Real3* viscVel = nullptr;  // walls: velocity for the viscous terms (fluid: vel)
 };
 
 /// What the fluid interaction writes, indexed like the fluid particles.
@@ -33,17 +34,17 @@ template <class F>
 VRSPH_HD void interactFluidParticle(int a, const InteractionView& v, const FluidDerivatives& out) {
   const SimParams& p = v.params;
   const Real3 pa = v.fluidGrid.pos[a];
-  const PairSide sa{v.fluid.vel[a], v.fluid.rho[a], v.fluid.press[a], p.massFluid};
+  const PairSide sa{v.fluid.vel[a], v.fluid.rho[a], v.fluid.press[a], p.massFluid, v.fluid.vel[a]};
   FluidSums s;
   forEachNeighbour(v.fluidGrid, pa, [&](int b, Real3 rab, real r2) {
     if (r2 <= real(0)) return;
-    const PairSide sb{v.fluid.vel[b], v.fluid.rho[b], v.fluid.press[b], p.massFluid};
+    const PairSide sb{v.fluid.vel[b], v.fluid.rho[b], v.fluid.press[b], p.massFluid, v.fluid.vel[b]};
     fluidPair<F, false>(p, rab, r2, sa, sb, s);
   });
   if (v.bound.count > 0) {  // uniform per launch: a case without walls skips the pass entirely
     forEachNeighbour(v.boundGrid, pa, [&](int b, Real3 rab, real r2) {
       if (r2 <= real(0)) return;
-      const PairSide sb{v.bound.vel[b], v.bound.rho[b], v.bound.press[b], p.massBound};
+      const PairSide sb{v.bound.vel[b], v.bound.rho[b], v.bound.press[b], p.massBound, v.bound.viscVel[b]};
       fluidPair<F, true>(p, rab, r2, sa, sb, s);
     });
   }
@@ -56,19 +57,29 @@ VRSPH_HD void interactFluidParticle(int a, const InteractionView& v, const Fluid
   }
 }
 
-/// Density rate of a boundary particle (DBC) from its fluid neighbours.
+/// Density rate of a boundary particle (DBC) from its fluid neighbours, and with wall no-slip on,
+/// its velocity for the viscous terms: 2 v_wall - (Shepard average of the fluid velocity).
+/// Runs before the fluid pass of the same phase, which reads viscVelOut.
 template <class F>
-VRSPH_HD void interactBoundParticle(int a, const InteractionView& v, real* drhoOut) {
+VRSPH_HD void interactBoundParticle(int a, const InteractionView& v, real* drhoOut, Real3* viscVelOut) {
   const SimParams& p = v.params;
   const Real3 pa = v.boundGrid.pos[a];
-  const PairSide sa{v.bound.vel[a], v.bound.rho[a], v.bound.press[a], p.massBound};
-  real drho = 0;
+  const PairSide sa{v.bound.vel[a], v.bound.rho[a], v.bound.press[a], p.massBound, v.bound.vel[a]};
+  real drho = 0, wsum = 0;
+  Real3 vsum;
+  const bool noSlip = p.wallNoSlip != 0;  // uniform per launch
   forEachNeighbour(v.fluidGrid, pa, [&](int b, Real3 rab, real r2) {
     if (r2 <= real(0)) return;
-    const PairSide sb{v.fluid.vel[b], v.fluid.rho[b], v.fluid.press[b], p.massFluid};
+    const PairSide sb{v.fluid.vel[b], v.fluid.rho[b], v.fluid.press[b], p.massFluid, v.fluid.vel[b]};
     drho += boundPairDrho<F>(p, rab, r2, sa, sb);
+    if (noSlip) {
+      const real w = Kernel<F::kernel>::w(std::sqrt(r2) / p.h, p.kernelNorm) * p.massFluid / sb.rho;
+      wsum += w;
+      vsum += w * sb.vel;
+    }
   });
   drhoOut[a] = drho;
+  if (noSlip) viscVelOut[a] = wsum > 0 ? 2 * sa.vel - (1 / wsum) * vsum : sa.vel;
 }
 
 }  // namespace vrsph

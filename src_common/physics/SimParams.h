@@ -22,6 +22,7 @@ struct SimParams {
   real alpha = 0;       // artificial viscosity
   real nu = 0;          // laminar kinematic viscosity
   real viscoBoundFactor = 1;
+  int wallNoSlip = 0;   // walls take the no-slip velocity 2 v_wall - v_fluid in viscous terms
   real eta2 = 0;        // 0.01 h^2
   real ddtCoef = 0;     // 2 delta h c0 of the density diffusion term
   real shiftA = 2;      // Fickian shifting coefficient (positive)

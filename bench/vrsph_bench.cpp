@@ -1,0 +1,603 @@
+// vrsph-bench: CPU throughput of the solver (particle-steps/s and pair interactions/s) on
+// periodic fluid-only boxes and dam-break tanks, at 1 and 2 OpenMP threads, plus the cost of the
+// optional inner-loop features ("skip what you don't use"). Results: docs/results/cpu-throughput.md.
+//
+// Method, per case and size: build the CaseDef in code, generate, make the CPU solver; one untimed
+// global step primes the driver, a second untimed step runs with pair counting on; then global
+// steps (IP, PRE, IC, COR) are timed with counting off, at each thread count in turn, for at least
+// two steps and until the time target is reached.
+//
+// A pair is one (particle, neighbour) pair within the kernel support, evaluated once, r > 0: a
+// fluid particle gathers from fluid and boundary neighbours (CpuSubdomain::takePairCount), and in
+// the boundary pass each boundary particle gathers from its fluid neighbours (counted here, since
+// the subdomain's count leaves that pass out). Both interaction phases of a step (IP, IC) count.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/SolverSetup.h"
+#include "case/CaseDef.h"
+#include "case/ParticleGenerator.h"
+#include "core/GridGeometry.h"
+#include "cpu/CellSort.h"
+#include "cpu/CpuSubdomain.h"
+
+namespace vrsph {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cases, built in code (no XML).
+
+enum class CaseKind { TaylorGreen2D, PeriodicBox3D, DamBreak2D, DamBreak3D };
+
+struct CaseInfo {
+  CaseKind kind;
+  const char* name;
+  int dim;
+};
+
+const CaseInfo kCases[] = {
+    {CaseKind::TaylorGreen2D, "taylorgreen2d", 2},
+    {CaseKind::PeriodicBox3D, "periodicbox3d", 3},
+    {CaseKind::DamBreak2D, "dambreak2d", 2},
+    {CaseKind::DamBreak3D, "dambreak3d", 3},
+};
+
+SourceLoc benchLoc(const char* element) {
+  return SourceLoc{"<vrsph-bench>", 0, element};
+}
+
+GeoCommand setMk(GeoCommandKind kind, int mk) {
+  GeoCommand c;
+  c.kind = kind;
+  c.mk = mk;
+  c.loc = benchLoc(kind == GeoCommandKind::SetMkFluid ? "setmkfluid" : "setmkbound");
+  return c;
+}
+
+GeoCommand box(unsigned faces, Real3 point, Real3 size) {
+  GeoCommand c;
+  c.kind = GeoCommandKind::DrawBox;
+  c.faces = faces;
+  c.point = point;
+  c.size = size;
+  c.loc = benchLoc("drawbox");
+  return c;
+}
+
+/// Common part: Wendland, symplectic, coefh 1.2 (2D) or 1.0 (3D), DualSPHysics defaults otherwise.
+CaseDef baseCase(const char* name, int dim) {
+  CaseDef c;
+  c.file = "<vrsph-bench>";
+  c.name = name;
+  c.dim = dim;
+  c.constants.coefh = dim == 2 ? real(1.2) : real(1.0);
+  c.constants.loc = benchLoc("constantsdef");
+  c.definitionLoc = benchLoc("definition");
+  c.params.kernel = KernelType::Wendland;
+  c.params.stepAlgorithm = StepAlgorithm::Symplectic;
+  c.params.domain.loc = benchLoc("simulationdomain");
+  return c;
+}
+
+/// Side of the lattice (nodes per axis) of a periodic box of about `target` particles; at least
+/// 12 nodes, since the generator needs a period of 3 kernel supports (about 10.4 dp).
+int periodicSide(int dim, double target) {
+  return std::max(12, static_cast<int>(std::lround(std::pow(target, 1.0 / dim))));
+}
+
+/// Taylor-Green vortex (2D, x-z plane) or its extrusion along y (3D): unit periodic box, u0 = 1,
+/// laminar viscosity nu = 0.01 (Re = 100), c0 = 10 u0, no gravity, no boundaries, no density
+/// diffusion, no shifting.
+CaseDef periodicCase(const CaseInfo& ci, double target) {
+  CaseDef c = baseCase(ci.name, ci.dim);
+  const int n = periodicSide(ci.dim, target);
+  const real length = 1;
+  c.dp = length / n;
+  const real extent = (n - 1) * c.dp;  // the period is extent + dp
+  const real ey = ci.dim == 3 ? extent : 0;
+  c.pointMin = Real3{0, 0, 0};
+  c.pointMax = Real3{extent, ey, extent};
+  c.commands.push_back(setMk(GeoCommandKind::SetMkFluid, 0));
+  c.commands.push_back(box(kFaceSolid, Real3{0, 0, 0}, Real3{extent, ey, extent}));
+  c.constants.gravity = Real3{0, 0, 0};
+  c.constants.rhopGradient = 1;
+  c.constants.speedSound = 10;
+  c.constants.speedSoundAuto = false;
+  c.params.viscoType = ViscoType::Laminar;
+  c.params.visco = real(0.01);
+  c.params.densityDT = DensityDiffusionType::None;
+  c.params.shifting = ShiftingMode::None;
+  c.params.periodic = {true, ci.dim == 3, true};
+  c.initials.taylorGreen.enabled = true;
+  c.initials.taylorGreen.mkFluid = 0;
+  c.initials.taylorGreen.u0 = 1;
+  c.initials.taylorGreen.length = length;
+  c.initials.taylorGreen.loc = benchLoc("taylorgreen");
+  return c;
+}
+
+/// Dam-break tank, in lattice units of the column width m: a water column m x 2m (x, z; m wide in
+/// y in 3D) at the left wall of a tank 4m x 3m (2D) or 3m x m x 2m (3D); walls of nl layers
+/// (nl = ceil(support / dp) = 4) on the bottom and the sides, open at the top. DualSPHysics
+/// dam-break settings: artificial viscosity 0.01, Fourtakas density diffusion 0.1, DBC.
+struct TankShape {
+  int tank, height, layers;  // tank length and wall height (nodes), wall layers
+};
+
+TankShape tankShape(int dim, int m) {
+  const int layers = 4;
+  return dim == 2 ? TankShape{4 * m, 3 * m, layers} : TankShape{3 * m, 2 * m, layers};
+}
+
+/// Approximate particle count (fluid + walls) of the tank with column width m.
+double tankCount(int dim, int m) {
+  const TankShape s = tankShape(dim, m);
+  const double l = s.layers;
+  if (dim == 2) return 2.0 * m * m + l * (s.tank + 2 * l) + 2 * l * s.height;
+  const double w = m;
+  return 2.0 * m * m * m + l * (s.tank + 2 * l) * (w + 2 * l) + 2 * l * (w + 2 * l) * s.height +
+         2 * l * s.tank * s.height;
+}
+
+CaseDef tankCase(const CaseInfo& ci, double target) {
+  CaseDef c = baseCase(ci.name, ci.dim);
+  int m = 4;
+  while (tankCount(ci.dim, m + 1) <= target) ++m;
+  if (std::abs(tankCount(ci.dim, m + 1) - target) < std::abs(tankCount(ci.dim, m) - target)) ++m;
+  const TankShape s = tankShape(ci.dim, m);
+  const bool is3d = ci.dim == 3;
+  c.dp = real(0.4) / (2 * m);  // the column is 0.4 high, as in the Martin & Moyce case
+  const real dp = c.dp;
+  const real wy = is3d ? (m - 1) * dp : 0;
+  const int nl = s.layers;
+  c.pointMin = Real3{-nl * dp, is3d ? -nl * dp : 0, -nl * dp};
+  c.pointMax = Real3{(s.tank - 1 + nl) * dp, is3d ? (m - 1 + nl) * dp : 0, (s.height - 1) * dp};
+  c.commands.push_back(setMk(GeoCommandKind::SetMkFluid, 0));
+  c.commands.push_back(box(kFaceSolid, Real3{0, 0, 0}, Real3{(m - 1) * dp, wy, (2 * m - 1) * dp}));
+  c.commands.push_back(setMk(GeoCommandKind::SetMkBound, 0));
+  const unsigned faces = kFaceBottom | kFaceLeft | kFaceRight | (is3d ? kFaceFront | kFaceBack : 0u);
+  for (int l = 1; l <= nl; ++l) {
+    const real y0 = is3d ? -l * dp : 0, sy = is3d ? wy + 2 * l * dp : 0;
+    c.commands.push_back(box(faces, Real3{-l * dp, y0, -l * dp},
+                             Real3{(s.tank - 1 + 2 * l) * dp, sy, (s.height - 1 + l) * dp}));
+  }
+  c.constants.gravity = Real3{0, 0, real(-9.81)};
+  c.constants.rhopGradient = 2;
+  c.constants.coefSound = 20;
+  c.params.viscoType = ViscoType::Artificial;
+  c.params.visco = real(0.01);
+  c.params.densityDT = DensityDiffusionType::Fourtakas;
+  c.params.densityDTValue = real(0.1);
+  c.params.shifting = ShiftingMode::None;
+  // Room above the walls for the splash, as in examples/dambreak2d.
+  c.params.domain.posMax[2] = DomainBound{true, 50, true};
+  return c;
+}
+
+CaseDef makeCase(const CaseInfo& ci, double target) {
+  return ci.kind == CaseKind::TaylorGreen2D || ci.kind == CaseKind::PeriodicBox3D ? periodicCase(ci, target)
+                                                                                  : tankCase(ci, target);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Measurement.
+
+struct Bench {
+  CaseDef def;
+  GeneratedCase gen;
+  Solver solver;
+  CpuSubdomain* cpu = nullptr;
+  std::size_t particles = 0, fluid = 0, bound = 0;
+  std::uint64_t pairsPerStep = 0;       // IP + IC
+  std::uint64_t fluidPairsPerStep = 0;  // fluid particles' gathers only (IP + IC)
+  double setupSeconds = 0;
+};
+
+/// Boundary-pass pairs at the current positions: boundary particles gathering from fluid
+/// particles, the loop of interactBoundParticle.
+std::uint64_t boundaryPassPairs(const Subdomain& sd) {
+  const SnapshotData s = sd.snapshot(0, 0);
+  const std::size_t nb = sd.particleCount() - sd.fluidCount();
+  if (nb == 0) return 0;
+  const int nf = static_cast<int>(sd.fluidCount());
+  GridView g = makeGridGeometry(sd.params());
+  std::vector<Real3> fluidPos(s.pos.begin() + static_cast<std::ptrdiff_t>(nb), s.pos.end());
+  CellSort cs;
+  cs.build(g, fluidPos.data(), nf);
+  std::vector<Real3> scratch;
+  cs.apply(fluidPos, scratch);
+  g.cellStart = cs.cellStart().data();
+  g.pos = fluidPos.data();
+  const int n = static_cast<int>(nb);
+  std::uint64_t pairs = 0;
+#pragma omp parallel for reduction(+ : pairs) schedule(dynamic, 256)
+  for (int a = 0; a < n; ++a) {
+    std::uint64_t c = 0;
+    forEachNeighbour(g, s.pos[static_cast<std::size_t>(a)], [&](int, Real3, real r2) { c += r2 > 0; });
+    pairs += c;
+  }
+  return pairs;
+}
+
+/// Generates the case, primes the driver, counts the pairs of one step (all untimed).
+void setUp(Bench& b, int threads) {
+  const auto t0 = Clock::now();
+  omp_set_num_threads(threads);
+  b.gen = generateCase(b.def);
+  b.solver = makeCpuSolver(b.def, b.gen);
+  b.cpu = dynamic_cast<CpuSubdomain*>(b.solver.subdomains.front().get());
+  if (!b.cpu) throw std::runtime_error("the CPU solver's subdomain is not a CpuSubdomain");
+  b.particles = b.cpu->particleCount();
+  b.fluid = b.cpu->fluidCount();
+  b.bound = b.particles - b.fluid;
+  b.solver.driver->advance();  // primes (an extra IP at t = 0) and warms the allocations
+  b.cpu->takePairCount();
+  const std::uint64_t boundIP = boundaryPassPairs(*b.cpu);
+  b.cpu->setPairCounting(true);
+  b.solver.driver->advance();
+  b.cpu->setPairCounting(false);
+  b.fluidPairsPerStep = b.cpu->takePairCount();
+  const std::uint64_t boundIC = boundaryPassPairs(*b.cpu);  // positions one step on: close to IC's
+  b.pairsPerStep = b.fluidPairsPerStep + boundIP + boundIC;
+  b.setupSeconds = seconds(t0, Clock::now());
+}
+
+struct Timing {
+  int steps = 0;
+  double seconds = 0;
+  double interactSeconds = 0;  // IP + IC, from the driver's phase clock
+  double perStep() const { return steps > 0 ? seconds / steps : 0; }
+};
+
+/// Advances at least minSteps global steps and until `target` seconds have passed.
+Timing timeSteps(Solver& s, int threads, double target, int minSteps, int maxSteps) {
+  omp_set_num_threads(threads);
+  const auto phase0 = s.driver->phaseSeconds();
+  Timing t;
+  const auto t0 = Clock::now();
+  while (t.steps < maxSteps && (t.steps < minSteps || t.seconds < target)) {
+    s.driver->advance();
+    ++t.steps;
+    t.seconds = seconds(t0, Clock::now());
+  }
+  const auto phase1 = s.driver->phaseSeconds();
+  t.interactSeconds = (phase1[static_cast<int>(Phase::IP)] - phase0[static_cast<int>(Phase::IP)]) +
+                      (phase1[static_cast<int>(Phase::IC)] - phase0[static_cast<int>(Phase::IC)]);
+  return t;
+}
+
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+std::string fmtSci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+std::string fmtFix(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string fmtStep(double s) {
+  char buf[32];
+  if (s < 0.01)
+    std::snprintf(buf, sizeof buf, "%.2f ms", s * 1e3);
+  else if (s < 1)
+    std::snprintf(buf, sizeof buf, "%.1f ms", s * 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.2f s", s);
+  return buf;
+}
+
+struct Options {
+  bool quick = false;
+  std::string json;
+  std::vector<double> sizes{1e4, 1e5, 1e6};
+  std::vector<int> threads{1, 2};
+  std::vector<std::string> cases;  // empty: all
+  double target = 1.5;             // seconds of timed steps per (case, size, threads)
+  bool featureDemo = true;
+};
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void usage() {
+  std::cout << "usage: vrsph-bench [--quick] [--json FILE] [--sizes 1e4,1e5,1e6] [--threads 1,2]\n"
+               "                   [--cases taylorgreen2d,periodicbox3d,dambreak2d,dambreak3d]\n"
+               "                   [--target SECONDS] [--no-feature-demo]\n"
+               "  --quick    sizes 1e4 and 1e5 only and a 0.4 s target per measurement (a smoke run)\n"
+               "  --target   seconds of timed steps per case, size and thread count (default 1.5;\n"
+               "             at least 2 steps are always timed)\n";
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  bool targetSet = false, sizesSet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "vrsph-bench: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--quick") {
+      o.quick = true;
+    } else if (a == "--json") {
+      o.json = value();
+    } else if (a == "--sizes") {
+      o.sizes.clear();
+      for (const auto& s : splitList(value())) o.sizes.push_back(std::stod(s));
+      sizesSet = true;
+    } else if (a == "--threads") {
+      o.threads.clear();
+      for (const auto& s : splitList(value())) o.threads.push_back(std::stoi(s));
+    } else if (a == "--cases") {
+      o.cases = splitList(value());
+    } else if (a == "--target") {
+      o.target = std::stod(value());
+      targetSet = true;
+    } else if (a == "--no-feature-demo") {
+      o.featureDemo = false;
+    } else if (a == "-h" || a == "--help") {
+      usage();
+      std::exit(0);
+    } else {
+      std::cerr << "vrsph-bench: unknown argument " << a << "\n";
+      usage();
+      std::exit(2);
+    }
+  }
+  if (o.quick) {
+    if (!sizesSet) o.sizes = {1e4, 1e5};
+    if (!targetSet) o.target = 0.4;
+  }
+  for (const auto& c : o.cases) {
+    bool known = false;
+    for (const CaseInfo& ci : kCases) known = known || c == ci.name;
+    if (!known) {
+      std::cerr << "vrsph-bench: unknown case " << c << "\n";
+      std::exit(2);
+    }
+  }
+  return o;
+}
+
+struct Row {
+  std::string name;
+  int dim = 0;
+  std::size_t particles = 0, bound = 0;
+  int threads = 0;
+  Timing t;
+  std::uint64_t pairsPerStep = 0, fluidPairsPerStep = 0;
+  std::size_t fluid = 0;
+  double setupSeconds = 0;
+  std::string error;
+
+  double particleStepsPerSecond() const { return t.seconds > 0 ? double(particles) * t.steps / t.seconds : 0; }
+  double pairsPerSecond() const { return t.seconds > 0 ? double(pairsPerStep) * t.steps / t.seconds : 0; }
+  /// Neighbours of a fluid particle (fluid and boundary, self excluded) per interaction.
+  double neighbours() const { return fluid > 0 ? double(fluidPairsPerStep) / 2 / double(fluid) : 0; }
+};
+
+void printHeader() {
+  std::cout << "| case | dim | particles | of which boundary | threads | steps timed | s/step | "
+               "particle-steps/s | pairs/s | mean neighbours per fluid particle |\n"
+               "|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+void printRow(const Row& r) {
+  if (!r.error.empty()) {
+    std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | "
+              << r.threads << " | failed: " << r.error << " | | | | |\n";
+    return;
+  }
+  std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | " << r.threads
+            << " | " << r.t.steps << " | " << fmtStep(r.t.perStep()) << " | " << fmtSci(r.particleStepsPerSecond())
+            << " | " << fmtSci(r.pairsPerSecond()) << " | " << fmtFix(r.neighbours(), 1) << " |" << std::endl;
+}
+
+nlohmann::json rowJson(const Row& r) {
+  nlohmann::json j = {{"case", r.name},
+                      {"dim", r.dim},
+                      {"particles", r.particles},
+                      {"fluid", r.fluid},
+                      {"boundary", r.bound},
+                      {"threads", r.threads},
+                      {"steps", r.t.steps},
+                      {"seconds", r.t.seconds},
+                      {"seconds_per_step", r.t.perStep()},
+                      {"interaction_seconds", r.t.interactSeconds},
+                      {"particle_steps_per_second", r.particleStepsPerSecond()},
+                      {"pairs_per_step", r.pairsPerStep},
+                      {"fluid_pairs_per_step", r.fluidPairsPerStep},
+                      {"pairs_per_second", r.pairsPerSecond()},
+                      {"mean_neighbours_per_fluid_particle", r.neighbours()},
+                      {"setup_seconds", r.setupSeconds}};
+  if (!r.error.empty()) j["error"] = r.error;
+  return j;
+}
+
+int maxThreads(const Options& o) {
+  return *std::max_element(o.threads.begin(), o.threads.end());
+}
+
+/// The "skip what you don't use" measurement: the 2D Taylor-Green case (1e5 particles) as set up
+/// (laminar viscosity only) against the same particles with forceAllFeatures() (viscosity,
+/// density diffusion and shifting all evaluated, with zero coefficients). The two solvers are
+/// timed in alternating rounds so that a change of machine load hits both alike.
+nlohmann::json featureDemo(const Options& o) {
+  const CaseInfo& ci = kCases[0];
+  const double size = 1e5;
+  Bench plain, forced;
+  plain.def = makeCase(ci, size);
+  forced.def = plain.def;
+  setUp(plain, maxThreads(o));
+  {
+    // forceAllFeatures must come before the first step, so set the forced solver up by hand.
+    omp_set_num_threads(maxThreads(o));
+    forced.gen = generateCase(forced.def);
+    forced.solver = makeCpuSolver(forced.def, forced.gen);
+    forced.cpu = dynamic_cast<CpuSubdomain*>(forced.solver.subdomains.front().get());
+    forced.cpu->forceAllFeatures();
+    forced.solver.driver->advance();
+    forced.solver.driver->advance();
+  }
+  std::cout << "\n### Feature skipping: " << ci.name << ", " << plain.particles
+            << " particles (laminar viscosity only) vs the same with forceAllFeatures()\n\n"
+            << "| threads | rounds | steps timed (each) | s/step as is | s/step all features | ratio all/as-is |\n"
+            << "|---|---|---|---|---|---|\n";
+  nlohmann::json out = nlohmann::json::array();
+  const int rounds = 4;
+  for (int th : o.threads) {
+    Timing a, b;
+    for (int r = 0; r < rounds; ++r) {
+      const Timing ta = timeSteps(plain.solver, th, o.target / rounds, 2, 100000);
+      const Timing tb = timeSteps(forced.solver, th, 0, ta.steps, ta.steps);  // same step count
+      a.steps += ta.steps, a.seconds += ta.seconds, a.interactSeconds += ta.interactSeconds;
+      b.steps += tb.steps, b.seconds += tb.seconds, b.interactSeconds += tb.interactSeconds;
+    }
+    const double ratio = b.perStep() / a.perStep();
+    std::cout << "| " << th << " | " << rounds << " | " << a.steps << " / " << b.steps << " | "
+              << fmtStep(a.perStep()) << " | " << fmtStep(b.perStep()) << " | " << fmtFix(ratio, 2) << " |"
+              << std::endl;
+    out.push_back({{"threads", th},
+                   {"particles", plain.particles},
+                   {"as_is", {{"steps", a.steps}, {"seconds", a.seconds}, {"interaction_seconds", a.interactSeconds}}},
+                   {"all_features",
+                    {{"steps", b.steps}, {"seconds", b.seconds}, {"interaction_seconds", b.interactSeconds}}},
+                   {"ratio_seconds_per_step", ratio}});
+  }
+  // Untimed check that the forced features changed the work only: same step count, same states.
+  const SnapshotData sa = plain.cpu->snapshot(0, 0), sb = forced.cpu->snapshot(0, 0);
+  std::vector<Real3> byId(plain.particles);
+  std::vector<char> seen(plain.particles, 0);
+  for (std::size_t i = 0; i < sa.size(); ++i) byId[sa.id[i]] = sa.pos[i], seen[sa.id[i]] = 1;
+  double dmax = sa.size() == sb.size() ? 0 : HUGE_VAL;  // a particle excluded in one run only
+  for (std::size_t i = 0; i < sb.size(); ++i)
+    dmax = std::max(dmax, seen[sb.id[i]] ? double(norm(sb.pos[i] - byId[sb.id[i]])) : HUGE_VAL);
+  const double rel = dmax / double(plain.def.dp);
+  std::cout << "\nAfter " << plain.solver.driver->globalSteps() << " steps each: max |x_all - x_as_is| = "
+            << fmtSci(rel) << " dp\n";
+  return {{"runs", out}, {"steps_each", plain.solver.driver->globalSteps()}, {"max_position_difference_dp", rel}};
+}
+
+int run(const Options& o) {
+  const std::string loadStart = loadAverage();
+  std::cout << "# vrsph-bench" << (o.quick ? " (quick)" : "") << "\n\n"
+            << "OpenMP max threads " << omp_get_max_threads() << ", threads measured";
+  for (int t : o.threads) std::cout << " " << t;
+  std::cout << "; target " << o.target << " s per measurement; load average at start " << loadStart << "\n\n";
+  printHeader();
+  nlohmann::json rows = nlohmann::json::array();
+  const auto tAll = Clock::now();
+  for (const CaseInfo& ci : kCases) {
+    if (!o.cases.empty() && std::find(o.cases.begin(), o.cases.end(), ci.name) == o.cases.end()) continue;
+    for (double size : o.sizes) {
+      Bench b;
+      Row base;
+      base.name = ci.name;
+      base.dim = ci.dim;
+      try {
+        b.def = makeCase(ci, size);
+        setUp(b, maxThreads(o));
+      } catch (const std::exception& e) {
+        base.error = e.what();
+        base.threads = 0;
+        printRow(base);
+        rows.push_back(rowJson(base));
+        continue;
+      }
+      for (int th : o.threads) {
+        Row r = base;
+        r.particles = b.particles, r.bound = b.bound, r.fluid = b.fluid;
+        r.threads = th;
+        r.pairsPerStep = b.pairsPerStep, r.fluidPairsPerStep = b.fluidPairsPerStep;
+        r.setupSeconds = b.setupSeconds;
+        try {
+          r.t = timeSteps(b.solver, th, o.target, 2, 100000);
+        } catch (const std::exception& e) {
+          r.error = e.what();
+        }
+        printRow(r);
+        rows.push_back(rowJson(r));
+        if (!r.error.empty()) break;
+      }
+    }
+  }
+  nlohmann::json demo;
+  if (o.featureDemo) {
+    try {
+      demo = featureDemo(o);
+    } catch (const std::exception& e) {
+      std::cout << "feature demo failed: " << e.what() << "\n";
+    }
+  }
+  const double total = seconds(tAll, Clock::now());
+  const std::string loadEnd = loadAverage();
+  std::cout << "\nTotal " << fmtFix(total, 1) << " s; load average at end " << loadEnd << "\n";
+  if (!o.json.empty()) {
+    nlohmann::json j = {{"quick", o.quick},
+                        {"target_seconds", o.target},
+                        {"threads", o.threads},
+                        {"load_average_start", loadStart},
+                        {"load_average_end", loadEnd},
+                        {"total_seconds", total},
+                        {"rows", rows},
+                        {"feature_demo", demo}};
+    std::ofstream out(o.json);
+    out << j.dump(2) << "\n";
+    if (!out) {
+      std::cerr << "vrsph-bench: cannot write " << o.json << "\n";
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace vrsph
+
+int main(int argc, char** argv) {
+  try {
+    return vrsph::run(vrsph::parse(argc, argv));
+  } catch (const std::exception& e) {
+    std::cerr << "vrsph-bench: " << e.what() << "\n";
+    return 1;
+  }
+}

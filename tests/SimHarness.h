@@ -1,0 +1,46 @@
+// Test helper: a case read from XML, adjusted in code, run in-process on the CPU backend.
+#pragma once
+#include <functional>
+#include <string>
+
+#include "app/SolverSetup.h"
+#include "case/ParticleGenerator.h"
+#include "case/XmlCaseReader.h"
+#include "core/SnapshotData.h"
+
+namespace vrsph::test {
+
+inline std::string sourcePath(const std::string& rel) { return std::string(VRSPH_SOURCE_DIR) + "/" + rel; }
+
+struct Sim {
+  CaseDef c;
+  GeneratedCase g;
+  Solver solver;
+
+  Subdomain& sd() { return *solver.subdomains.front(); }
+  double time() const { return solver.driver->time(); }
+  SnapshotData snap() { return sd().snapshot(time(), solver.driver->globalSteps()); }
+  /// Advances to t (the step that crosses t is the last).
+  void runTo(double t) {
+    while (solver.driver->time() < t) solver.driver->advance();
+  }
+  /// Calls f after every global step until t.
+  void runTo(double t, const std::function<void(Sim&)>& f) {
+    while (solver.driver->time() < t) {
+      solver.driver->advance();
+      f(*this);
+    }
+  }
+};
+
+/// Reads the case, lets adjust() change it (resolution, options), generates and builds.
+inline Sim makeSim(const std::string& xml, const std::function<void(CaseDef&)>& adjust = {}) {
+  Sim s;
+  s.c = readCaseXml(sourcePath(xml));
+  if (adjust) adjust(s.c);
+  s.g = generateCase(s.c);
+  s.solver = makeCpuSolver(s.c, s.g);
+  return s;
+}
+
+}  // namespace vrsph::test
