@@ -12,6 +12,7 @@
 // the boundary pass each boundary particle gathers from its fluid neighbours (counted here, since
 // the subdomain's count leaves that pass out). Both interaction phases of a step (IP, IC) count.
 #include <omp.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -262,9 +263,18 @@ void setUp(Bench& b, int threads) {
   b.setupSeconds = seconds(t0, Clock::now());
 }
 
+/// CPU seconds of this process (all threads): with `threads` threads on an otherwise idle machine
+/// cpu / wall is close to `threads`; well below means other processes took the cores.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 struct Timing {
   int steps = 0;
   double seconds = 0;
+  double cpuSeconds = 0;
   double interactSeconds = 0;  // IP + IC, from the driver's phase clock
   double perStep() const { return steps > 0 ? seconds / steps : 0; }
 };
@@ -274,12 +284,14 @@ Timing timeSteps(Solver& s, int threads, double target, int minSteps, int maxSte
   omp_set_num_threads(threads);
   const auto phase0 = s.driver->phaseSeconds();
   Timing t;
+  const double cpu0 = processCpuSeconds();
   const auto t0 = Clock::now();
   while (t.steps < maxSteps && (t.steps < minSteps || t.seconds < target)) {
     s.driver->advance();
     ++t.steps;
     t.seconds = seconds(t0, Clock::now());
   }
+  t.cpuSeconds = processCpuSeconds() - cpu0;
   const auto phase1 = s.driver->phaseSeconds();
   t.interactSeconds = (phase1[static_cast<int>(Phase::IP)] - phase0[static_cast<int>(Phase::IP)]) +
                       (phase1[static_cast<int>(Phase::IC)] - phase0[static_cast<int>(Phase::IC)]);
@@ -413,23 +425,26 @@ struct Row {
   double pairsPerSecond() const { return t.seconds > 0 ? double(pairsPerStep) * t.steps / t.seconds : 0; }
   /// Neighbours of a fluid particle (fluid and boundary, self excluded) per interaction.
   double neighbours() const { return fluid > 0 ? double(fluidPairsPerStep) / 2 / double(fluid) : 0; }
+  /// Share of `threads` cores this process had while timed (1: the cores were ours).
+  double cpuShare() const { return t.seconds > 0 ? t.cpuSeconds / (t.seconds * threads) : 0; }
 };
 
 void printHeader() {
   std::cout << "| case | dim | particles | of which boundary | threads | steps timed | s/step | "
-               "particle-steps/s | pairs/s | mean neighbours per fluid particle |\n"
-               "|---|---|---|---|---|---|---|---|---|---|\n";
+               "particle-steps/s | pairs/s | mean neighbours per fluid particle | cpu share |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 void printRow(const Row& r) {
   if (!r.error.empty()) {
     std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | "
-              << r.threads << " | failed: " << r.error << " | | | | |\n";
+              << r.threads << " | failed: " << r.error << " | | | | | |\n";
     return;
   }
   std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | " << r.threads
             << " | " << r.t.steps << " | " << fmtStep(r.t.perStep()) << " | " << fmtSci(r.particleStepsPerSecond())
-            << " | " << fmtSci(r.pairsPerSecond()) << " | " << fmtFix(r.neighbours(), 1) << " |" << std::endl;
+            << " | " << fmtSci(r.pairsPerSecond()) << " | " << fmtFix(r.neighbours(), 1) << " | "
+            << fmtFix(r.cpuShare(), 2) << " |" << std::endl;
 }
 
 nlohmann::json rowJson(const Row& r) {
@@ -443,6 +458,8 @@ nlohmann::json rowJson(const Row& r) {
                       {"seconds", r.t.seconds},
                       {"seconds_per_step", r.t.perStep()},
                       {"interaction_seconds", r.t.interactSeconds},
+                      {"cpu_seconds", r.t.cpuSeconds},
+                      {"cpu_share", r.cpuShare()},
                       {"particle_steps_per_second", r.particleStepsPerSecond()},
                       {"pairs_per_step", r.pairsPerStep},
                       {"fluid_pairs_per_step", r.fluidPairsPerStep},
@@ -480,8 +497,8 @@ nlohmann::json featureDemo(const Options& o) {
   }
   std::cout << "\n### Feature skipping: " << ci.name << ", " << plain.particles
             << " particles (laminar viscosity only) vs the same with forceAllFeatures()\n\n"
-            << "| threads | rounds | steps timed (each) | s/step as is | s/step all features | ratio all/as-is |\n"
-            << "|---|---|---|---|---|---|\n";
+            << "| threads | rounds | steps timed (each) | s/step as is | s/step all features | ratio all/as-is | cpu share |\n"
+            << "|---|---|---|---|---|---|---|\n";
   nlohmann::json out = nlohmann::json::array();
   const int rounds = 4;
   for (int th : o.threads) {
@@ -491,16 +508,20 @@ nlohmann::json featureDemo(const Options& o) {
       const Timing tb = timeSteps(forced.solver, th, 0, ta.steps, ta.steps);  // same step count
       a.steps += ta.steps, a.seconds += ta.seconds, a.interactSeconds += ta.interactSeconds;
       b.steps += tb.steps, b.seconds += tb.seconds, b.interactSeconds += tb.interactSeconds;
+      a.cpuSeconds += ta.cpuSeconds, b.cpuSeconds += tb.cpuSeconds;
     }
     const double ratio = b.perStep() / a.perStep();
     std::cout << "| " << th << " | " << rounds << " | " << a.steps << " / " << b.steps << " | "
-              << fmtStep(a.perStep()) << " | " << fmtStep(b.perStep()) << " | " << fmtFix(ratio, 2) << " |"
-              << std::endl;
+              << fmtStep(a.perStep()) << " | " << fmtStep(b.perStep()) << " | " << fmtFix(ratio, 2) << " | "
+              << fmtFix((a.cpuSeconds + b.cpuSeconds) / ((a.seconds + b.seconds) * th), 2) << " |" << std::endl;
     out.push_back({{"threads", th},
                    {"particles", plain.particles},
-                   {"as_is", {{"steps", a.steps}, {"seconds", a.seconds}, {"interaction_seconds", a.interactSeconds}}},
+                   {"as_is",
+                    {{"steps", a.steps}, {"seconds", a.seconds}, {"interaction_seconds", a.interactSeconds},
+                     {"cpu_seconds", a.cpuSeconds}}},
                    {"all_features",
-                    {{"steps", b.steps}, {"seconds", b.seconds}, {"interaction_seconds", b.interactSeconds}}},
+                    {{"steps", b.steps}, {"seconds", b.seconds}, {"interaction_seconds", b.interactSeconds},
+                     {"cpu_seconds", b.cpuSeconds}}},
                    {"ratio_seconds_per_step", ratio}});
   }
   // Untimed check that the forced features changed the work only: same step count, same states.

@@ -245,8 +245,8 @@ TEST(PairTerms, SelfPairAndShiftingSums) {
   EXPECT_EQ(s.drho, 0.0);
   EXPECT_EQ(norm(s.gradC), 0.0);
   EXPECT_EQ(s.divR, 0.0);
-  // Shifting: grad C points from a toward b's side? grad_a W = fac r_ab with fac < 0, so grad C
-  // points toward b (against r_ab), and div r gets a positive contribution.
+  // Shifting: grad_a W = fac r_ab with fac < 0, so grad C points toward b (against r_ab); div r
+  // gets a positive contribution.
   const Real3 rab = make3(0.01, 0, 0);
   FluidSums t;
   fluidPair<FShift, false>(p, rab, norm2(rab), side(p, Real3{}, 1000), side(p, Real3{}, 1000), t);

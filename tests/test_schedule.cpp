@@ -208,6 +208,8 @@ TEST(AssignLevels, FloorAndRound) {
   EXPECT_EQ(assignLevels({3e-5, 6e-5, 1.2e-4, 2.4e-4}, true, LevelRule::Floor, 10),
             (std::vector<int>{0, 1, 2, 3}));
   EXPECT_EQ(assignLevels({8, 2, 4}, true, LevelRule::Floor, 10), (std::vector<int>{2, 0, 1}));
+  // A ratio that is 2 up to one ulp (0.6 / (0.1 + 0.2) = 2 - 2e-16): floor keeps level 1.
+  EXPECT_EQ(assignLevels({0.1 + 0.2, 0.6}, true, LevelRule::Floor, 10), (std::vector<int>{0, 1}));
   EXPECT_TRUE(assignLevels({}, true, LevelRule::Floor, 3).empty());
 }
 
