@@ -336,7 +336,11 @@ struct Options {
   std::vector<std::string> cases;  // empty: all
   double target = 1.5;             // seconds of timed steps per (case, size, threads)
   bool featureDemo = true;
+  int retries = 0;  // repeats of a measurement whose cpu share is below kMinShare
 };
+
+/// Below this share of its cores a measurement counts as disturbed by other processes.
+constexpr double kMinShare = 0.9;
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -350,10 +354,12 @@ std::vector<std::string> splitList(const std::string& s) {
 void usage() {
   std::cout << "usage: vrsph-bench [--quick] [--json FILE] [--sizes 1e4,1e5,1e6] [--threads 1,2]\n"
                "                   [--cases taylorgreen2d,periodicbox3d,dambreak2d,dambreak3d]\n"
-               "                   [--target SECONDS] [--no-feature-demo]\n"
+               "                   [--target SECONDS] [--retries N] [--no-feature-demo]\n"
                "  --quick    sizes 1e4 and 1e5 only and a 0.4 s target per measurement (a smoke run)\n"
                "  --target   seconds of timed steps per case, size and thread count (default 1.5;\n"
-               "             at least 2 steps are always timed)\n";
+               "             at least 2 steps are always timed)\n"
+               "  --retries  on a shared machine: repeat a measurement up to N times while this process\n"
+               "             got less than 90% of its threads' cores (cpu share), keep the fastest\n";
 }
 
 Options parse(int argc, char** argv) {
@@ -384,6 +390,8 @@ Options parse(int argc, char** argv) {
     } else if (a == "--target") {
       o.target = std::stod(value());
       targetSet = true;
+    } else if (a == "--retries") {
+      o.retries = std::stoi(value());
     } else if (a == "--no-feature-demo") {
       o.featureDemo = false;
     } else if (a == "-h" || a == "--help") {
@@ -419,6 +427,7 @@ struct Row {
   std::uint64_t pairsPerStep = 0, fluidPairsPerStep = 0;
   std::size_t fluid = 0;
   double setupSeconds = 0;
+  int attempts = 1;
   std::string error;
 
   double particleStepsPerSecond() const { return t.seconds > 0 ? double(particles) * t.steps / t.seconds : 0; }
@@ -465,7 +474,8 @@ nlohmann::json rowJson(const Row& r) {
                       {"fluid_pairs_per_step", r.fluidPairsPerStep},
                       {"pairs_per_second", r.pairsPerSecond()},
                       {"mean_neighbours_per_fluid_particle", r.neighbours()},
-                      {"setup_seconds", r.setupSeconds}};
+                      {"setup_seconds", r.setupSeconds},
+                      {"attempts", r.attempts}};
   if (!r.error.empty()) j["error"] = r.error;
   return j;
 }
@@ -503,17 +513,21 @@ nlohmann::json featureDemo(const Options& o) {
   const int rounds = 4;
   for (int th : o.threads) {
     Timing a, b;
-    for (int r = 0; r < rounds; ++r) {
-      const Timing ta = timeSteps(plain.solver, th, o.target / rounds, 2, 100000);
-      const Timing tb = timeSteps(forced.solver, th, 0, ta.steps, ta.steps);  // same step count
-      a.steps += ta.steps, a.seconds += ta.seconds, a.interactSeconds += ta.interactSeconds;
-      b.steps += tb.steps, b.seconds += tb.seconds, b.interactSeconds += tb.interactSeconds;
-      a.cpuSeconds += ta.cpuSeconds, b.cpuSeconds += tb.cpuSeconds;
+    const auto share = [&] { return (a.cpuSeconds + b.cpuSeconds) / ((a.seconds + b.seconds) * th); };
+    for (int attempt = 0; attempt <= o.retries && (attempt == 0 || share() < kMinShare); ++attempt) {
+      a = Timing{}, b = Timing{};
+      for (int r = 0; r < rounds; ++r) {
+        const Timing ta = timeSteps(plain.solver, th, o.target / rounds, 2, 100000);
+        const Timing tb = timeSteps(forced.solver, th, 0, ta.steps, ta.steps);  // same step count
+        a.steps += ta.steps, a.seconds += ta.seconds, a.interactSeconds += ta.interactSeconds;
+        b.steps += tb.steps, b.seconds += tb.seconds, b.interactSeconds += tb.interactSeconds;
+        a.cpuSeconds += ta.cpuSeconds, b.cpuSeconds += tb.cpuSeconds;
+      }
     }
     const double ratio = b.perStep() / a.perStep();
     std::cout << "| " << th << " | " << rounds << " | " << a.steps << " / " << b.steps << " | "
               << fmtStep(a.perStep()) << " | " << fmtStep(b.perStep()) << " | " << fmtFix(ratio, 2) << " | "
-              << fmtFix((a.cpuSeconds + b.cpuSeconds) / ((a.seconds + b.seconds) * th), 2) << " |" << std::endl;
+              << fmtFix(share(), 2) << " |" << std::endl;
     out.push_back({{"threads", th},
                    {"particles", plain.particles},
                    {"as_is",
@@ -572,6 +586,12 @@ int run(const Options& o) {
         r.setupSeconds = b.setupSeconds;
         try {
           r.t = timeSteps(b.solver, th, o.target, 2, 100000);
+          for (int k = 0; k < o.retries && r.cpuShare() < kMinShare; ++k) {
+            Row again = r;
+            again.t = timeSteps(b.solver, th, o.target, 2, 100000);
+            ++r.attempts;
+            if (again.t.perStep() < r.t.perStep()) r.t = again.t;
+          }
         } catch (const std::exception& e) {
           r.error = e.what();
         }

@@ -120,6 +120,7 @@ struct Parameters {
   ViscoType viscoType = ViscoType::Artificial;
   real visco = 0.01;  // alpha (artificial) or kinematic viscosity nu (laminar)
   real viscoBoundFactor = 1;
+  real backgroundPressure = 0;  // VRSPH key BackgroundPressure (Pa), added in the momentum equation
   bool wallNoSlip = false;  // VRSPH key WallNoSlip: no-slip wall velocity for viscous terms (DBC)
   DensityDiffusionType densityDT = DensityDiffusionType::None;
   real densityDTValue = 0.1;

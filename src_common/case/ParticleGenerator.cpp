@@ -363,6 +363,7 @@ void Generator::derive() {
   p.nu = pr.viscoType == ViscoType::Laminar ? pr.visco : 0;
   p.viscoBoundFactor = pr.viscoBoundFactor;
   p.wallNoSlip = pr.wallNoSlip ? 1 : 0;
+  p.pBackground = pr.backgroundPressure;
   p.eta2 = real(0.01) * h * h;
   p.ddtCoef = pr.densityDT == DensityDiffusionType::None ? 0 : 2 * pr.densityDTValue * h * p.c0;
   p.shiftA = pr.shifting == ShiftingMode::None ? 0 : std::abs(pr.shiftCoef);

@@ -89,9 +89,9 @@ void CpuSubdomain::computePressure() {
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
-  for (int i = 0; i < nf; ++i) press_[i] = taitPressure(rho_[i], p_.rho0, p_.B, p_.gamma);
+  for (int i = 0; i < nf; ++i) press_[i] = taitPressure(rho_[i], p_.rho0, p_.B, p_.gamma) + p_.pBackground;
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
-  for (int i = 0; i < nb; ++i) bPress_[i] = taitPressure(bRho_[i], p_.rho0, p_.B, p_.gamma);
+  for (int i = 0; i < nb; ++i) bPress_[i] = taitPressure(bRho_[i], p_.rho0, p_.B, p_.gamma) + p_.pBackground;
 }
 
 void CpuSubdomain::predict(real dt) {

@@ -14,6 +14,7 @@ struct SimParams {
   real rho0 = 1000;
   real gamma = 7;
   real B = 0;           // Tait coefficient rho0 c0^2 / gamma
+  real pBackground = 0; // added to the EOS pressure in the momentum equation (internal flows)
   real c0 = 0;
   real cfl = 0.2;
   Real3 gravity;
