@@ -354,7 +354,8 @@ std::vector<std::string> splitList(const std::string& s) {
 void usage() {
   std::cout << "usage: vrsph-bench [--quick] [--json FILE] [--sizes 1e4,1e5,1e6] [--threads 1,2]\n"
                "                   [--cases taylorgreen2d,periodicbox3d,dambreak2d,dambreak3d]\n"
-               "                   [--target SECONDS] [--retries N] [--no-feature-demo]\n"
+               "                   [--target SECONDS] [--retries N]\n"
+               "                   [--no-feature-demo | --only-feature-demo]\n"
                "  --quick    sizes 1e4 and 1e5 only and a 0.4 s target per measurement (a smoke run)\n"
                "  --target   seconds of timed steps per case, size and thread count (default 1.5;\n"
                "             at least 2 steps are always timed)\n"
@@ -392,6 +393,8 @@ Options parse(int argc, char** argv) {
       targetSet = true;
     } else if (a == "--retries") {
       o.retries = std::stoi(value());
+    } else if (a == "--only-feature-demo") {
+      o.cases = {"none"};
     } else if (a == "--no-feature-demo") {
       o.featureDemo = false;
     } else if (a == "-h" || a == "--help") {
@@ -409,7 +412,7 @@ Options parse(int argc, char** argv) {
   }
   for (const auto& c : o.cases) {
     bool known = false;
-    for (const CaseInfo& ci : kCases) known = known || c == ci.name;
+    for (const CaseInfo& ci : kCases) known = known || c == ci.name || c == "none";
     if (!known) {
       std::cerr << "vrsph-bench: unknown case " << c << "\n";
       std::exit(2);

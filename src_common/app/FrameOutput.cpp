@@ -9,7 +9,7 @@
 namespace vrsph {
 
 FrameOutput::FrameOutput(std::string outDir, double timeOut)
-    : dir_(std::move(outDir)), timeOut_(timeOut), vtk_(vtkAvailable()) {
+    : dir_(std::move(outDir)), timeOut_(timeOut), vtk_(vtkAvailable()), diag_(dir_ + "/diagnostics.csv") {
   std::filesystem::create_directories(dir_ + "/particles");
 }
 
@@ -18,6 +18,7 @@ void FrameOutput::write(const std::vector<Subdomain*>& sds, double t, std::int64
     char name[64];
     std::snprintf(name, sizeof name, "particles/parts_sd%d_%05d.%s", s->index(), nextIndex_, vtk_ ? "vtp" : "vrs");
     const SnapshotData snap = s->snapshot(t, step);
+    diag_.add(snap, s->params().massFluid);
     if (vtk_) {
       writeVtkParticles(dir_ + "/" + name, snap);
       pvd_.add(t, s->index(), name);
@@ -31,6 +32,7 @@ void FrameOutput::write(const std::vector<Subdomain*>& sds, double t, std::int64
 }
 
 void FrameOutput::resumeCollection(double t) {
+  diag_.resume(t);
   const std::string path = dir_ + "/parts.pvd";
   if (vtk_ && std::filesystem::exists(path)) {
     pvd_ = PvdCollection::read(path);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/Subdomain.h"
+#include "app/Diagnostics.h"
 #include "io/PvdCollection.h"
 
 namespace vrsph {
@@ -33,6 +34,7 @@ class FrameOutput {
   int written_ = 0;
   bool vtk_;
   PvdCollection pvd_;
+  Diagnostics diag_;
 };
 
 }  // namespace vrsph

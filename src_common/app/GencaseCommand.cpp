@@ -21,7 +21,6 @@ namespace vrsph {
 int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
   try {
     const CaseDef c = readCaseXml(caseFile);
-    for (const std::string& w : c.warnings) std::cerr << "warning: " << w << "\n";
     const GeneratedCase g = generateCase(c);
     for (const std::string& w : g.warnings) std::cerr << "warning: " << w << "\n";
     std::filesystem::create_directories(outDir);
