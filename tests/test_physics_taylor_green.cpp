@@ -66,24 +66,14 @@ TgResult runTaylorGreen(int nx, double tEnd) {
 
 }  // namespace
 
-// Known gap (see README, "Validation"): with DualSPHysics-style Fickian shifting (A = 2) the vortex
-// decays about 34% too fast at nx = 50 because particle disorder grows along the separatrices. This
-// guards against regressions; the 5% target is the disabled test below.
-TEST(TaylorGreen, DecaysAndStaysBoundedAtNx50) {
+TEST(TaylorGreen, DecayRateWithin5PercentAtNx50) {
   const double exact = 8 * kPi * kPi / 100;  // 0.7896
   const TgResult r = runTaylorGreen(50, 1.0);
   const double rel = std::fabs(r.decayRate - exact) / exact;
   std::printf("taylor-green nx=50: decay rate %.4f vs %.4f (error %.2f%%), L1 velocity error at t=1 %.2f%%\n",
               r.decayRate, exact, 100 * rel, 100 * r.l1Error);
-  EXPECT_LT(rel, 0.40);        // regression bound: measured 33.5% (decay too fast)
-  EXPECT_LT(r.l1Error, 0.30);  // regression bound: measured 24.7%
-}
-
-// The target: 5% on the decay rate at nx = 50 up to t = 1. Not met yet (see above).
-TEST(TaylorGreen, DISABLED_DecayRateWithin5PercentAtNx50) {
-  const double exact = 8 * kPi * kPi / 100;
-  const TgResult r = runTaylorGreen(50, 1.0);
-  EXPECT_LT(std::fabs(r.decayRate - exact) / exact, 0.05);
+  EXPECT_LT(rel, 0.05);        // the tolerance: 5% on the decay rate at nx = 50 up to t = 1
+  EXPECT_LT(r.l1Error, 0.05);  // and the whole field within 5% (L1) at t = 1
 }
 
 // Prints the resolution study of the README (not run by default: ~2 minutes on 2 cores).

@@ -52,6 +52,7 @@
       <parameter key="DensityDTvalue" value="0.1" />
       <parameter key="Shifting" value="1" comment="Fickian shifting" />
       <parameter key="ShiftCoef" value="-2" />
+      <parameter key="ShiftingModel" value="1" comment="VRSPH: particle shifting technique of delta+-SPH (Sun et al. 2017), active at the stagnation points too" />
       <parameter key="XPeriodicIncZ" value="0" />
       <parameter key="ZPeriodicIncX" value="0" />
       <parameter key="TimeMax" value="1.0" />

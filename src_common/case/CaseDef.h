@@ -126,6 +126,7 @@ struct Parameters {
   real densityDTValue = 0.1;
   ShiftingMode shifting = ShiftingMode::None;
   real shiftCoef = -2;
+  int shiftModel = 0;  // VRSPH key ShiftingModel: 0 Fickian (DualSPHysics), 1 PST (delta+-SPH)
   real shiftTFS = 0;  // 0: default threshold (1.5 in 2D, 2.75 in 3D)
   BoundaryMethod boundary = BoundaryMethod::DBC;
   real timeMax = 1;

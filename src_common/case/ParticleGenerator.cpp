@@ -2,6 +2,8 @@
 // command overwrites an earlier one), then every painted node becomes one particle.
 #include "case/ParticleGenerator.h"
 
+#include "physics/Kernels.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -339,10 +341,8 @@ void Generator::derive() {
   p.h = !c.hAuto ? c.h : (c.hdp > 0 ? c.hdp * dp_ : c.coefh * std::sqrt(real(dim)) * dp_);
   p.support = 2 * p.h;
   const real h = p.h;
-  if (pr.kernel == KernelType::Wendland)
-    p.kernelNorm = dim == 2 ? 7 / (4 * kPi * h * h) : 21 / (16 * kPi * h * h * h);
-  else
-    p.kernelNorm = dim == 2 ? 10 / (7 * kPi * h * h) : 1 / (kPi * h * h * h);
+  const bool wendland = pr.kernel == KernelType::Wendland;
+  p.kernelNorm = wendland ? Kernel<KernelType::Wendland>::norm(dim, h) : Kernel<KernelType::Cubic>::norm(dim, h);
   p.rho0 = c.rho0;
   p.gamma = c.gamma;
   p.gravity = c.gravity;
@@ -364,6 +364,12 @@ void Generator::derive() {
   p.viscoBoundFactor = pr.viscoBoundFactor;
   p.wallNoSlip = pr.wallNoSlip ? 1 : 0;
   p.pBackground = pr.backgroundPressure;
+  p.shiftModel = pr.shiftModel;
+  if (pr.shiftModel == 1) {  // PST (Sun et al. 2017): R = 0.2, n = 4, relative to W(dp)
+    p.shiftR = real(0.2);
+    p.shiftW0 = wendland ? Kernel<KernelType::Wendland>::w(dp_ / h, p.kernelNorm)
+                         : Kernel<KernelType::Cubic>::w(dp_ / h, p.kernelNorm);
+  }
   p.eta2 = real(0.01) * h * h;
   p.ddtCoef = pr.densityDT == DensityDiffusionType::None ? 0 : 2 * pr.densityDTValue * h * p.c0;
   p.shiftA = pr.shifting == ShiftingMode::None ? 0 : std::abs(pr.shiftCoef);

@@ -594,6 +594,7 @@ void CaseReader::readParameter(const XMLElement* e) {
       {"ViscoBoundFactor", [&] { p.viscoBoundFactor = nonNeg(); }},
       {"WallNoSlip", [&] { p.wallNoSlip = integer(0, 1) == 1; }},  // VRSPH extension
       {"BackgroundPressure", [&] { p.backgroundPressure = nonNeg(); }},  // VRSPH extension
+      {"ShiftingModel", [&] { p.shiftModel = integer(0, 1); }},           // VRSPH extension
       {"DensityDT", [&] { p.densityDT = static_cast<DensityDiffusionType>(integer(0, 3)); }},
       {"DensityDTvalue", [&] { p.densityDTValue = nonNeg(); }},
       {"DeltaSPH",  // DualSPHysics 4 spelling of Molteni-Colagrossi diffusion

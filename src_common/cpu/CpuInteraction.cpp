@@ -39,14 +39,16 @@ void CpuSubdomain::interactWith() {
   }
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinHeavy)
   for (int a = 0; a < nf; ++a) interactFluidParticle<F>(a, v, out);
-  real aceMax = 0, viscMax = 0;
-#pragma omp parallel for reduction(max : aceMax, viscMax) schedule(static) if (nf >= kOmpMinLight)
+  real aceMax = 0, viscMax = 0, velMax = 0;
+#pragma omp parallel for reduction(max : aceMax, viscMax, velMax) schedule(static) if (nf >= kOmpMinLight)
   for (int a = 0; a < nf; ++a) {
     aceMax = std::max(aceMax, norm(ace_[a]));
     viscMax = std::max(viscMax, viscDt_[a]);
+    velMax = std::max(velMax, norm(vel_[a]));
   }
   crit_.aceMax = std::max(crit_.aceMax, aceMax);
   crit_.viscDtMax = std::max(crit_.viscDtMax, viscMax);
+  crit_.velMax = std::max(crit_.velMax, velMax);
   if (countPairs_) countPairs(v);
 }
 

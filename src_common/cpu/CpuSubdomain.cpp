@@ -113,7 +113,8 @@ void CpuSubdomain::predict(real dt) {
     }
     return;
   }
-  const bool euler = (stepCount_ + 1) % opt_.verletSteps == 0;
+  // Euler on the first step (no t^{n-1} yet: a leapfrog from v^0 would be first order) and every VerletSteps.
+  const bool euler = stepCount_ == 0 || (stepCount_ + 1) % opt_.verletSteps == 0;
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i)
     verletUpdate(dt, euler, ace_[i], drho_[i], pos_[i], vel_[i], rho_[i], velM1_[i], rhoM1_[i]);
@@ -137,9 +138,11 @@ void CpuSubdomain::correct(real dt, double tEnd) {
   const bool shift = opt_.shifting;
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i) {
-    const Real3 d = shift ? shiftingDisplacement(p_.shiftA, p_.h, dt, p_.shiftCap, p_.shiftTFS, vel_[i],
-                                                 gradC_[i], divR_[i])
-                          : Real3{};
+    Real3 d;
+    if (shift) {
+      const real D = shiftingCoefficient(p_.shiftModel, p_.shiftA, p_.h, dt, vel_[i], p_.cfl, crit_.velMax, p_.c0);
+      d = shiftingDisplacement(D, p_.shiftCap, p_.shiftTFS, gradC_[i], divR_[i]);
+    }
     symplecticCorrect(dt, pos0_[i], vel0_[i], rho0_[i], ace_[i], drho_[i], d, pos_[i], vel_[i], rho_[i]);
   }
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)

@@ -46,12 +46,16 @@ VRSPH_HD void verletUpdate(real dt, bool eulerStep, Real3 ace, real drho, Real3&
   rhoM1 = rhoN;
 }
 
-/// Fickian shifting displacement (Skillen et al. form): -A h |v| dt grad C, capped, and zero at the
-/// free surface (div r below the threshold).
-VRSPH_HD Real3 shiftingDisplacement(real A, real h, real dt, real cap, real tfs, Real3 vel, Real3 gradC,
-                                    real divR) {
+/// Shifting displacement -D grad C, capped, and zero at the free surface (div r below the
+/// threshold). D = A h |v| dt (Fickian, Skillen et al. 2013) or, with the PST of delta+-SPH
+/// (Sun et al. 2017), D = CFL Ma (2h)^2 with Ma = max|v| / c0: active where |v| vanishes too.
+VRSPH_HD real shiftingCoefficient(int model, real A, real h, real dt, Real3 vel, real cfl, real velMax, real c0) {
+  return model == 0 ? A * h * norm(vel) * dt : cfl * (velMax / c0) * 4 * h * h;
+}
+
+VRSPH_HD Real3 shiftingDisplacement(real D, real cap, real tfs, Real3 gradC, real divR) {
   if (divR < tfs) return Real3{};
-  Real3 d = (-A * h * norm(vel) * dt) * gradC;
+  Real3 d = -D * gradC;
   const real n = norm(d);
   if (n > cap) d = (cap / n) * d;
   return d;

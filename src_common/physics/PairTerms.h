@@ -71,7 +71,12 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
   s.drho += drho;
 
   if constexpr (F::shifting) {
-    s.gradC += ((kBound ? p.shiftBoundFactor : real(1)) * volB * fac) * rab;
+    real weight = kBound ? p.shiftBoundFactor : real(1);
+    if (p.shiftR > 0) {  // PST: pairs closer than dp repel harder (anti-clumping); uniform per launch
+      const real x = Kernel<F::kernel>::w(r / p.h, p.kernelNorm) / p.shiftW0;
+      weight *= 1 + p.shiftR * x * x * x * x;
+    }
+    s.gradC += (weight * volB * fac) * rab;
     s.divR -= volB * fac * r2;
   }
 }

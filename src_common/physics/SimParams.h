@@ -29,6 +29,9 @@ struct SimParams {
   real shiftA = 2;      // Fickian shifting coefficient (positive)
   real shiftTFS = 1.5;  // free-surface threshold on div r
   real shiftCap = 0;    // max shift per step (0.1 dp)
+  int shiftModel = 0;         // 0: Fickian (Skillen et al. 2013), 1: PST of delta+-SPH (Sun et al. 2017)
+  real shiftR = 0;            // PST anti-clumping weight R (0.2); 0 for Fickian
+  real shiftW0 = 0;           // W at r = dp (PST)
   real shiftBoundFactor = 0;  // 1: boundary particles enter grad C (Shifting=3, full)
   int periodic[3] = {0, 0, 0};
   Real3 domainMin, domainMax;  // outside: excluded (periodic axes wrap instead)

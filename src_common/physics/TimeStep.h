@@ -10,6 +10,7 @@ namespace vrsph {
 struct StabilityCriteria {
   real aceMax = 0;     // max |a|
   real viscDtMax = 0;  // max h |v_ab . r_ab| / (r^2 + eta^2)
+  real velMax = 0;     // max |v| of the fluid (scale of the particle shifting technique)
 };
 
 VRSPH_HD real stableTimeStep(const SimParams& p, const StabilityCriteria& c) {
