@@ -221,16 +221,30 @@ TEST(Verlet, StepFormulas) {
   EXPECT_EQ(velM1.x, vN.x);
 }
 
+// The Fickian displacement as the solver composes it: coefficient A h |v| dt, then -D grad C.
+Real3 fickian(real A, real h, real dt, real cap, real tfs, Real3 vel, Real3 gradC, real divR) {
+  return shiftingDisplacement(shiftingCoefficient(0, A, h, dt, vel, 0, 0, 1), cap, tfs, gradC, divR);
+}
+
+TEST(Shifting, PstCoefficientUsesTheGlobalVelocityScale) {
+  // D = CFL Ma (2h)^2 with Ma = velMax / c0, independent of the particle's own velocity
+  // (exact to rounding: relative 1e-14).
+  const real h = 0.02, cfl = 0.2, vmax = 1.5, c0 = 15;
+  const real expect = cfl * (vmax / c0) * 4 * h * h;
+  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, Real3{}, cfl, vmax, c0), expect, 1e-14 * expect);
+  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, make3(3, 0, 0), cfl, vmax, c0), expect, 1e-14 * expect);
+}
+
 TEST(Shifting, ZeroAtFreeSurface) {
   const Real3 vel = make3(1, 0, 0), gradC = make3(2, 3, -1);
   // divR below the threshold: exactly zero (a branch, no arithmetic).
-  const Real3 d = shiftingDisplacement(2, 0.01, 1e-3, 1e-3, 1.5, vel, gradC, 1.4999);
+  const Real3 d = fickian(2, 0.01, 1e-3, 1e-3, 1.5, vel, gradC, 1.4999);
   EXPECT_EQ(d.x, 0.0);
   EXPECT_EQ(d.y, 0.0);
   EXPECT_EQ(d.z, 0.0);
   // At and above the threshold it is active.
-  EXPECT_GT(norm(shiftingDisplacement(2, 0.01, 1e-3, 1e-3, 1.5, vel, gradC, 1.5)), 0.0);
-  EXPECT_GT(norm(shiftingDisplacement(2, 0.01, 1e-3, 1e-3, 1.5, vel, gradC, 2.0)), 0.0);
+  EXPECT_GT(norm(fickian(2, 0.01, 1e-3, 1e-3, 1.5, vel, gradC, 1.5)), 0.0);
+  EXPECT_GT(norm(fickian(2, 0.01, 1e-3, 1e-3, 1.5, vel, gradC, 2.0)), 0.0);
 }
 
 TEST(Shifting, MagnitudeDirectionAndCap) {
@@ -239,7 +253,7 @@ TEST(Shifting, MagnitudeDirectionAndCap) {
   const Real3 gradC = make3(3, 0, -4);    // |gradC| = 5
   // Uncapped: -A h |v| dt gradC (relative 1e-14: a handful of multiplications).
   const real big = 1.0;
-  const Real3 d = shiftingDisplacement(A, h, dt, big, tfs, vel, gradC, 2.5);
+  const Real3 d = fickian(A, h, dt, big, tfs, vel, gradC, 2.5);
   const real s = -A * h * 0.5 * dt;
   EXPECT_NEAR(d.x, s * 3, 1e-14 * std::fabs(s * 3));
   EXPECT_NEAR(d.y, 0.0, 1e-20);
@@ -249,17 +263,17 @@ TEST(Shifting, MagnitudeDirectionAndCap) {
 
   // Capped: uncapped magnitude is A h |v| dt |gradC| = 1.2e-5; cap at 1e-6.
   const real cap = 1e-6;
-  const Real3 c = shiftingDisplacement(A, h, dt, cap, tfs, vel, gradC, 2.5);
+  const Real3 c = fickian(A, h, dt, cap, tfs, vel, gradC, 2.5);
   EXPECT_NEAR(norm(c), cap, 1e-14 * cap);
   EXPECT_NEAR(dot(c, gradC) / (norm(c) * norm(gradC)), -1.0, 1e-14);
   // Cap just below the uncapped magnitude (1.2e-5): still capped.
-  const Real3 c2 = shiftingDisplacement(A, h, dt, 1.1e-5, tfs, vel, gradC, 2.5);
+  const Real3 c2 = fickian(A, h, dt, 1.1e-5, tfs, vel, gradC, 2.5);
   EXPECT_NEAR(norm(c2), 1.1e-5, 1e-14 * 1.1e-5);
   // Below the cap the value is untouched.
-  const Real3 u = shiftingDisplacement(A, h, dt, 2e-5, tfs, vel, gradC, 2.5);
+  const Real3 u = fickian(A, h, dt, 2e-5, tfs, vel, gradC, 2.5);
   EXPECT_NEAR(norm(u), A * h * 0.5 * dt * 5, 1e-14 * A * h * 0.5 * dt * 5);
   // No velocity, no shift (exact).
-  EXPECT_EQ(norm(shiftingDisplacement(A, h, dt, cap, tfs, Real3{}, gradC, 2.5)), 0.0);
+  EXPECT_EQ(norm(fickian(A, h, dt, cap, tfs, Real3{}, gradC, 2.5)), 0.0);
 }
 
 }  // namespace
