@@ -115,6 +115,26 @@ void logCase(RunContext& rc) {
   for (const std::string& w : rc.report.warnings) rc.log.warn(w);
 }
 
+std::size_t fluidNow(const std::vector<Subdomain*>& sds) {
+  std::size_t n = 0;
+  for (Subdomain* s : sds) n += s->fluidCount();
+  return n;
+}
+
+/// A blow-up shows as fluid leaving in bulk: stop when the excluded fraction passes PartsOutMax
+/// (DualSPHysics' key, default 1), or when one global step loses more than 5% of the fluid.
+void checkExclusions(const RunContext& rc, std::size_t fluid0, std::uint64_t thisStep, std::size_t fluidLeft) {
+  const double limit = rc.c.params.partsOutMax * static_cast<double>(fluid0);
+  if (fluidLeft == 0 || static_cast<double>(rc.report.excludedTotal) > limit)
+    throw InstabilityError(std::to_string(rc.report.excludedTotal) + " of " + std::to_string(fluid0) +
+                           " fluid particles excluded, more than PartsOutMax = " +
+                           std::to_string(rc.c.params.partsOutMax) + " (see excluded in run.json)");
+  if (thisStep > 10 && static_cast<double>(thisStep) > 0.05 * static_cast<double>(fluidLeft + thisStep))
+    throw InstabilityError(std::to_string(thisStep) + " fluid particles excluded in one step (more than 5% of " +
+                           std::to_string(fluidLeft + thisStep) +
+                           "): the run has blown up; reduce CFLnumber or DtFixed, or check the case");
+}
+
 int loop(RunContext& rc) {
   const auto wall0 = Clock::now();
   Driver& drv = *rc.solver.driver;
@@ -133,10 +153,10 @@ int loop(RunContext& rc) {
   try {
     if (frames.due(drv.time()) && drv.time() < timeMax) output();
     while (drv.time() < timeMax) {
+      const std::uint64_t excludedBefore = rc.report.excludedTotal;
       drv.advance();
       rc.collectExcluded();
-      if (rc.report.excludedTotal >= fluid0)
-        throw InstabilityError("every fluid particle has been excluded (see excluded in run.json)");
+      checkExclusions(rc, fluid0, rc.report.excludedTotal - excludedBefore, fluidNow(rc.sds));
       if (frames.due(drv.time())) output();
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - lastProgress).count() >= rc.opt.progressEvery) {

@@ -133,6 +133,7 @@ struct Parameters {
   real timeOut = 0.1;
   real rhopOutMin = 700;
   real rhopOutMax = 1300;
+  real partsOutMax = 1;  // fraction of the fluid that may be excluded before the run stops
   real dtIni = 0;
   real dtMin = 0;
   real dtFixed = 0;

@@ -595,6 +595,11 @@ void CaseReader::readParameter(const XMLElement* e) {
       {"WallNoSlip", [&] { p.wallNoSlip = integer(0, 1) == 1; }},  // VRSPH extension
       {"BackgroundPressure", [&] { p.backgroundPressure = nonNeg(); }},  // VRSPH extension
       {"ShiftingModel", [&] { p.shiftModel = integer(0, 1); }},           // VRSPH extension
+      {"PartsOutMax",
+       [&] {
+         p.partsOutMax = nonNeg();
+         if (p.partsOutMax > 1) r_.fail(e, "PartsOutMax is a fraction of the fluid particles, in [0, 1]");
+       }},
       {"DensityDT", [&] { p.densityDT = static_cast<DensityDiffusionType>(integer(0, 3)); }},
       {"DensityDTvalue", [&] { p.densityDTValue = nonNeg(); }},
       {"DeltaSPH",  // DualSPHysics 4 spelling of Molteni-Colagrossi diffusion
@@ -637,7 +642,7 @@ void CaseReader::readParameter(const XMLElement* e) {
   static const char* const kHarmless[] = {"SavePosDouble", "PosDouble",      "WrnPartsOut",  "SlipMode",
                                           "NoPenetration", "MdbcFastSingle", "MdbcThreshold"};
   static const char* const kIgnored[] = {
-      "RigidAlgorithm",  "FtPause",         "FtIgnoreRadius",  "DtAllParticles",  "PartsOutMax",
+      "RigidAlgorithm",  "FtPause",         "FtIgnoreRadius",  "DtAllParticles",
       "MinFluidStop",    "NstepsBreak",     "SvTimers",        "DomainFixed",     "DomainFixedXmin",
       "DomainFixedXmax", "DomainFixedYmin", "DomainFixedYmax", "DomainFixedZmin", "DomainFixedZmax"};
   if (const auto it = keys.find(key); it != keys.end()) {

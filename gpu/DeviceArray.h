@@ -1,0 +1,78 @@
+// The GPU backend's one array type: a typed buffer in device memory (structure of arrays, one
+// DeviceArray per field). Plain C++: the CUDA calls live in DeviceArray.cu, so host code that
+// holds a GpuSubdomain needs no CUDA header.
+#pragma once
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace vrsph::gpu {
+
+void* deviceAlloc(std::size_t bytes);  // throws std::runtime_error naming the size and the CUDA error
+void deviceFree(void* p) noexcept;
+void copyHostToDevice(void* dst, const void* src, std::size_t bytes);
+void copyDeviceToHost(void* dst, const void* src, std::size_t bytes);
+void copyDeviceToDevice(void* dst, const void* src, std::size_t bytes);
+void deviceZero(void* p, std::size_t bytes);
+
+template <class T>
+class DeviceArray {
+ public:
+  DeviceArray() = default;
+  explicit DeviceArray(std::size_t n) { resize(n); }
+  explicit DeviceArray(const std::vector<T>& host) { upload(host); }
+  ~DeviceArray() { deviceFree(p_); }
+  DeviceArray(const DeviceArray&) = delete;
+  DeviceArray& operator=(const DeviceArray&) = delete;
+  DeviceArray(DeviceArray&& o) noexcept { swap(o); }
+  DeviceArray& operator=(DeviceArray&& o) noexcept {
+    swap(o);
+    return *this;
+  }
+
+  T* data() { return static_cast<T*>(p_); }
+  const T* data() const { return static_cast<const T*>(p_); }
+  std::size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+
+  /// New size; the first min(old, new) elements are kept. Shrinking keeps the allocation.
+  void resize(std::size_t n) {
+    if (n > cap_) {
+      void* q = deviceAlloc(n * sizeof(T));
+      if (n_ > 0) copyDeviceToDevice(q, p_, n_ * sizeof(T));
+      deviceFree(p_);
+      p_ = q;
+      cap_ = n;
+    }
+    n_ = n;
+  }
+  void zero() {
+    if (n_ > 0) deviceZero(p_, n_ * sizeof(T));
+  }
+  void upload(const std::vector<T>& host) {
+    n_ = 0;  // nothing to keep
+    resize(host.size());
+    if (n_ > 0) copyHostToDevice(p_, host.data(), n_ * sizeof(T));
+  }
+  std::vector<T> download() const {
+    std::vector<T> host(n_);
+    if (n_ > 0) copyDeviceToHost(host.data(), p_, n_ * sizeof(T));
+    return host;
+  }
+  void copyFrom(const DeviceArray& o) {
+    n_ = 0;
+    resize(o.n_);
+    if (n_ > 0) copyDeviceToDevice(p_, o.p_, n_ * sizeof(T));
+  }
+  void swap(DeviceArray& o) noexcept {
+    std::swap(p_, o.p_);
+    std::swap(n_, o.n_);
+    std::swap(cap_, o.cap_);
+  }
+
+ private:
+  void* p_ = nullptr;
+  std::size_t n_ = 0, cap_ = 0;
+};
+
+}  // namespace vrsph::gpu

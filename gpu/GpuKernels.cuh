@@ -1,0 +1,44 @@
+// Small generic kernels of the GPU backend: gather by a permutation and order-keeping compaction.
+#pragma once
+#include "gpu/DeviceArray.h"
+#include "gpu/GpuCheck.cuh"
+
+namespace vrsph::gpu {
+
+template <class T>
+__global__ void gatherKernel(int n, const int* __restrict__ perm, const T* __restrict__ in, T* __restrict__ out) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) out[i] = in[perm[i]];
+}
+
+/// a <- a[perm] (n = perm's size), using scratch as the second buffer (swapped in).
+template <class T>
+void gather(const int* perm, int n, DeviceArray<T>& a, DeviceArray<T>& scratch) {
+  scratch.resize(n);
+  if (n > 0) {
+    gatherKernel<<<blocksFor(n), kBlock>>>(n, perm, a.data(), scratch.data());
+    VRSPH_CUDA_LAUNCHED(gatherKernel);
+  }
+  a.swap(scratch);
+}
+
+template <class T>
+__global__ void compactKernel(int n, const int* __restrict__ keep, const int* __restrict__ dst,
+                              const T* __restrict__ in, T* __restrict__ out) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n && keep[i]) out[dst[i]] = in[i];
+}
+
+/// Keeps the entries i with keep[i] != 0, in order; dst is the exclusive sum of keep and
+/// kept the number of them.
+template <class T>
+void compact(const int* keep, const int* dst, int n, int kept, DeviceArray<T>& a, DeviceArray<T>& scratch) {
+  scratch.resize(kept);
+  if (n > 0) {
+    compactKernel<<<blocksFor(n), kBlock>>>(n, keep, dst, a.data(), scratch.data());
+    VRSPH_CUDA_LAUNCHED(compactKernel);
+  }
+  a.swap(scratch);
+}
+
+}  // namespace vrsph::gpu
