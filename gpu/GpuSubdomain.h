@@ -1,0 +1,97 @@
+// The CUDA backend of one subdomain, the GPU twin of cpu/CpuSubdomain: the same phases calling
+// the same host-device physics, one thread per particle. Particle data stays on the device between
+// steps; within a step only a few scalars cross to the host (the exclusion count at COR and the
+// stability maxima when the driver asks for the time step). snapshot/saveState/loadState copy
+// to and from the host, so writers and checkpoints are those of the CPU backend.
+// Plain C++ header (no CUDA types): the app includes it without nvcc.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "case/ParticleSet.h"
+#include "core/SolverOptions.h"
+#include "core/Subdomain.h"
+#include "gpu/DeviceArray.h"
+#include "gpu/GpuCellSort.h"
+#include "gpu/GpuInteraction.h"
+
+namespace vrsph::gpu {
+
+class GpuSubdomain : public Subdomain {
+ public:
+  /// Throws std::runtime_error when no usable CUDA device is found or the feature combination
+  /// is not compiled in.
+  GpuSubdomain(int index, const SimParams& params, const SolverOptions& options, const ParticleSet& particles);
+
+  int index() const override { return index_; }
+  const SimParams& params() const override { return p_; }
+  int stages() const override { return opt_.integrator == Integrator::Symplectic ? 2 : 1; }
+
+  void interact(Phase phase) override;
+  void predict(real dt) override;
+  void correct(real dt, double tEnd) override;
+
+  StabilityCriteria criteria() const override;
+  void resetCriteria() override;
+
+  std::size_t particleCount() const override { return bPos_.size() + pos_.size(); }
+  std::size_t fluidCount() const override { return pos_.size(); }
+  std::uint64_t takePairCount() override;
+  std::vector<ExcludedParticle> takeExcluded() override;
+
+  SnapshotData snapshot(double time, std::int64_t step) const override;
+  SubdomainState saveState() const override;
+  void loadState(const SubdomainState& s) override;
+
+  /// Count neighbour pairs at each interaction (a separate pass; for benchmarks).
+  void setPairCounting(bool on) { countPairs_ = on; }
+
+ private:
+  void sortFluid();
+  void computePressure();
+  void excludeAndWrap(double tEnd, const char* finiteCheck);
+  [[noreturn]] void reportNonFinite(const char* where) const;
+  void sortBoundary(bool applyOrder);
+  InteractionView view() const;
+
+  int index_;
+  SimParams p_;
+  SolverOptions opt_;
+  GridView grid_;  // geometry only; device pointers are set per interaction
+  InteractionLauncher launch_ = nullptr;
+
+  // Boundary particles: fixed, sorted by cell once.
+  DeviceArray<Real3> bPos_, bVel_, bViscVel_;
+  DeviceArray<real> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
+  DeviceArray<std::int32_t> bMk_;
+  DeviceArray<std::uint32_t> bId_;
+  DeviceArray<int> bCellStart_;
+
+  // Fluid particles, re-sorted by cell at every IP.
+  DeviceArray<Real3> pos_, vel_, pos0_, vel0_, ace_, velM1_;
+  DeviceArray<real> rho_, rho0_, press_, drho_, viscDt_, rhoM1_;
+  DeviceArray<Real3> gradC_;  // shifting only
+  DeviceArray<real> divR_;    // shifting only
+  DeviceArray<std::int32_t> mk_;
+  DeviceArray<std::uint32_t> id_;
+  GpuCellSort sort_;
+  DeviceArray<Real3> scratch3_;
+  DeviceArray<real> scratchR_;
+  DeviceArray<std::int32_t> scratchI_;
+  DeviceArray<std::uint32_t> scratchU_;
+
+  // Stability maxima: per particle, then reduced (CUB) into the running maximum crit_.
+  DeviceArray<StabilityCriteria> critParticle_, critStep_, crit_;
+  // Exclusion: per-particle reason, keep flags and their exclusive sum, and the counts
+  // {non-finite, excluded} read back at COR.
+  DeviceArray<int> why_, keep_, dst_, counts_;
+  DeviceArray<unsigned long long> pairCounter_;
+  DeviceArray<unsigned char> temp_;  // CUB temporary storage
+
+  std::int64_t stepCount_ = 0;
+  bool countPairs_ = false;
+  std::uint64_t excludedCount_ = 0;
+  std::vector<ExcludedParticle> excluded_;
+};
+
+}  // namespace vrsph::gpu
