@@ -89,7 +89,7 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<unsigned char> temp_;  // CUB temporary storage
 
   std::int64_t stepCount_ = 0;
-  bool countPairs_ = false;
+  bool countPairs_ = false, pairsCounted_ = false;
   std::uint64_t excludedCount_ = 0;
   std::vector<ExcludedParticle> excluded_;
 };

@@ -18,5 +18,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DVRSPH_WERROR=ON "$@"
+# The GPU backend builds when nvcc is found; CUDA's default location is often not on PATH.
+cuda_args=()
+if ! command -v nvcc >/dev/null 2>&1 && [ -x /usr/local/cuda/bin/nvcc ]; then
+  cuda_args+=(-DCMAKE_CUDA_COMPILER=/usr/local/cuda/bin/nvcc)
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DVRSPH_WERROR=ON "${cuda_args[@]}" "$@"
 cmake --build build -j"$(nproc)"

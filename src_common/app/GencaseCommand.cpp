@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/RunCommand.h"
+#include "app/SolverSetup.h"
 #include "case/CaseError.h"
 #include "case/ParticleGenerator.h"
 #include "case/XmlCaseReader.h"
@@ -73,7 +74,7 @@ int infoCommand() {
             << "  precision:      " << (sizeof(real) == 8 ? "double" : "single") << "\n"
             << "  OpenMP threads: " << omp_get_max_threads() << "\n"
             << "  VTK output:     " << (vtkAvailable() ? "yes (.vtp + .pvd)" : "no (own .vrs snapshots)") << "\n"
-            << "  GPU backend:    not built in this version\n";
+            << "  GPU backend:    " << gpuBackendStatus() << "\n";
   return 0;
 }
 

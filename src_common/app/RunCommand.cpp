@@ -110,7 +110,7 @@ void logCase(RunContext& rc) {
   m << "case " << rc.c.name << ": " << rc.c.dim << "D, dp " << rc.c.dp << ", h " << p.h << ", particles "
     << rc.g.particles.size() << " (" << rc.g.particles.nBound << " bound, " << rc.g.particles.nFluid()
     << " fluid), c0 " << p.c0 << ", B " << p.B << ", TimeMax " << rc.c.params.timeMax << ", threads "
-    << omp_get_max_threads();
+    << omp_get_max_threads() << ", backend " << (rc.opt.gpu ? "GPU (CUDA)" : "CPU");
   rc.log.info(m.str());
   for (const std::string& w : rc.report.warnings) rc.log.warn(w);
 }
@@ -220,7 +220,8 @@ int runCommand(const RunOptions& opt) {
         if (std::find(rc.report.warnings.begin(), rc.report.warnings.end(), w) == rc.report.warnings.end())
           rc.report.warnings.push_back(w);
     logCase(rc);
-    rc.solver = makeCpuSolver(rc.c, rc.g);
+    rc.solver = makeSolver(rc.c, rc.g, opt.gpu);
+    if (opt.gpu) rc.log.info("GPU backend: " + gpuBackendStatus());
     for (auto& s : rc.solver.subdomains) rc.sds.push_back(s.get());
     return loop(rc);
   } catch (const CaseError& e) {

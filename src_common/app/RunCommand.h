@@ -14,9 +14,11 @@ struct RunOptions {
   double checkpointEvery = 600;  // wall seconds between checkpoints (one is always written at the end)
   double progressEvery = 5;      // wall seconds between progress lines
   bool quiet = false;
+  bool gpu = false;              // the CUDA backend instead of the CPU one
 };
 
-/// Exit codes: 0 done, 2 bad case, 3 unstable run, 4 I/O or internal error.
+/// Exit codes: 0 done, 2 bad case, 3 unstable run, 4 I/O or internal error (or --gpu without a
+/// usable CUDA device).
 int runCommand(const RunOptions& o);
 int gencaseCommand(const std::string& caseFile, const std::string& outDir);
 int infoCommand();

@@ -1,8 +1,13 @@
 #include "app/SolverSetup.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "cpu/CpuSubdomain.h"
+#ifdef VRSPH_HAVE_CUDA
+#include "gpu/GpuDevice.h"
+#include "gpu/GpuSubdomain.h"
+#endif
 
 namespace vrsph {
 
@@ -30,13 +35,55 @@ DriverConfig driverConfigFor(const CaseDef& c, const SimParams& p) {
   return d;
 }
 
-Solver makeCpuSolver(const CaseDef& c, const GeneratedCase& g) {
-  Solver s;
-  s.subdomains.push_back(std::make_unique<CpuSubdomain>(0, g.params, solverOptionsFor(c), g.particles));
+namespace {
+Solver withDriver(Solver s, const CaseDef& c, const GeneratedCase& g) {
   std::vector<Subdomain*> raw;
   for (auto& sd : s.subdomains) raw.push_back(sd.get());
   s.driver = std::make_unique<Driver>(raw, nullptr, driverConfigFor(c, g.params));
   return s;
+}
+}  // namespace
+
+Solver makeCpuSolver(const CaseDef& c, const GeneratedCase& g) {
+  Solver s;
+  s.subdomains.push_back(std::make_unique<CpuSubdomain>(0, g.params, solverOptionsFor(c), g.particles));
+  return withDriver(std::move(s), c, g);
+}
+
+Solver makeGpuSolver(const CaseDef& c, const GeneratedCase& g) {
+#ifdef VRSPH_HAVE_CUDA
+  Solver s;
+  s.subdomains.push_back(std::make_unique<gpu::GpuSubdomain>(0, g.params, solverOptionsFor(c), g.particles));
+  return withDriver(std::move(s), c, g);
+#else
+  (void)c;
+  (void)g;
+  throw std::runtime_error("--gpu: " + gpuUnavailableReason());
+#endif
+}
+
+Solver makeSolver(const CaseDef& c, const GeneratedCase& g, bool gpu) {
+  return gpu ? makeGpuSolver(c, g) : makeCpuSolver(c, g);
+}
+
+std::string gpuUnavailableReason() {
+#ifdef VRSPH_HAVE_CUDA
+  const gpu::DeviceInfo d = gpu::queryDevice();
+  return d.usable ? std::string() : "no usable CUDA device: " + d.reason;
+#else
+  return "this vrsph was built without the CUDA backend (configure with nvcc available, see docs/gpu.md)";
+#endif
+}
+
+std::string gpuBackendStatus() {
+#ifdef VRSPH_HAVE_CUDA
+  const gpu::DeviceInfo d = gpu::queryDevice();
+  if (d.usable) return "built (sm_" + d.builtFor + "), device: " + gpu::describe(d);
+  if (d.count == 0) return "built (sm_" + d.builtFor + "), no CUDA device found (" + d.reason + ")";
+  return "built (sm_" + d.builtFor + "), device " + gpu::describe(d) + " not usable: " + d.reason;
+#else
+  return "not built (configure with nvcc available, see docs/gpu.md)";
+#endif
 }
 
 }  // namespace vrsph

@@ -1,6 +1,7 @@
 // From a case to a ready solver: options, the subdomains of the chosen backend and the driver.
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "case/CaseDef.h"
@@ -21,5 +22,14 @@ struct Solver {
 
 /// The CPU backend; one subdomain per resolution (one for now).
 Solver makeCpuSolver(const CaseDef& c, const GeneratedCase& g);
+/// The CUDA backend (gpu/); throws std::runtime_error when it is not built or finds no usable device.
+Solver makeGpuSolver(const CaseDef& c, const GeneratedCase& g);
+Solver makeSolver(const CaseDef& c, const GeneratedCase& g, bool gpu);
+
+/// Empty when the GPU backend can run here, else why not (for the user).
+std::string gpuUnavailableReason();
+/// One line for `vrsph info`: "built, device: NVIDIA H100 ...", "built, no CUDA device found (...)"
+/// or "not built (configure with nvcc available, see docs/gpu.md)".
+std::string gpuBackendStatus();
 
 }  // namespace vrsph

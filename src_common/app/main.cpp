@@ -1,7 +1,11 @@
 // vrsph: command-line entry point.
 #include <CLI/CLI.hpp>
 
+#include <iostream>
+
 #include "app/RunCommand.h"
+#include "app/ToVtkCommand.h"
+#include "app/SolverSetup.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"VRSPH: variable-resolution SPH with local time stepping"};
@@ -22,19 +26,33 @@ int main(int argc, char** argv) {
   runCmd->add_option("--progress-every", run.progressEvery, "Wall seconds between progress lines")
       ->check(CLI::PositiveNumber);
   runCmd->add_flag("-q,--quiet", run.quiet, "No progress on the console (the log still gets it)");
+  runCmd->add_flag("--gpu", run.gpu, "Run on the CUDA GPU backend (see vrsph info)");
 
   std::string genCase, genOut;
   CLI::App* genCmd = app.add_subcommand("gencase", "Write a case's initial particles for inspection");
   genCmd->add_option("case", genCase, "Case XML file")->required()->check(CLI::ExistingFile);
   genCmd->add_option("-o,--out", genOut, "Output folder")->required();
 
+  std::string tovtkOut;
+  CLI::App* tovtkCmd =
+      app.add_subcommand("tovtk", "Convert a run's own .vrs snapshots to .vtp and parts.pvd (needs VTK)");
+  tovtkCmd->add_option("out", tovtkOut, "Output folder of a run")->required()->check(CLI::ExistingDirectory);
+
   app.add_subcommand("info", "Build features and version");
 
   CLI11_PARSE(app, argc, argv);
   if (runCmd->parsed()) {
     if (timeMax > 0) run.timeMax = timeMax;
+    if (run.gpu) {
+      const std::string why = vrsph::gpuUnavailableReason();
+      if (!why.empty()) {
+        std::cerr << "error: --gpu: " << why << "\n";
+        return 4;
+      }
+    }
     return vrsph::runCommand(run);
   }
   if (genCmd->parsed()) return vrsph::gencaseCommand(genCase, genOut);
+  if (tovtkCmd->parsed()) return vrsph::tovtkCommand(tovtkOut);
   return vrsph::infoCommand();
 }

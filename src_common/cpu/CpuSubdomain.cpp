@@ -89,9 +89,9 @@ void CpuSubdomain::computePressure() {
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
-  for (int i = 0; i < nf; ++i) press_[i] = taitPressure(rho_[i], p_.rho0, p_.B, p_.gamma) + p_.pBackground;
+  for (int i = 0; i < nf; ++i) press_[i] = momentumPressure(rho_[i], p_.rho0, p_.B, p_.gamma, p_.pBackground);
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
-  for (int i = 0; i < nb; ++i) bPress_[i] = taitPressure(bRho_[i], p_.rho0, p_.B, p_.gamma) + p_.pBackground;
+  for (int i = 0; i < nb; ++i) bPress_[i] = momentumPressure(bRho_[i], p_.rho0, p_.B, p_.gamma, p_.pBackground);
 }
 
 void CpuSubdomain::predict(real dt) {
@@ -109,7 +109,7 @@ void CpuSubdomain::predict(real dt) {
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
     for (int i = 0; i < nb; ++i) {
       bRho0_[i] = bRho_[i];
-      bRho_[i] = std::max(rhoMinBound, bRho0_[i] + real(0.5) * dt * bDrho_[i]);
+      bRho_[i] = wallDensityPredict(dt, bRho0_[i], bDrho_[i], rhoMinBound);
     }
     return;
   }
@@ -119,11 +119,7 @@ void CpuSubdomain::predict(real dt) {
   for (int i = 0; i < nf; ++i)
     verletUpdate(dt, euler, ace_[i], drho_[i], pos_[i], vel_[i], rho_[i], velM1_[i], rhoM1_[i]);
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
-  for (int i = 0; i < nb; ++i) {
-    const real rhoN = bRho_[i];
-    bRho_[i] = std::max(rhoMinBound, (euler ? rhoN : bRhoM1_[i]) + (euler ? dt : 2 * dt) * bDrho_[i]);
-    bRhoM1_[i] = rhoN;
-  }
+  for (int i = 0; i < nb; ++i) wallDensityVerlet(dt, euler, bDrho_[i], rhoMinBound, bRho_[i], bRhoM1_[i]);
   ++stepCount_;
   checkFinite("Verlet update");
 }
@@ -147,7 +143,7 @@ void CpuSubdomain::correct(real dt, double tEnd) {
   }
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
   for (int i = 0; i < nb; ++i)
-    bRho_[i] = std::max(p_.rho0, symplecticDensity(dt, bRho0_[i], bRho_[i], bDrho_[i]));
+    bRho_[i] = wallDensityCorrect(dt, bRho0_[i], bRho_[i], bDrho_[i], p_.rho0);
   ++stepCount_;
   checkFinite("symplectic corrector");
   excludeAndWrap(tEnd);

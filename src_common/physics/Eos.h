@@ -16,6 +16,11 @@ VRSPH_HD real taitPressure(real rho, real rho0, real B, real gamma) {
   return B * (std::pow(x, gamma) - 1);
 }
 
+/// The pressure the momentum equation uses: the EOS plus the case's background pressure.
+VRSPH_HD real momentumPressure(real rho, real rho0, real B, real gamma, real pBackground) {
+  return taitPressure(rho, rho0, B, gamma) + pBackground;
+}
+
 VRSPH_HD real taitDensity(real p, real rho0, real B, real gamma) {
   return rho0 * std::pow(1 + p / B, 1 / gamma);
 }

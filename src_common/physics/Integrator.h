@@ -28,6 +28,25 @@ VRSPH_HD void symplecticCorrect(real dt, Real3 pos0, Real3 vel0, real rho0, Real
   vel = velNew;
 }
 
+/// Wall particles (DBC) only integrate density, floored at rhoMin (rho0) so that walls never
+/// pull fluid in. v < lo ? lo : v keeps a NaN visible.
+VRSPH_HD real floorAt(real v, real lo) { return v < lo ? lo : v; }
+
+VRSPH_HD real wallDensityPredict(real dt, real rho0, real drho, real rhoMin) {
+  return floorAt(rho0 + real(0.5) * dt * drho, rhoMin);
+}
+
+VRSPH_HD real wallDensityCorrect(real dt, real rho0, real rhoHalf, real drhoHalf, real rhoMin) {
+  return floorAt(symplecticDensity(dt, rho0, rhoHalf, drhoHalf), rhoMin);
+}
+
+/// Verlet density of a wall particle; rhoM1 takes the value at t^n.
+VRSPH_HD void wallDensityVerlet(real dt, bool eulerStep, real drho, real rhoMin, real& rho, real& rhoM1) {
+  const real rhoN = rho;
+  rho = floorAt((eulerStep ? rhoN : rhoM1) + (eulerStep ? dt : 2 * dt) * drho, rhoMin);
+  rhoM1 = rhoN;
+}
+
 /// Verlet (DualSPHysics form): leapfrog over two steps, with a plain Euler step every
 /// VerletSteps to damp the odd-even decoupling. velM1/rhoM1 hold the values at t^{n-1}.
 VRSPH_HD void verletUpdate(real dt, bool eulerStep, Real3 ace, real drho, Real3& pos, Real3& vel, real& rho,

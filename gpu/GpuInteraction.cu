@@ -1,0 +1,148 @@
+// The interaction phases (IP, IC) of the GPU backend: sort at IP, pressure, the instantiated
+// interaction launch chosen once at construction, and the stability maxima reduced on the device.
+#include <cub/device/device_reduce.cuh>
+
+#include <string>
+
+#include "core/FeatureDispatch.h"
+#include "gpu/GpuCheck.cuh"
+#include "gpu/GpuSubdomain.h"
+#include "physics/Eos.h"
+
+namespace vrsph::gpu {
+
+namespace {
+
+struct MaxCriteria {
+  __host__ __device__ StabilityCriteria operator()(const StabilityCriteria& a, const StabilityCriteria& b) const {
+    StabilityCriteria c;
+    c.aceMax = a.aceMax < b.aceMax ? b.aceMax : a.aceMax;  // std::max's choice, as the CPU reduction
+    c.viscDtMax = a.viscDtMax < b.viscDtMax ? b.viscDtMax : a.viscDtMax;
+    c.velMax = a.velMax < b.velMax ? b.velMax : a.velMax;
+    return c;
+  }
+};
+
+/// The running maximum since the last reset: crit = max(crit, step).
+__global__ void mergeCriteriaKernel(StabilityCriteria* crit, const StabilityCriteria* step) {
+  *crit = MaxCriteria{}(*crit, *step);
+}
+
+__global__ void pressureKernel(int n, const real* __restrict__ rho, real* __restrict__ press, real rho0, real B,
+                               real gamma, real pBackground) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) press[i] = momentumPressure(rho[i], rho0, B, gamma, pBackground);
+}
+
+__global__ void pairCountKernel(InteractionView v, int n, unsigned long long* counter) {
+  const int a = blockIdx.x * blockDim.x + threadIdx.x;
+  if (a >= n) return;
+  unsigned long long c = 0;
+  auto count = [&](int, Real3, real r2) { c += r2 > 0; };
+  forEachNeighbour(v.fluidGrid, v.fluidGrid.pos[a], count);
+  if (v.bound.count > 0) forEachNeighbour(v.boundGrid, v.fluidGrid.pos[a], count);
+  atomicAdd(counter, c);
+}
+
+const char* kernelName(KernelType k) { return k == KernelType::Wendland ? "Wendland" : "Cubic"; }
+const char* viscoName(ViscoType v) {
+  return v == ViscoType::None ? "None" : (v == ViscoType::Artificial ? "Artificial" : "Laminar");
+}
+
+}  // namespace
+
+InteractionLauncher selectInteraction(const SolverOptions& o) {
+  InteractionLauncher fn = nullptr;
+  dispatchFeatures(o.kernel, o.visco, o.ddt, o.shifting, [&](auto f) { fn = &launchInteraction<decltype(f)>; });
+  if (!fn)
+    throw std::runtime_error(std::string("GPU backend: no interaction kernel for kernel ") + kernelName(o.kernel) +
+                             ", viscosity " + viscoName(o.visco));
+  return fn;
+}
+
+void launchPairCount(const InteractionView& v, int nFluid, unsigned long long* counter) {
+  if (nFluid == 0) return;
+  pairCountKernel<<<blocksFor(nFluid), kBlock>>>(v, nFluid, counter);
+  VRSPH_CUDA_LAUNCHED(pairCountKernel);
+}
+
+InteractionView GpuSubdomain::view() const {
+  InteractionView v;
+  v.params = p_;
+  v.fluidGrid = grid_;
+  v.fluidGrid.cellStart = sort_.cellStart();
+  v.fluidGrid.pos = pos_.data();
+  v.fluid = ParticleFields{vel_.data(), rho_.data(), press_.data(), static_cast<int>(pos_.size())};
+  v.boundGrid = grid_;
+  v.boundGrid.cellStart = bCellStart_.data();
+  v.boundGrid.pos = bPos_.data();
+  v.bound = ParticleFields{bVel_.data(), bRho_.data(), bPress_.data(), static_cast<int>(bPos_.size()),
+                           bViscVel_.data()};
+  return v;
+}
+
+void GpuSubdomain::computePressure() {
+  const int nf = static_cast<int>(pos_.size());
+  const int nb = static_cast<int>(bPos_.size());
+  if (nf > 0) {
+    pressureKernel<<<blocksFor(nf), kBlock>>>(nf, rho_.data(), press_.data(), p_.rho0, p_.B, p_.gamma, p_.pBackground);
+    VRSPH_CUDA_LAUNCHED(pressureKernel);
+  }
+  if (nb > 0) {
+    pressureKernel<<<blocksFor(nb), kBlock>>>(nb, bRho_.data(), bPress_.data(), p_.rho0, p_.B, p_.gamma,
+                                              p_.pBackground);
+    VRSPH_CUDA_LAUNCHED(pressureKernel);
+  }
+}
+
+void GpuSubdomain::interact(Phase phase) {
+  if (phase == Phase::IP) sortFluid();
+  computePressure();
+  const int nf = static_cast<int>(pos_.size());
+  InteractionArgs a;
+  a.view = view();
+  a.out = FluidDerivatives{ace_.data(), drho_.data(), viscDt_.data(), nullptr, nullptr};
+  if (opt_.shifting) {
+    a.out.gradC = gradC_.data();
+    a.out.divR = divR_.data();
+  }
+  a.boundDrho = bDrho_.data();
+  a.boundViscVel = bViscVel_.data();
+  a.crit = critParticle_.data();
+  a.nFluid = nf;
+  a.nBound = static_cast<int>(bPos_.size());
+  launch_(a);
+  if (nf > 0) {
+    std::size_t bytes = 0;
+    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, critParticle_.data(), critStep_.data(), nf,
+                                               MaxCriteria{}, StabilityCriteria{}));
+    if (bytes > temp_.size()) temp_.resize(bytes);
+    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(temp_.data(), bytes, critParticle_.data(), critStep_.data(), nf,
+                                               MaxCriteria{}, StabilityCriteria{}));
+    mergeCriteriaKernel<<<1, 1>>>(crit_.data(), critStep_.data());
+    VRSPH_CUDA_LAUNCHED(mergeCriteriaKernel);
+  }
+  if (countPairs_) {
+    launchPairCount(a.view, nf, pairCounter_.data());
+    pairsCounted_ = true;
+  }
+}
+
+StabilityCriteria GpuSubdomain::criteria() const {
+  StabilityCriteria c;
+  copyDeviceToHost(&c, crit_.data(), sizeof c);
+  return c;
+}
+
+void GpuSubdomain::resetCriteria() { crit_.zero(); }
+
+std::uint64_t GpuSubdomain::takePairCount() {
+  if (!pairsCounted_) return 0;  // no copy back unless a count ran
+  pairsCounted_ = false;
+  unsigned long long n = 0;
+  copyDeviceToHost(&n, pairCounter_.data(), sizeof n);
+  pairCounter_.zero();
+  return n;
+}
+
+}  // namespace vrsph::gpu

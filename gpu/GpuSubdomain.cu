@@ -1,0 +1,227 @@
+// Construction, the per-step sort and the integrator phases (PRE, COR) of the GPU backend. The
+// per-particle updates call physics/Integrator.h, as the CPU backend does.
+#include "gpu/GpuSubdomain.h"
+
+#include <stdexcept>
+
+#include "core/GridGeometry.h"
+#include "gpu/GpuCheck.cuh"
+#include "gpu/GpuDevice.h"
+#include "gpu/GpuKernels.cuh"
+#include "physics/Integrator.h"
+
+namespace vrsph::gpu {
+
+namespace {
+
+template <class T>
+std::vector<T> slice(const std::vector<T>& a, std::size_t from, std::size_t to) {
+  return std::vector<T>(a.begin() + from, a.begin() + to);
+}
+
+__global__ void predictSymplecticKernel(int n, real dt, Real3* __restrict__ pos, Real3* __restrict__ vel,
+                                        real* __restrict__ rho, Real3* __restrict__ pos0, Real3* __restrict__ vel0,
+                                        real* __restrict__ rho0, const Real3* __restrict__ ace,
+                                        const real* __restrict__ drho) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  pos0[i] = pos[i];
+  vel0[i] = vel[i];
+  rho0[i] = rho[i];
+  symplecticPredict(dt, pos0[i], vel0[i], rho0[i], ace[i], drho[i], pos[i], vel[i], rho[i]);
+}
+
+__global__ void predictBoundSymplecticKernel(int n, real dt, real rhoMin, real* __restrict__ rho,
+                                             real* __restrict__ rho0, const real* __restrict__ drho) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  rho0[i] = rho[i];
+  rho[i] = wallDensityPredict(dt, rho0[i], drho[i], rhoMin);
+}
+
+__global__ void verletKernel(int n, real dt, bool euler, Real3* __restrict__ pos, Real3* __restrict__ vel,
+                             real* __restrict__ rho, Real3* __restrict__ velM1, real* __restrict__ rhoM1,
+                             const Real3* __restrict__ ace, const real* __restrict__ drho) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) verletUpdate(dt, euler, ace[i], drho[i], pos[i], vel[i], rho[i], velM1[i], rhoM1[i]);
+}
+
+__global__ void verletBoundKernel(int n, real dt, bool euler, real rhoMin, real* __restrict__ rho,
+                                  real* __restrict__ rhoM1, const real* __restrict__ drho) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) wallDensityVerlet(dt, euler, drho[i], rhoMin, rho[i], rhoM1[i]);
+}
+
+/// crit is the device's running maximum (velMax scales the PST shifting coefficient).
+template <bool kShift>
+__global__ void correctKernel(int n, real dt, SimParams p, const StabilityCriteria* __restrict__ crit,
+                              Real3* __restrict__ pos, Real3* __restrict__ vel, real* __restrict__ rho,
+                              const Real3* __restrict__ pos0, const Real3* __restrict__ vel0,
+                              const real* __restrict__ rho0, const Real3* __restrict__ ace,
+                              const real* __restrict__ drho, const Real3* __restrict__ gradC,
+                              const real* __restrict__ divR) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  Real3 d;
+  if constexpr (kShift) {
+    const real D = shiftingCoefficient(p.shiftModel, p.shiftA, p.h, dt, vel[i], p.cfl, crit->velMax, p.c0);
+    d = shiftingDisplacement(D, p.shiftCap, p.shiftTFS, gradC[i], divR[i]);
+  }
+  symplecticCorrect(dt, pos0[i], vel0[i], rho0[i], ace[i], drho[i], d, pos[i], vel[i], rho[i]);
+}
+
+__global__ void correctBoundKernel(int n, real dt, real rhoMin, real* __restrict__ rho, const real* __restrict__ rho0,
+                                   const real* __restrict__ drho) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) rho[i] = wallDensityCorrect(dt, rho0[i], rho[i], drho[i], rhoMin);
+}
+
+}  // namespace
+
+GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptions& options,
+                           const ParticleSet& particles)
+    : index_(index), p_(params), opt_(options), grid_(makeGridGeometry(params)) {
+  const DeviceInfo dev = queryDevice();
+  if (!dev.usable) throw std::runtime_error("GPU backend: no usable CUDA device: " + dev.reason);
+  VRSPH_CUDA_CHECK(cudaSetDevice(0));
+  launch_ = selectInteraction(opt_);  // throws before any allocation if the combination is missing
+  const std::size_t nb = particles.nBound;
+  const std::size_t n = particles.size();
+  bPos_.upload(slice(particles.pos, 0, nb));
+  bVel_.resize(nb);
+  bVel_.zero();
+  bViscVel_.resize(nb);
+  bViscVel_.zero();
+  bRho_.upload(slice(particles.rho, 0, nb));
+  bMk_.upload(slice(particles.mk, 0, nb));
+  bId_.upload(slice(particles.id, 0, nb));
+  pos_.upload(slice(particles.pos, nb, n));
+  vel_.upload(slice(particles.vel, nb, n));
+  rho_.upload(slice(particles.rho, nb, n));
+  mk_.upload(slice(particles.mk, nb, n));
+  id_.upload(slice(particles.id, nb, n));
+  p_.shiftBoundFactor = opt_.shiftWithBound ? 1 : 0;
+
+  sortBoundary(true);  // boundary particles do not move: sorted by cell once
+  bPress_.resize(nb);
+  bDrho_.resize(nb);
+  bDrho_.zero();
+  bRho0_.resize(nb);
+  if (opt_.integrator == Integrator::Verlet) {
+    velM1_.copyFrom(vel_);
+    rhoM1_.copyFrom(rho_);
+    bRhoM1_.copyFrom(bRho_);
+  }
+  critStep_.resize(1);
+  crit_.resize(1);
+  crit_.zero();
+  counts_.resize(2);
+  pairCounter_.resize(1);
+  pairCounter_.zero();
+}
+
+void GpuSubdomain::sortBoundary(bool applyOrder) {
+  const int nb = static_cast<int>(bPos_.size());
+  GpuCellSort bsort;
+  bsort.build(grid_, bPos_.data(), nb);
+  if (applyOrder) {
+    gather(bsort.permutation(), nb, bPos_, scratch3_);
+    gather(bsort.permutation(), nb, bRho_, scratchR_);
+    gather(bsort.permutation(), nb, bMk_, scratchI_);
+    gather(bsort.permutation(), nb, bId_, scratchU_);
+  }
+  bCellStart_ = bsort.takeCellStart();
+}
+
+void GpuSubdomain::sortFluid() {
+  const int n = static_cast<int>(pos_.size());
+  sort_.build(grid_, pos_.data(), n);
+  const int* perm = sort_.permutation();
+  gather(perm, n, pos_, scratch3_);
+  gather(perm, n, vel_, scratch3_);
+  gather(perm, n, rho_, scratchR_);
+  gather(perm, n, mk_, scratchI_);
+  gather(perm, n, id_, scratchU_);
+  if (opt_.integrator == Integrator::Verlet) {
+    gather(perm, n, velM1_, scratch3_);
+    gather(perm, n, rhoM1_, scratchR_);
+  }
+  // Per-step work arrays follow the fluid count; only the features in use are allocated.
+  ace_.resize(n);
+  drho_.resize(n);
+  viscDt_.resize(n);
+  press_.resize(n);
+  critParticle_.resize(n);
+  if (opt_.integrator == Integrator::Symplectic) {
+    pos0_.resize(n);
+    vel0_.resize(n);
+    rho0_.resize(n);
+  }
+  if (opt_.shifting) {
+    gradC_.resize(n);
+    divR_.resize(n);
+  }
+}
+
+void GpuSubdomain::predict(real dt) {
+  const int nf = static_cast<int>(pos_.size());
+  const int nb = static_cast<int>(bPos_.size());
+  const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
+  if (opt_.integrator == Integrator::Symplectic) {
+    if (nf > 0) {
+      predictSymplecticKernel<<<blocksFor(nf), kBlock>>>(nf, dt, pos_.data(), vel_.data(), rho_.data(), pos0_.data(),
+                                                         vel0_.data(), rho0_.data(), ace_.data(), drho_.data());
+      VRSPH_CUDA_LAUNCHED(predictSymplecticKernel);
+    }
+    if (nb > 0) {
+      predictBoundSymplecticKernel<<<blocksFor(nb), kBlock>>>(nb, dt, rhoMinBound, bRho_.data(), bRho0_.data(),
+                                                              bDrho_.data());
+      VRSPH_CUDA_LAUNCHED(predictBoundSymplecticKernel);
+    }
+    return;
+  }
+  // Euler on the first step and every VerletSteps, as the CPU backend.
+  const bool euler = stepCount_ == 0 || (stepCount_ + 1) % opt_.verletSteps == 0;
+  if (nf > 0) {
+    verletKernel<<<blocksFor(nf), kBlock>>>(nf, dt, euler, pos_.data(), vel_.data(), rho_.data(), velM1_.data(),
+                                            rhoM1_.data(), ace_.data(), drho_.data());
+    VRSPH_CUDA_LAUNCHED(verletKernel);
+  }
+  if (nb > 0) {
+    verletBoundKernel<<<blocksFor(nb), kBlock>>>(nb, dt, euler, rhoMinBound, bRho_.data(), bRhoM1_.data(),
+                                                 bDrho_.data());
+    VRSPH_CUDA_LAUNCHED(verletBoundKernel);
+  }
+  ++stepCount_;
+  // The finiteness check of the Verlet update runs with the exclusion pass at COR (nothing runs
+  // in between), saving a host round trip.
+}
+
+void GpuSubdomain::correct(real dt, double tEnd) {
+  if (opt_.integrator == Integrator::Verlet) {  // one-stage integrator: the step ended in PRE
+    excludeAndWrap(tEnd, "Verlet update");
+    return;
+  }
+  const int nf = static_cast<int>(pos_.size());
+  const int nb = static_cast<int>(bPos_.size());
+  if (nf > 0) {
+    if (opt_.shifting) {
+      correctKernel<true><<<blocksFor(nf), kBlock>>>(nf, dt, p_, crit_.data(), pos_.data(), vel_.data(), rho_.data(),
+                                                     pos0_.data(), vel0_.data(), rho0_.data(), ace_.data(),
+                                                     drho_.data(), gradC_.data(), divR_.data());
+    } else {
+      correctKernel<false><<<blocksFor(nf), kBlock>>>(nf, dt, p_, crit_.data(), pos_.data(), vel_.data(),
+                                                      rho_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
+                                                      ace_.data(), drho_.data(), nullptr, nullptr);
+    }
+    VRSPH_CUDA_LAUNCHED(correctKernel);
+  }
+  if (nb > 0) {
+    correctBoundKernel<<<blocksFor(nb), kBlock>>>(nb, dt, p_.rho0, bRho_.data(), bRho0_.data(), bDrho_.data());
+    VRSPH_CUDA_LAUNCHED(correctBoundKernel);
+  }
+  ++stepCount_;
+  excludeAndWrap(tEnd, "symplectic corrector");
+}
+
+}  // namespace vrsph::gpu

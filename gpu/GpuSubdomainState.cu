@@ -1,0 +1,201 @@
+// Exclusion, periodic wrap, the finiteness check, snapshots and checkpoint state of the GPU
+// backend. One pass flags every particle; only two counts come back to the host, and particle
+// data only when a particle leaves (rare) or the state is not finite.
+#include <cub/device/device_scan.cuh>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+#include "core/InstabilityError.h"
+#include "gpu/GpuCheck.cuh"
+#include "gpu/GpuKernels.cuh"
+#include "gpu/GpuSubdomain.h"
+#include "physics/Eos.h"
+
+namespace vrsph::gpu {
+
+namespace {
+
+/// why[i]: -1 not finite, 0 kept, 1 position, 2 rhopmin, 3 rhopmax (the CPU's rules and order);
+/// counts[0] += non-finite, counts[1] += excluded. keep[i] = why[i] == 0.
+__global__ void flagKernel(int n, SimParams p, bool checkFinite, Real3* __restrict__ pos, const Real3* __restrict__ vel,
+                           const real* __restrict__ rho, int* __restrict__ why, int* __restrict__ keep,
+                           int* __restrict__ counts) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  Real3 x = pos[i];
+  if (checkFinite) {
+    const Real3 v = vel[i];
+    const bool ok = isfinite(x.x) && isfinite(x.y) && isfinite(x.z) && isfinite(v.x) && isfinite(v.y) &&
+                    isfinite(v.z) && isfinite(rho[i]);
+    if (!ok) {
+      why[i] = -1;
+      keep[i] = 0;
+      atomicAdd(&counts[0], 1);
+      return;
+    }
+  }
+  int w = 0;
+  bool moved = false;
+  for (int d = 0; d < 3; ++d) {
+    const real lo = component(p.domainMin, d), hi = component(p.domainMax, d);
+    const real c = component(x, d);
+    if (p.periodic[d]) {
+      const real len = hi - lo;
+      if (c < lo || c >= hi) {
+        setComponent(x, d, c - len * floor((c - lo) / len));
+        moved = true;
+      }
+    } else if (c < lo || c > hi) {
+      w = 1;
+    }
+  }
+  if (moved) pos[i] = x;
+  if (!w && rho[i] < p.rhopOutMin) w = 2;
+  if (!w && rho[i] > p.rhopOutMax) w = 3;
+  why[i] = w;
+  keep[i] = w == 0;
+  if (w) atomicAdd(&counts[1], 1);
+}
+
+}  // namespace
+
+void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck) {
+  const int nf = static_cast<int>(pos_.size());
+  if (nf == 0) return;
+  why_.resize(nf);
+  keep_.resize(nf);
+  dst_.resize(nf);
+  counts_.zero();
+  flagKernel<<<blocksFor(nf), kBlock>>>(nf, p_, finiteCheck != nullptr, pos_.data(), vel_.data(), rho_.data(),
+                                        why_.data(), keep_.data(), counts_.data());
+  VRSPH_CUDA_LAUNCHED(flagKernel);
+  int counts[2] = {0, 0};
+  copyDeviceToHost(counts, counts_.data(), sizeof counts);  // the one host round trip of COR
+  if (counts[0] > 0) reportNonFinite(finiteCheck);
+  const int nOut = counts[1];
+  if (nOut == 0) return;
+
+  // Report the excluded particles in array order, as the CPU does.
+  static const char* kReason[] = {"", "position", "rhopmin", "rhopmax"};
+  const std::vector<int> why = why_.download();
+  const std::vector<Real3> pos = pos_.download(), vel = vel_.download();
+  const std::vector<real> rho = rho_.download();
+  const std::vector<std::int32_t> mk = mk_.download();
+  const std::vector<std::uint32_t> id = id_.download();
+  for (int i = 0; i < nf; ++i) {
+    if (!why[i]) continue;
+    excluded_.push_back(ExcludedParticle{id[i], mk[i], index_, tEnd, kReason[why[i]], pos[i], vel[i], rho[i]});
+  }
+  excludedCount_ += nOut;
+
+  std::size_t bytes = 0;
+  VRSPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, bytes, keep_.data(), dst_.data(), nf));
+  if (bytes > temp_.size()) temp_.resize(bytes);
+  VRSPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(temp_.data(), bytes, keep_.data(), dst_.data(), nf));
+  const int kept = nf - nOut;
+  compact(keep_.data(), dst_.data(), nf, kept, pos_, scratch3_);
+  compact(keep_.data(), dst_.data(), nf, kept, vel_, scratch3_);
+  compact(keep_.data(), dst_.data(), nf, kept, rho_, scratchR_);
+  compact(keep_.data(), dst_.data(), nf, kept, mk_, scratchI_);
+  compact(keep_.data(), dst_.data(), nf, kept, id_, scratchU_);
+  if (opt_.integrator == Integrator::Verlet) {
+    compact(keep_.data(), dst_.data(), nf, kept, velM1_, scratch3_);
+    compact(keep_.data(), dst_.data(), nf, kept, rhoM1_, scratchR_);
+  }
+}
+
+void GpuSubdomain::reportNonFinite(const char* where) const {
+  const std::vector<Real3> pos = pos_.download(), vel = vel_.download();
+  const std::vector<real> rho = rho_.download();
+  const std::vector<std::uint32_t> id = id_.download();
+  std::ostringstream s;
+  s << "non-finite particle state after the " << where << " in subdomain " << index_ << " (local step "
+    << stepCount_ << ", GPU); particles:";
+  int shown = 0;
+  for (std::size_t i = 0; i < pos.size() && shown < 5; ++i) {
+    if (std::isfinite(pos[i].x + pos[i].y + pos[i].z + vel[i].x + vel[i].y + vel[i].z + rho[i])) continue;
+    s << " [id " << id[i] << " pos (" << pos[i].x << "," << pos[i].y << "," << pos[i].z << ") vel (" << vel[i].x
+      << "," << vel[i].y << "," << vel[i].z << ") rho " << rho[i] << "]";
+    ++shown;
+  }
+  throw InstabilityError(s.str());
+}
+
+std::vector<ExcludedParticle> GpuSubdomain::takeExcluded() {
+  std::vector<ExcludedParticle> e;
+  e.swap(excluded_);
+  return e;
+}
+
+SnapshotData GpuSubdomain::snapshot(double time, std::int64_t step) const {
+  SnapshotData s;
+  s.subdomain = index_;
+  s.time = time;
+  s.step = step;
+  auto join = [](const auto& bound, const auto& fluid) {
+    auto all = bound.download();
+    const auto f = fluid.download();
+    all.insert(all.end(), f.begin(), f.end());
+    return all;
+  };
+  const std::size_t nb = bPos_.size(), nf = pos_.size();
+  s.pos = join(bPos_, pos_);
+  s.vel = join(bVel_, vel_);
+  s.rho = join(bRho_, rho_);
+  s.mk = join(bMk_, mk_);
+  s.id = join(bId_, id_);
+  s.type.assign(nb, 0);
+  s.type.insert(s.type.end(), nf, 1);
+  s.press.resize(nb + nf);
+  for (std::size_t i = 0; i < nb + nf; ++i) s.press[i] = taitPressure(s.rho[i], p_.rho0, p_.B, p_.gamma);
+  return s;
+}
+
+SubdomainState GpuSubdomain::saveState() const {
+  SubdomainState st;
+  st.particles = snapshot(0, 0);
+  if (opt_.integrator == Integrator::Verlet) {
+    st.velM1 = velM1_.download();
+    st.rhoM1 = bRhoM1_.download();
+    const std::vector<real> f = rhoM1_.download();
+    st.rhoM1.insert(st.rhoM1.end(), f.begin(), f.end());
+  }
+  st.stepCount = stepCount_;
+  st.criteria = criteria();
+  st.excludedCount = excludedCount_;
+  return st;
+}
+
+void GpuSubdomain::loadState(const SubdomainState& st) {
+  const SnapshotData& s = st.particles;
+  const std::size_t nb = bPos_.size();
+  if (s.size() < nb) throw std::runtime_error("checkpoint: fewer particles than boundary particles");
+  for (std::size_t i = 0; i < nb; ++i)
+    if (s.type[i] != 0) throw std::runtime_error("checkpoint: boundary particles do not match the case");
+  auto split = [nb](const auto& all, auto& bound, auto& fluid) {
+    using T = typename std::decay_t<decltype(all)>::value_type;
+    bound.upload(std::vector<T>(all.begin(), all.begin() + nb));
+    fluid.upload(std::vector<T>(all.begin() + nb, all.end()));
+  };
+  split(s.pos, bPos_, pos_);
+  split(s.vel, bVel_, vel_);
+  bViscVel_.copyFrom(bVel_);
+  split(s.rho, bRho_, rho_);
+  split(s.mk, bMk_, mk_);
+  split(s.id, bId_, id_);
+  if (opt_.integrator == Integrator::Verlet) {
+    velM1_.upload(st.velM1);
+    split(st.rhoM1, bRhoM1_, rhoM1_);
+  }
+  stepCount_ = st.stepCount;
+  copyHostToDevice(crit_.data(), &st.criteria, sizeof st.criteria);
+  excludedCount_ = st.excludedCount;
+  // The boundary cell table depends only on positions, which the checkpoint restores unchanged
+  // (and in cell order): rebuild the table, keep the order.
+  sortBoundary(false);
+}
+
+}  // namespace vrsph::gpu

@@ -1,0 +1,249 @@
+// The GPU backend against the CPU one: the same case run N steps on both must give the same
+// particles (matched by id) to within rounding, the same count and the same excluded particles;
+// a GPU run restarted from its own state (or from a CPU checkpoint) continues as it should.
+//
+// Why the tolerance is what it is. Both backends are double precision and evaluate the same
+// functions (physics/*.h) over the same neighbours in the same order: the GPU's CUB radix sort is
+// stable like the CPU's counting sort, each particle's gather is one thread running the CPU's
+// loop body, and the maxima for the time step are exact in any order. The device code is built
+// without FMA contraction (VRSPH_CUDA_FMAD=OFF), so +, -, *, / and sqrt round exactly as on the
+// CPU. What differs is the library pow() (Fourtakas density diffusion; CUDA's is within 2 ulp,
+// glibc's within 1), and a particle within an ulp of a cell face may fall in the other cell,
+// which reorders a sum. So the two runs start apart by ~1e-16 relative and the dynamics amplify
+// that. RoundingGrowth below measures the amplification on the CPU alone, by starting a second
+// run with every fluid position moved by one ulp: after the same N steps the two runs differ by
+// D_ulp (printed by that test; at most 5e-14 of dp, c0 or rho0 here). The GPU run injects such a
+// difference at every step, not once, so its divergence may reach N * D_ulp ~ 1e-11; kTol = 1e-9
+// leaves a factor 100 over that, and RoundingGrowth fails if D_ulp ever exceeds kTol / 1000. It is
+// still far below what a real discrepancy gives (a missing pair term or a wrong neighbour changes
+// the fields at 1e-6 of these scales or more within a few steps). With VRSPH_CUDA_FMAD=ON every
+// operation may differ by an ulp, which is the same starting size.
+// Taylor-Green runs 50 steps: near step 70 a threshold decision of the shifting (free-surface
+// test or cap) flips under a one-ulp change and runs split at 1e-10 dp, which is no discrepancy
+// of the backends but would need a looser bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <unistd.h>
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "SimHarness.h"
+#include "app/RunCommand.h"
+#include "app/SolverSetup.h"
+
+using namespace vrsph;
+
+namespace {
+
+/// Field differences in units of the scales the numerics work at: dp, c0 and rho0.
+struct Divergence {
+  double pos = 0, vel = 0, rho = 0;
+  std::size_t unmatched = 0;
+  double worst() const { return std::max(pos, std::max(vel, rho)); }
+};
+
+constexpr double kTol = 1e-9;  // on Divergence::worst(); see the file comment
+
+struct CaseSpec {
+  const char* name;
+  const char* xml;
+  std::function<void(CaseDef&)> adjust;
+  int steps;
+};
+
+/// For gtest's and ctest's test names: the case's name, not its bytes.
+void PrintTo(const CaseSpec& c, std::ostream* os) { *os << c.name; }
+
+void coarse(CaseDef& c, double dp) { c.dp = dp; }
+
+std::vector<CaseSpec> cases() {
+  return {
+      {"Hydrostatic", "examples/hydrostatic2d/hydrostatic2d.xml", [](CaseDef& c) { coarse(c, 0.01); }, 200},
+      {"HydrostaticVerlet", "examples/hydrostatic2d/hydrostatic2d.xml",
+       [](CaseDef& c) {
+         coarse(c, 0.02);
+         c.params.stepAlgorithm = StepAlgorithm::Verlet;
+       },
+       100},
+      {"Poiseuille", "examples/poiseuille2d/poiseuille2d.xml", [](CaseDef&) {}, 200},
+      {"TaylorGreen", "examples/taylorgreen2d/taylorgreen2d.xml",
+       [](CaseDef& c) {
+         c.dp = 1.0 / 25;
+         for (GeoCommand& g : c.commands)
+           if (g.kind == GeoCommandKind::DrawBox) g.size = make3(1 - c.dp, 0, 1 - c.dp);
+       },
+       50},
+      {"DamBreak", "examples/dambreak2d/dambreak2d.xml", [](CaseDef& c) { coarse(c, 0.02); }, 150},
+      {"DamBreakCubicMolteniShift", "examples/dambreak2d/dambreak2d.xml",
+       [](CaseDef& c) {
+         coarse(c, 0.02);
+         c.params.kernel = KernelType::Cubic;
+         c.params.densityDT = DensityDiffusionType::Molteni;
+         c.params.shifting = ShiftingMode::Full;
+       },
+       100},
+  };
+}
+
+struct Prepared {
+  CaseDef c;
+  GeneratedCase g;
+};
+
+Prepared prepare(const CaseSpec& spec) {
+  Prepared p;
+  p.c = readCaseXml(test::sourcePath(spec.xml));
+  spec.adjust(p.c);
+  p.g = generateCase(p.c);
+  return p;
+}
+
+struct Outcome {
+  SnapshotData snap;
+  std::set<std::uint32_t> excluded;
+  double time = 0;
+};
+
+Outcome advance(Solver& s, int steps, Outcome o = {}) {
+  for (int k = 0; k < steps; ++k) {
+    s.driver->advance();
+    for (const ExcludedParticle& e : s.subdomains.front()->takeExcluded()) o.excluded.insert(e.id);
+  }
+  o.time = s.driver->time();
+  o.snap = s.subdomains.front()->snapshot(o.time, s.driver->globalSteps());
+  return o;
+}
+
+Divergence compare(const SnapshotData& a, const SnapshotData& b, const SimParams& p) {
+  std::unordered_map<std::uint32_t, std::size_t> at;
+  for (std::size_t i = 0; i < b.size(); ++i) at[b.id[i]] = i;
+  Divergence d;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto it = at.find(a.id[i]);
+    if (it == at.end()) {
+      ++d.unmatched;
+      continue;
+    }
+    const std::size_t j = it->second;
+    d.pos = std::max(d.pos, double(norm(a.pos[i] - b.pos[j])) / p.dp);
+    d.vel = std::max(d.vel, double(norm(a.vel[i] - b.vel[j])) / p.c0);
+    d.rho = std::max(d.rho, std::fabs(double(a.rho[i] - b.rho[j])) / p.rho0);
+  }
+  return d;
+}
+
+std::string why() { return gpuUnavailableReason(); }
+
+class GpuVsCpu : public ::testing::TestWithParam<CaseSpec> {
+ protected:
+  void SetUp() override {
+    const std::string w = why();
+    if (!w.empty()) GTEST_SKIP() << "no CUDA device: " << w;
+  }
+};
+
+std::string caseName(const ::testing::TestParamInfo<CaseSpec>& i) { return i.param.name; }
+
+}  // namespace
+
+// CPU only: how far a one-ulp change of the start grows in N steps (the scale kTol must clear).
+TEST(RoundingGrowth, OneUlpStartStaysFarBelowTheGpuTolerance) {
+  for (const CaseSpec& spec : cases()) {
+    Prepared a = prepare(spec);
+    Prepared b = prepare(spec);
+    for (std::size_t i = b.g.particles.nBound; i < b.g.particles.size(); ++i) {
+      Real3& x = b.g.particles.pos[i];
+      x.x = std::nextafter(x.x, real(1e30));
+      x.z = std::nextafter(x.z, real(1e30));
+    }
+    Solver sa = makeCpuSolver(a.c, a.g), sb = makeCpuSolver(b.c, b.g);
+    const Outcome oa = advance(sa, spec.steps), ob = advance(sb, spec.steps);
+    const Divergence d = compare(oa.snap, ob.snap, a.g.params);
+    std::printf("%-26s %4d steps, %6zu particles: one-ulp start -> pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
+                spec.name, spec.steps, oa.snap.size(), d.pos, d.vel, d.rho);
+    EXPECT_LT(d.worst(), kTol / 1000) << spec.name << ": rounding grows faster than the GPU test assumes";
+  }
+}
+
+TEST_P(GpuVsCpu, SameParticlesAfterNSteps) {
+  const CaseSpec& spec = GetParam();
+  Prepared p = prepare(spec);
+  Solver cpu = makeCpuSolver(p.c, p.g);
+  Solver gpu = makeGpuSolver(p.c, p.g);
+  const Outcome oc = advance(cpu, spec.steps), og = advance(gpu, spec.steps);
+  EXPECT_EQ(cpu.subdomains[0]->particleCount(), gpu.subdomains[0]->particleCount());
+  EXPECT_EQ(cpu.subdomains[0]->fluidCount(), gpu.subdomains[0]->fluidCount());
+  EXPECT_EQ(oc.excluded, og.excluded);
+  EXPECT_NEAR(og.time, oc.time, kTol * oc.time);  // the same time steps, to rounding
+  const Divergence d = compare(oc.snap, og.snap, p.g.params);
+  std::printf("%s: %d steps, %zu particles, %zu excluded: GPU - CPU = pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
+              spec.name, spec.steps, oc.snap.size(), oc.excluded.size(), d.pos, d.vel, d.rho);
+  EXPECT_EQ(d.unmatched, 0u);
+  EXPECT_LT(d.worst(), kTol);
+}
+
+// A GPU checkpoint taken half way and loaded into a fresh GPU solver continues bit for bit.
+TEST_P(GpuVsCpu, RestartFromGpuStateIsBitIdentical) {
+  const CaseSpec& spec = GetParam();
+  Prepared p = prepare(spec);
+  Solver straight = makeGpuSolver(p.c, p.g);
+  const Outcome os = advance(straight, spec.steps);
+  Solver first = makeGpuSolver(p.c, p.g);
+  advance(first, spec.steps / 2);
+  const SubdomainState mid = first.subdomains[0]->saveState();
+  const DriverState drv = first.driver->state();
+  Solver second = makeGpuSolver(p.c, p.g);
+  second.subdomains[0]->loadState(mid);
+  second.driver->setState(drv);
+  const Outcome o2 = advance(second, spec.steps - spec.steps / 2);
+  EXPECT_EQ(std::memcmp(&os.time, &o2.time, sizeof(double)), 0);
+  ASSERT_EQ(os.snap.size(), o2.snap.size());
+  EXPECT_EQ(os.snap.id, o2.snap.id);
+  EXPECT_EQ(std::memcmp(os.snap.pos.data(), o2.snap.pos.data(), os.snap.size() * sizeof(Real3)), 0);
+  EXPECT_EQ(std::memcmp(os.snap.vel.data(), o2.snap.vel.data(), os.snap.size() * sizeof(Real3)), 0);
+  EXPECT_EQ(std::memcmp(os.snap.rho.data(), o2.snap.rho.data(), os.snap.size() * sizeof(real)), 0);
+}
+
+// A CPU checkpoint continues on the GPU: the states are the same host layout.
+TEST_P(GpuVsCpu, ContinuesFromCpuState) {
+  const CaseSpec& spec = GetParam();
+  Prepared p = prepare(spec);
+  Solver cpu = makeCpuSolver(p.c, p.g);
+  advance(cpu, spec.steps / 2);
+  Solver gpu = makeGpuSolver(p.c, p.g);
+  gpu.subdomains[0]->loadState(cpu.subdomains[0]->saveState());
+  gpu.driver->setState(cpu.driver->state());
+  const Outcome oc = advance(cpu, spec.steps - spec.steps / 2);
+  const Outcome og = advance(gpu, spec.steps - spec.steps / 2);
+  const Divergence d = compare(oc.snap, og.snap, p.g.params);
+  EXPECT_EQ(d.unmatched, 0u);
+  EXPECT_LT(d.worst(), kTol);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GpuVsCpu, ::testing::ValuesIn(cases()), caseName);
+
+// End to end through `vrsph run --gpu`'s code path: frames, run.json and the checkpoint written.
+TEST(GpuRunCommand, WritesTheUsualOutput) {
+  const std::string w = why();
+  if (!w.empty()) GTEST_SKIP() << "no CUDA device: " << w;
+  const auto out = std::filesystem::temp_directory_path() / ("vrsph_gpu_run_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  RunOptions o;
+  o.caseFile = test::sourcePath("examples/hydrostatic2d/hydrostatic2d.xml");
+  o.outDir = out.string();
+  o.timeMax = 0.02;
+  o.quiet = true;
+  o.gpu = true;
+  ASSERT_EQ(runCommand(o), 0);
+  EXPECT_TRUE(std::filesystem::exists(out / "run.json"));
+  EXPECT_TRUE(std::filesystem::exists(out / "checkpoint.vrc"));
+  std::filesystem::remove_all(out);
+}
