@@ -1,5 +1,6 @@
 // Test helper: a case read from XML, adjusted in code, run in-process on the CPU backend.
 #pragma once
+#include <cstdlib>
 #include <functional>
 #include <string>
 
@@ -11,6 +12,13 @@
 namespace vrsph::test {
 
 inline std::string sourcePath(const std::string& rel) { return std::string(VRSPH_SOURCE_DIR) + "/" + rel; }
+
+/// VRSPH_TEST_BACKEND=gpu runs the physics tests on the CUDA backend (on the GPU machine):
+/// the same assertions, the same tolerances.
+inline bool testOnGpu() {
+  const char* b = std::getenv("VRSPH_TEST_BACKEND");
+  return b != nullptr && std::string(b) == "gpu";
+}
 
 struct Sim {
   CaseDef c;
@@ -39,7 +47,7 @@ inline Sim makeSim(const std::string& xml, const std::function<void(CaseDef&)>& 
   s.c = readCaseXml(sourcePath(xml));
   if (adjust) adjust(s.c);
   s.g = generateCase(s.c);
-  s.solver = makeCpuSolver(s.c, s.g);
+  s.solver = testOnGpu() ? makeGpuSolver(s.c, s.g) : makeCpuSolver(s.c, s.g);
   return s;
 }
 

@@ -24,6 +24,7 @@ RunOptions options(const std::string& out, double tmax) {
   o.outDir = out;
   o.timeMax = tmax;
   o.quiet = true;
+  o.gpu = test::testOnGpu();
   return o;
 }
 
