@@ -1,0 +1,40 @@
+mkdir -p /tmp/deps; for f in .gpu-deps/*.deb; do dpkg -x "$f" /tmp/deps; done
+export CMAKE_PREFIX_PATH=/tmp/deps/usr LD_LIBRARY_PATH=/tmp/deps/usr/lib/x86_64-linux-gnu
+# Physics validation and throughput on the GPU machine (run from the repository root):
+#   1. builds with the CUDA backend and the benchmarks (no VTK there);
+#   2. the physics tests (hydrostatic, Poiseuille, Taylor-Green, dam break, restart) on the GPU
+#      backend (VRSPH_TEST_BACKEND=gpu): the same assertions as on the CPU; and the Taylor-Green
+#      resolution study on the GPU;
+#   3. vrsph-bench-gpu (throughput, ceilings) and bench/run-ncu.sh (ncu on the interaction kernel).
+# Results under $OUT; a short table last.
+set -uo pipefail
+OUT=${OUT:-/tmp/vrsph-device-validation}
+mkdir -p "$OUT"
+BUILD=${BUILD:-build-device}
+cuda_args=()
+command -v nvcc >/dev/null 2>&1 || cuda_args+=(-DCMAKE_CUDA_COMPILER=/usr/local/cuda/bin/nvcc)
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_WITH_VTK=OFF \
+  -DCMAKE_CUDA_ARCHITECTURES=90 "${cuda_args[@]}" >"$OUT/configure.log" 2>&1 || { tail -20 "$OUT/configure.log"; exit 1; }
+cmake --build "$BUILD" -j16 >"$OUT/build.log" 2>&1 || { grep -E "error" -A3 "$OUT/build.log" | head -40; exit 1; }
+
+( cd "$BUILD" && VRSPH_TEST_BACKEND=gpu ctest -L physics -V --timeout 400 ) >"$OUT/physics_gpu.log" 2>&1
+physics_rc=$?
+VRSPH_TEST_BACKEND=gpu "$BUILD/tests/test_physics_taylor_green" --gtest_also_run_disabled_tests \
+  --gtest_filter='*Resolution*' >"$OUT/tg_resolution_gpu.log" 2>&1
+
+if [ -x "$BUILD/bench/vrsph-bench-gpu" ]; then
+  timeout 300 "$BUILD/bench/vrsph-bench-gpu" --json "$OUT/gpu_bench.json" >"$OUT/gpu_bench.md" 2>"$OUT/gpu_bench.err"
+  echo "bench rc=$?" >>"$OUT/gpu_bench.err"
+fi
+if [ -f bench/run-ncu.sh ]; then
+  BUILD="$BUILD" timeout 150 bash bench/run-ncu.sh >"$OUT/ncu.txt" 2>&1
+fi
+
+echo "== physics tests on the GPU backend (rc=$physics_rc):"
+grep -E "hydrostatic:|poiseuille:|taylor-green|dam break:|tests passed|tests failed|Failed" "$OUT/physics_gpu.log" | sed 's/^[0-9]*: //'
+echo "== Taylor-Green resolution study (GPU):"
+grep -E "taylor-green" "$OUT/tg_resolution_gpu.log"
+echo "== ncu:"
+tail -25 "$OUT/ncu.txt" 2>/dev/null
+echo "== GPU throughput:"
+tail -30 "$OUT/gpu_bench.md" 2>/dev/null
