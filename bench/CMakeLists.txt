@@ -3,3 +3,16 @@
 add_executable(vrsph-bench vrsph_bench.cpp)
 target_compile_options(vrsph-bench PRIVATE ${VRSPH_WARNINGS})
 target_link_libraries(vrsph-bench PRIVATE vrsph_app)
+
+# GPU throughput benchmark (docs/results/gpu-throughput.md), only with the CUDA backend. The main
+# is plain C++ (the project's warnings); the CUDA runtime calls live in GpuBenchTools.cu.
+if(VRSPH_HAVE_CUDA)
+  find_package(CUDAToolkit REQUIRED)
+  add_executable(vrsph-bench-gpu vrsph_bench_gpu.cpp GpuBenchTools.cu)
+  target_compile_options(vrsph-bench-gpu PRIVATE
+    $<$<COMPILE_LANGUAGE:CXX>:${VRSPH_WARNINGS}>
+    $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra>
+    $<$<AND:$<COMPILE_LANGUAGE:CUDA>,$<BOOL:${VRSPH_WERROR}>>:-Xcompiler=-Werror --Werror=all-warnings>)
+  set_target_properties(vrsph-bench-gpu PROPERTIES CUDA_STANDARD 17 CUDA_STANDARD_REQUIRED ON)
+  target_link_libraries(vrsph-bench-gpu PRIVATE vrsph_app CUDA::cudart)
+endif()

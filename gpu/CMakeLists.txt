@@ -34,4 +34,8 @@ endif()
 if(VRSPH_WERROR)
   list(APPEND VRSPH_GPU_FLAGS -Xcompiler=-Werror --Werror=all-warnings)
 endif()
+# Minimum resident blocks per SM asked of the interaction kernels (__launch_bounds__): more blocks
+# cap the registers per thread and raise occupancy (docs/results/gpu-throughput.md).
+set(VRSPH_CUDA_MIN_BLOCKS 3 CACHE STRING "Min blocks per SM for the interaction kernels")
+target_compile_definitions(vrsph_gpu PRIVATE VRSPH_CUDA_MIN_BLOCKS=${VRSPH_CUDA_MIN_BLOCKS})
 target_compile_options(vrsph_gpu PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:${VRSPH_GPU_FLAGS}>)

@@ -5,17 +5,21 @@
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuInteraction.h"
 
+#ifndef VRSPH_CUDA_MIN_BLOCKS
+#define VRSPH_CUDA_MIN_BLOCKS 1
+#endif
+
 namespace vrsph::gpu {
 
 template <class F>
-__global__ void __launch_bounds__(kBlock) boundInteractionKernel(InteractionView v, real* __restrict__ drho,
+__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS) boundInteractionKernel(InteractionView v, real* __restrict__ drho,
                                                                  Real3* __restrict__ viscVel, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a < n) interactBoundParticle<F>(a, v, drho, viscVel);
 }
 
 template <class F>
-__global__ void __launch_bounds__(kBlock) fluidInteractionKernel(InteractionView v, FluidDerivatives out,
+__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS) fluidInteractionKernel(InteractionView v, FluidDerivatives out,
                                                                  StabilityCriteria* __restrict__ crit, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;

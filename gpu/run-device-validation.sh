@@ -17,19 +17,26 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_W
   -DCMAKE_CUDA_ARCHITECTURES=90 "${cuda_args[@]}" >"$OUT/configure.log" 2>&1 || { tail -20 "$OUT/configure.log"; exit 1; }
 cmake --build "$BUILD" -j16 >"$OUT/build.log" 2>&1 || { grep -E "error" -A3 "$OUT/build.log" | head -40; exit 1; }
 
-( cd "$BUILD" && VRSPH_TEST_BACKEND=gpu ctest -L physics -V --timeout 400 ) >"$OUT/physics_gpu.log" 2>&1
-physics_rc=$?
-VRSPH_TEST_BACKEND=gpu "$BUILD/tests/test_physics_taylor_green" --gtest_also_run_disabled_tests \
-  --gtest_filter='*Resolution*' >"$OUT/tg_resolution_gpu.log" 2>&1
+"$BUILD/tests/test_gpu_backend" >"$OUT/test_gpu_backend.log" 2>&1
+gpu_tests_rc=$?
+physics_rc=skipped
+if [ -z "${SKIP_PHYSICS:-}" ]; then
+  ( cd "$BUILD" && VRSPH_TEST_BACKEND=gpu ctest -L physics -V --timeout 400 ) >"$OUT/physics_gpu.log" 2>&1
+  physics_rc=$?
+  VRSPH_TEST_BACKEND=gpu "$BUILD/tests/test_physics_taylor_green" --gtest_also_run_disabled_tests \
+    --gtest_filter='*Resolution*' >"$OUT/tg_resolution_gpu.log" 2>&1
+fi
 
 if [ -x "$BUILD/bench/vrsph-bench-gpu" ]; then
   timeout 300 "$BUILD/bench/vrsph-bench-gpu" --json "$OUT/gpu_bench.json" >"$OUT/gpu_bench.md" 2>"$OUT/gpu_bench.err"
   echo "bench rc=$?" >>"$OUT/gpu_bench.err"
 fi
 if [ -f bench/run-ncu.sh ]; then
-  BUILD="$BUILD" timeout 150 bash bench/run-ncu.sh >"$OUT/ncu.txt" 2>&1
+  timeout 150 bash bench/run-ncu.sh "$BUILD" >"$OUT/ncu.txt" 2>&1
 fi
 
+echo "== GPU-vs-CPU tests (rc=$gpu_tests_rc):"
+grep -E "GPU - CPU|PASSED|FAILED" "$OUT/test_gpu_backend.log" | head -12
 echo "== physics tests on the GPU backend (rc=$physics_rc):"
 grep -E "hydrostatic:|poiseuille:|taylor-green|dam break:|tests passed|tests failed|Failed" "$OUT/physics_gpu.log" | sed 's/^[0-9]*: //'
 echo "== Taylor-Green resolution study (GPU):"
@@ -37,4 +44,4 @@ grep -E "taylor-green" "$OUT/tg_resolution_gpu.log"
 echo "== ncu:"
 tail -25 "$OUT/ncu.txt" 2>/dev/null
 echo "== GPU throughput:"
-tail -30 "$OUT/gpu_bench.md" 2>/dev/null
+tail -45 "$OUT/gpu_bench.md" 2>/dev/null; tail -3 "$OUT/gpu_bench.err"

@@ -27,6 +27,16 @@ struct GridView {
   VRSPH_HD int cellCount() const { return nc[0] * nc[1] * nc[2]; }
 };
 
+/// Calls f(j, rab, r2) for the particles j in [begin, end) within the support of paShift.
+template <class F>
+VRSPH_HD void scanRange(const GridView& g, int begin, int end, Real3 paShift, F& f) {
+  for (int j = begin; j < end; ++j) {
+    const Real3 rab = paShift - g.pos[j];
+    const real r2 = norm2(rab);
+    if (r2 < g.support2) f(j, rab, r2);
+  }
+}
+
 /// Calls f(j, rab, r2) for every particle j of the grid within the support of point pa
 /// (j == self included when pa is one of the grid's particles; the pair terms vanish at r = 0).
 template <class F>
@@ -49,21 +59,22 @@ VRSPH_HD void forEachNeighbour(const GridView& g, Real3 pa, F&& f) {
       real sy = 0;
       if (cy < 0) cy += g.nc[1], sy = -g.period[1];
       if (cy >= g.nc[1]) cy -= g.nc[1], sy = g.period[1];
-      // The x-neighbours of one row are contiguous in memory unless the row wraps.
+      const Real3 paRow = make3(pa.x, pa.y - sy, pa.z - sz);
+      const int row = (cz * g.nc[1] + cy) * g.nc[0];
+      // The x-neighbours of one row are contiguous in memory: one range, in the same order as cell
+      // by cell, unless the row wraps around a periodic x boundary.
+      const int x0 = c[0] + lo[0], x1 = c[0] + hi[0];
+      if (x0 >= 0 && x1 < g.nc[0]) {
+        scanRange(g, g.cellStart[row + x0], g.cellStart[row + x1 + 1], paRow, f);
+        continue;
+      }
       for (int dx = lo[0]; dx <= hi[0]; ++dx) {
         int cx = c[0] + dx;
         real sx = 0;
         if (cx < 0) cx += g.nc[0], sx = -g.period[0];
         if (cx >= g.nc[0]) cx -= g.nc[0], sx = g.period[0];
-        const int cell = (cz * g.nc[1] + cy) * g.nc[0] + cx;
-        const int end = g.cellStart[cell + 1];
         // b seen from a through the periodic image: rab = pa - (pb + shift)
-        const Real3 paShift = make3(pa.x - sx, pa.y - sy, pa.z - sz);
-        for (int j = g.cellStart[cell]; j < end; ++j) {
-          const Real3 rab = paShift - g.pos[j];
-          const real r2 = norm2(rab);
-          if (r2 < g.support2) f(j, rab, r2);
-        }
+        scanRange(g, g.cellStart[row + cx], g.cellStart[row + cx + 1], make3(paRow.x - sx, paRow.y, paRow.z), f);
       }
     }
   }

@@ -1,0 +1,242 @@
+#include "bench/GpuBenchTools.h"
+
+#include <cuda_runtime.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "core/GridGeometry.h"
+#include "gpu/GpuCellSort.h"
+#include "gpu/GpuCheck.cuh"
+#include "gpu/GpuDevice.h"
+#include "gpu/GpuInteraction.h"
+#include "gpu/GpuKernels.cuh"
+
+namespace vrsph::bench::gpu {
+
+using vrsph::gpu::DeviceArray;
+
+DeviceProps deviceProps() {
+  DeviceProps d;
+  const vrsph::gpu::DeviceInfo info = vrsph::gpu::queryDevice();
+  d.name = info.name;
+  d.major = info.major;
+  d.minor = info.minor;
+  d.totalBytes = info.memoryBytes;
+  d.count = info.count;
+  if (!info.usable) {
+    d.reason = info.reason.empty() ? "no CUDA device" : info.reason;
+    return d;
+  }
+  int v = 0;
+  if (cudaDeviceGetAttribute(&v, cudaDevAttrMultiProcessorCount, 0) == cudaSuccess) d.sms = v;
+  if (cudaDeviceGetAttribute(&v, cudaDevAttrClockRate, 0) == cudaSuccess) d.clockGHz = v * 1e-6;
+  if (cudaDeviceGetAttribute(&v, cudaDevAttrMemoryClockRate, 0) == cudaSuccess) d.memClockGHz = v * 1e-6;
+  if (cudaDeviceGetAttribute(&v, cudaDevAttrGlobalMemoryBusWidth, 0) == cudaSuccess) d.busWidthBits = v;
+  cudaGetLastError();
+  // FP64 FMA lanes per SM: 64 on the data-centre parts GA100 (8.0: 32), GH100 (9.0) and GB100
+  // (10.0); elsewhere FP32 lanes (128) / the FP32:FP64 ratio the driver reports.
+  const int cc = d.major * 10 + d.minor;
+  if (cc == 90 || cc == 100) {
+    d.fp64LanesPerSm = 64;
+    d.peakNote = "64 FP64 FMA lanes/SM (GH100/GB100 data sheet)";
+  } else if (cc == 80) {
+    d.fp64LanesPerSm = 32;
+    d.peakNote = "32 FP64 FMA lanes/SM (GA100 data sheet)";
+  } else {
+    int ratio = 0;
+    if (cudaDeviceGetAttribute(&ratio, cudaDevAttrSingleToDoublePrecisionPerfRatio, 0) != cudaSuccess || ratio <= 0)
+      ratio = 64;
+    cudaGetLastError();
+    d.fp64LanesPerSm = std::max(1, 128 / ratio);
+    d.peakNote = "128 FP32 lanes/SM / FP32:FP64 ratio " + std::to_string(ratio) + " (assumed)";
+  }
+  d.fp64VectorPeak = double(d.sms) * d.fp64LanesPerSm * 2.0 * d.clockGHz * 1e9;
+  // DMMA (FP64 tensor cores) doubles the FP64 rate on GA100/GH100; the solver's scalar pair
+  // loop cannot use it, it is stated for completeness only.
+  if (cc == 80 || cc == 90) d.fp64TensorPeak = 2 * d.fp64VectorPeak;
+  d.usable = true;
+  return d;
+}
+
+void memInfo(std::size_t& freeBytes, std::size_t& totalBytes) {
+  VRSPH_CUDA_CHECK(cudaMemGetInfo(&freeBytes, &totalBytes));
+}
+
+void synchronize() { VRSPH_CUDA_CHECK(cudaDeviceSynchronize()); }
+
+double copyBandwidth(std::size_t bytes, int reps, std::string& why) {
+  void* a = nullptr;
+  void* b = nullptr;
+  if (cudaMalloc(&a, bytes) != cudaSuccess || cudaMalloc(&b, bytes) != cudaSuccess) {
+    why = std::string("cannot allocate 2 x ") + std::to_string(bytes) + " bytes: " + cudaGetErrorString(cudaGetLastError());
+    cudaFree(a);
+    cudaFree(b);
+    return 0;
+  }
+  cudaEvent_t e0, e1;
+  VRSPH_CUDA_CHECK(cudaEventCreate(&e0));
+  VRSPH_CUDA_CHECK(cudaEventCreate(&e1));
+  VRSPH_CUDA_CHECK(cudaMemset(a, 1, bytes));
+  VRSPH_CUDA_CHECK(cudaMemcpy(b, a, bytes, cudaMemcpyDeviceToDevice));  // warm-up
+  float best = 0;
+  for (int r = 0; r < reps; ++r) {
+    VRSPH_CUDA_CHECK(cudaEventRecord(e0));
+    VRSPH_CUDA_CHECK(cudaMemcpy(b, a, bytes, cudaMemcpyDeviceToDevice));
+    VRSPH_CUDA_CHECK(cudaEventRecord(e1));
+    VRSPH_CUDA_CHECK(cudaEventSynchronize(e1));
+    float ms = 0;
+    VRSPH_CUDA_CHECK(cudaEventElapsedTime(&ms, e0, e1));
+    if (r == 0 || ms < best) best = ms;
+  }
+  cudaEventDestroy(e0);
+  cudaEventDestroy(e1);
+  cudaFree(a);
+  cudaFree(b);
+  return best > 0 ? 2.0 * double(bytes) / (best * 1e-3) : 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct PhaseEvents::Impl {
+  struct Mark {
+    int phase;
+    cudaEvent_t start, stop;
+  };
+  std::vector<Mark> pool;
+  std::size_t used = 0;
+  int open = -1;
+  ~Impl() {
+    for (Mark& m : pool) {
+      cudaEventDestroy(m.start);
+      cudaEventDestroy(m.stop);
+    }
+  }
+};
+
+PhaseEvents::PhaseEvents() : impl_(std::make_unique<Impl>()) {}
+PhaseEvents::~PhaseEvents() = default;
+
+void PhaseEvents::begin(int phase) {
+  Impl& m = *impl_;
+  if (m.used == m.pool.size()) {
+    Impl::Mark k{phase, nullptr, nullptr};
+    VRSPH_CUDA_CHECK(cudaEventCreate(&k.start));
+    VRSPH_CUDA_CHECK(cudaEventCreate(&k.stop));
+    m.pool.push_back(k);
+  }
+  m.pool[m.used].phase = phase;
+  VRSPH_CUDA_CHECK(cudaEventRecord(m.pool[m.used].start));
+  m.open = phase;
+}
+
+void PhaseEvents::end(int phase) {
+  Impl& m = *impl_;
+  if (m.open != phase) throw std::logic_error("PhaseEvents: end without begin");
+  VRSPH_CUDA_CHECK(cudaEventRecord(m.pool[m.used].stop));
+  ++m.used;
+  m.open = -1;
+}
+
+void PhaseEvents::collect() {
+  Impl& m = *impl_;
+  if (m.used == 0) return;
+  VRSPH_CUDA_CHECK(cudaEventSynchronize(m.pool[m.used - 1].stop));
+  for (std::size_t i = 0; i < m.used; ++i) {
+    float ms = 0;
+    VRSPH_CUDA_CHECK(cudaEventElapsedTime(&ms, m.pool[i].start, m.pool[i].stop));
+    sec_[static_cast<std::size_t>(m.pool[i].phase)] += 1e-3 * ms;
+  }
+  float ms = 0;
+  VRSPH_CUDA_CHECK(cudaEventElapsedTime(&ms, m.pool[0].start, m.pool[m.used - 1].stop));
+  stepSec_ += 1e-3 * ms;
+  m.used = 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+template <class T>
+std::vector<T> part(const std::vector<T>& a, std::size_t from, std::size_t to) {
+  return std::vector<T>(a.begin() + static_cast<std::ptrdiff_t>(from), a.begin() + static_cast<std::ptrdiff_t>(to));
+}
+
+std::size_t freeBytes() {
+  std::size_t f = 0, t = 0;
+  memInfo(f, t);
+  return f;
+}
+
+}  // namespace
+
+double timeInteraction(const Subdomain& sd, const SolverOptions& opt, int calls, std::size_t& extraBytes) {
+  const SnapshotData s = sd.snapshot(0, 0);  // boundary particles first, then fluid
+  const SimParams p = sd.params();
+  const std::size_t n = s.size(), nb = sd.particleCount() - sd.fluidCount();
+  const int nf = static_cast<int>(n - nb), nbi = static_cast<int>(nb);
+  const GridView grid = makeGridGeometry(p);
+  const std::size_t free0 = freeBytes();
+  float ms = 0;
+  {
+    DeviceArray<Real3> bPos(part(s.pos, 0, nb)), bVel(nb), bViscVel(nb), fPos(part(s.pos, nb, n)),
+        fVel(part(s.vel, nb, n)), scratch3;
+    DeviceArray<real> bRho(part(s.rho, 0, nb)), bPress(part(s.press, 0, nb)), fRho(part(s.rho, nb, n)),
+        fPress(part(s.press, nb, n)), scratchR;
+    bVel.zero();
+    bViscVel.zero();
+    vrsph::gpu::GpuCellSort bSort, fSort;
+    bSort.build(grid, bPos.data(), nbi);
+    vrsph::gpu::gather(bSort.permutation(), nbi, bPos, scratch3);
+    vrsph::gpu::gather(bSort.permutation(), nbi, bRho, scratchR);
+    vrsph::gpu::gather(bSort.permutation(), nbi, bPress, scratchR);
+    fSort.build(grid, fPos.data(), nf);
+    vrsph::gpu::gather(fSort.permutation(), nf, fPos, scratch3);
+    vrsph::gpu::gather(fSort.permutation(), nf, fVel, scratch3);
+    vrsph::gpu::gather(fSort.permutation(), nf, fRho, scratchR);
+    vrsph::gpu::gather(fSort.permutation(), nf, fPress, scratchR);
+    DeviceArray<Real3> ace(static_cast<std::size_t>(nf)), gradC(opt.shifting ? nf : 0);
+    DeviceArray<real> drho(static_cast<std::size_t>(nf)), viscDt(static_cast<std::size_t>(nf)),
+        divR(opt.shifting ? nf : 0), bDrho(nb);
+    DeviceArray<StabilityCriteria> crit(static_cast<std::size_t>(nf));
+
+    vrsph::gpu::InteractionArgs a;
+    InteractionView& v = a.view;
+    v.params = p;
+    v.fluidGrid = grid;
+    v.fluidGrid.cellStart = fSort.cellStart();
+    v.fluidGrid.pos = fPos.data();
+    v.fluid = ParticleFields{fVel.data(), fRho.data(), fPress.data(), nf};
+    v.boundGrid = grid;
+    v.boundGrid.cellStart = bSort.cellStart();
+    v.boundGrid.pos = bPos.data();
+    v.bound = ParticleFields{bVel.data(), bRho.data(), bPress.data(), nbi, bViscVel.data()};
+    a.out = FluidDerivatives{ace.data(), drho.data(), viscDt.data(), opt.shifting ? gradC.data() : nullptr,
+                             opt.shifting ? divR.data() : nullptr};
+    a.boundDrho = bDrho.data();
+    a.boundViscVel = bViscVel.data();
+    a.crit = crit.data();
+    a.nFluid = nf;
+    a.nBound = nbi;
+    const vrsph::gpu::InteractionLauncher launch = vrsph::gpu::selectInteraction(opt);
+    launch(a);  // untimed: first touch
+    synchronize();
+    const std::size_t free1 = freeBytes();
+    extraBytes = free0 > free1 ? free0 - free1 : 0;
+    cudaEvent_t e0, e1;
+    VRSPH_CUDA_CHECK(cudaEventCreate(&e0));
+    VRSPH_CUDA_CHECK(cudaEventCreate(&e1));
+    VRSPH_CUDA_CHECK(cudaEventRecord(e0));
+    for (int k = 0; k < calls; ++k) launch(a);
+    VRSPH_CUDA_CHECK(cudaEventRecord(e1));
+    VRSPH_CUDA_CHECK(cudaEventSynchronize(e1));
+    VRSPH_CUDA_CHECK(cudaEventElapsedTime(&ms, e0, e1));
+    cudaEventDestroy(e0);
+    cudaEventDestroy(e1);
+    synchronize();
+  }
+  return calls > 0 ? 1e-3 * ms / calls : 0;
+}
+
+}  // namespace vrsph::bench::gpu

@@ -1,0 +1,489 @@
+// vrsph-bench-gpu: GPU throughput of the CUDA backend (particle-steps/s and pair interactions/s)
+// on the cases of vrsph-bench (bench/BenchCases.h) at 1e5 to 2e7 particles, with the card's
+// ceilings measured in the same run. Method and results: docs/results/gpu-throughput.md.
+//
+// Per case and size: generate, make the GPU solver (makeGpuSolver) and drive it with our own
+// Driver over a thin Subdomain wrapper that can record cudaEvents around each phase. Untimed:
+// 2 warm-up global steps (the first also primes), 1 step with pair counting on, 1 step to size
+// the measurement. Timed: N global steps (N >= 3, about --target seconds) with counting and
+// events off, cudaDeviceSynchronize before reading the clock. Then (not in the headline figure)
+// a few steps with phase events on, for the per-phase shares, and the interaction launcher alone
+// on a copy of the particles, for the share of a step spent outside the interaction kernels.
+//
+// Exit status: 0 on success and when no CUDA device is visible ("no CUDA device: skipped");
+// 1 when a device is there but unusable, or on a CUDA / solver error.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/SolverSetup.h"
+#include "bench/BenchCases.h"
+#include "bench/GpuBenchTools.h"
+#include "case/CaseDef.h"
+#include "case/ParticleGenerator.h"
+#include "gpu/GpuSubdomain.h"
+#include "src_lts/Driver.h"
+
+namespace vrsph {
+namespace {
+
+using namespace bench;
+namespace g = bench::gpu;
+
+// ---------------------------------------------------------------------------------------------
+// Assumptions of the roofline columns (docs/results/gpu-throughput.md explains the counts).
+
+/// FP64 operations (add, sub, mul, div, sqrt each 1; compares and pow excluded) of one
+/// fluid-fluid pair in PairTerms.h fluidPair, per feature set: Wendland + laminar viscosity
+/// (taylorgreen2d, periodicbox3d) and Wendland + artificial viscosity + Fourtakas diffusion
+/// (dam breaks).
+constexpr double kBodyFlopsLaminar = 50;
+constexpr double kBodyFlopsDamBreak = 64;
+/// FP64 operations per candidate of the neighbour loop (rab: 3, r2: 5) and candidates per pair
+/// inside the support: 3x3 cells of side >= support in 2D (9/pi), 3x3x3 in 3D (27/(4 pi/3)).
+constexpr double kFlopsPerCandidate = 8;
+constexpr double kPi = 3.14159265358979323846;
+double candidatesPerPair(int dim) { return dim == 2 ? 9 / kPi : 27 / (4 * kPi / 3); }
+double flopsPerPair(const CaseInfo& ci) {
+  const bool laminar = ci.kind == CaseKind::TaylorGreen2D || ci.kind == CaseKind::PeriodicBox3D;
+  return (laminar ? kBodyFlopsLaminar : kBodyFlopsDamBreak) + kFlopsPerCandidate * candidatesPerPair(ci.dim);
+}
+/// Bytes one pair reads of its neighbour b if nothing were reused from cache: pos, vel (3 x 8
+/// each), rho, press (8 each).
+constexpr double kBytesPerPair = 64;
+
+// ---------------------------------------------------------------------------------------------
+
+/// The subdomain as the driver sees it, with cudaEvents around the phases when `events` is set.
+class TimedSubdomain : public Subdomain {
+ public:
+  explicit TimedSubdomain(Subdomain& s) : s_(s) {}
+  g::PhaseEvents* events = nullptr;
+
+  int index() const override { return s_.index(); }
+  const SimParams& params() const override { return s_.params(); }
+  int stages() const override { return s_.stages(); }
+  void interact(Phase phase) override {
+    begin(phase);
+    s_.interact(phase);
+    end(phase);
+  }
+  void predict(real dt) override {
+    begin(Phase::PRE);
+    s_.predict(dt);
+    end(Phase::PRE);
+  }
+  void correct(real dt, double tEnd) override {
+    begin(Phase::COR);
+    s_.correct(dt, tEnd);
+    end(Phase::COR);
+  }
+  StabilityCriteria criteria() const override { return s_.criteria(); }
+  void resetCriteria() override { s_.resetCriteria(); }
+  std::size_t particleCount() const override { return s_.particleCount(); }
+  std::size_t fluidCount() const override { return s_.fluidCount(); }
+  std::uint64_t takePairCount() override { return s_.takePairCount(); }
+  std::vector<ExcludedParticle> takeExcluded() override { return s_.takeExcluded(); }
+  SnapshotData snapshot(double time, std::int64_t step) const override { return s_.snapshot(time, step); }
+  SubdomainState saveState() const override { return s_.saveState(); }
+  void loadState(const SubdomainState& st) override { s_.loadState(st); }
+
+ private:
+  void begin(Phase p) {
+    if (events) events->begin(static_cast<int>(p));
+  }
+  void end(Phase p) {
+    if (events) events->end(static_cast<int>(p));
+  }
+  Subdomain& s_;
+};
+
+struct Options {
+  bool quick = false;
+  std::string json;
+  std::vector<double> sizes{1e5, 1e6, 1e7, 2e7};
+  bool sizesSet = false;
+  std::vector<std::string> cases;  // empty: all
+  double target = 1.5;             // seconds of timed steps per measurement
+  double budget = 270;             // seconds for the whole run; later measurements are skipped
+  int minSteps = 3;
+};
+
+void usage() {
+  std::cout << "usage: vrsph-bench-gpu [--quick] [--json FILE] [--sizes 1e5,1e6,1e7,2e7]\n"
+               "                       [--cases taylorgreen2d,periodicbox3d,dambreak2d,dambreak3d]\n"
+               "                       [--target SECONDS] [--budget SECONDS]\n"
+               "  --quick    sizes 1e5 and 1e6 only\n"
+               "  --sizes    particle counts (default 1e5,1e6,1e7,2e7; sizes above 1e7 only for the\n"
+               "             periodic cases unless --sizes is given)\n"
+               "  --target   seconds of timed steps per measurement (default 1.5; at least 3 steps)\n"
+               "  --budget   wall seconds for the whole run (default 270): a measurement predicted\n"
+               "             to end past it is skipped with a note\n";
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "vrsph-bench-gpu: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--quick") {
+      o.quick = true;
+    } else if (a == "--json") {
+      o.json = value();
+    } else if (a == "--sizes") {
+      o.sizes.clear();
+      for (const auto& s : splitList(value())) o.sizes.push_back(std::stod(s));
+      o.sizesSet = true;
+    } else if (a == "--cases") {
+      o.cases = splitList(value());
+    } else if (a == "--target") {
+      o.target = std::stod(value());
+    } else if (a == "--budget") {
+      o.budget = std::stod(value());
+    } else if (a == "-h" || a == "--help") {
+      usage();
+      std::exit(0);
+    } else {
+      std::cerr << "vrsph-bench-gpu: unknown argument " << a << "\n";
+      usage();
+      std::exit(2);
+    }
+  }
+  if (o.quick && !o.sizesSet) o.sizes = {1e5, 1e6};
+  for (const auto& c : o.cases) {
+    bool known = false;
+    for (const CaseInfo& ci : kCases) known = known || c == ci.name;
+    if (!known) {
+      std::cerr << "vrsph-bench-gpu: unknown case " << c << "\n";
+      std::exit(2);
+    }
+  }
+  return o;
+}
+
+struct Row {
+  std::string name;
+  int dim = 0;
+  double target = 0;
+  std::size_t particles = 0, fluid = 0, bound = 0;
+  std::uint64_t pairsPerStep = 0, fluidPairsPerStep = 0;
+  int steps = 0;
+  double seconds = 0;                   // timed block, wall
+  std::array<double, kPhaseCount> phase{};  // event block: GPU-timeline seconds per phase
+  int eventSteps = 0;
+  double eventWall = 0;                 // event block, wall
+  double interactionCall = 0;           // seconds per interaction launch (kernels only)
+  double flopsPerPair = 0;
+  double bytesPerParticle = 0;          // device memory of solver + interaction copy
+  double setupSeconds = 0, totalSeconds = 0;
+  std::string note;                     // skipped / failed
+
+  double perStep() const { return steps > 0 ? seconds / steps : 0; }
+  double particleStepsPerSecond() const { return seconds > 0 ? double(particles) * steps / seconds : 0; }
+  double pairsPerSecond() const { return seconds > 0 ? double(pairsPerStep) * steps / seconds : 0; }
+  double neighbours() const { return fluid > 0 ? double(fluidPairsPerStep) / 2 / double(fluid) : 0; }
+  double phaseShare(Phase p) const {
+    return eventWall > 0 ? phase[static_cast<std::size_t>(p)] / eventWall : 0;
+  }
+  /// Share of a step outside the interaction kernels: 1 - 2 interaction launches / step.
+  double outsideShare() const { return perStep() > 0 ? 1 - 2 * interactionCall / perStep() : 0; }
+  /// Pairs per second of the interaction kernels alone (both launches' pairs over their time).
+  double kernelPairsPerSecond() const {
+    return interactionCall > 0 ? double(pairsPerStep) / (2 * interactionCall) : 0;
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+
+struct Ceilings {
+  g::DeviceProps dev;
+  double copyBytesPerSecond = 0;
+  std::string copyNote;
+};
+
+double nowSeconds() {
+  static const auto t0 = Clock::now();
+  return seconds(t0, Clock::now());
+}
+
+std::size_t freeDeviceBytes() {
+  std::size_t f = 0, t = 0;
+  g::memInfo(f, t);
+  return f;
+}
+
+/// One measurement; throws on a solver or CUDA error.
+void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
+  const double t0 = nowSeconds();
+  CaseDef def = makeCase(ci, size);
+  GeneratedCase gen = generateCase(def);
+  const std::size_t free0 = freeDeviceBytes();
+  Solver solver = makeGpuSolver(def, gen);
+  auto* gpuSd = dynamic_cast<vrsph::gpu::GpuSubdomain*>(solver.subdomains.front().get());
+  if (!gpuSd) throw std::runtime_error("the GPU solver's subdomain is not a GpuSubdomain");
+  TimedSubdomain timed(*gpuSd);
+  Driver driver({&timed}, nullptr, driverConfigFor(def, gen.params));
+  solver.driver.reset();
+  gen = GeneratedCase{};  // the host copy is no longer needed
+  r.particles = timed.particleCount();
+  r.fluid = timed.fluidCount();
+  r.bound = r.particles - r.fluid;
+  r.flopsPerPair = flopsPerPair(ci);
+
+  // Untimed: warm-up, pair count, one step to size N.
+  driver.advance();
+  driver.advance();
+  g::synchronize();
+  const std::size_t freeSolver = freeDeviceBytes();
+  gpuSd->takePairCount();
+  const std::uint64_t boundIP = r.bound > 0 ? boundaryPassPairs(timed) : 0;
+  gpuSd->setPairCounting(true);
+  driver.advance();
+  gpuSd->setPairCounting(false);
+  r.fluidPairsPerStep = gpuSd->takePairCount();
+  const std::uint64_t boundIC = r.bound > 0 ? boundaryPassPairs(timed) : 0;
+  r.pairsPerStep = r.fluidPairsPerStep + boundIP + boundIC;
+  g::synchronize();
+  const double s0 = nowSeconds();
+  driver.advance();
+  g::synchronize();
+  const double oneStep = nowSeconds() - s0;
+  r.setupSeconds = s0 - t0;
+  const int n = static_cast<int>(std::clamp(std::ceil(o.target / std::max(oneStep, 1e-6)), double(o.minSteps), 1e5));
+
+  // Timed: N steps, counting and events off.
+  g::synchronize();
+  const double a0 = nowSeconds();
+  for (int k = 0; k < n; ++k) driver.advance();
+  g::synchronize();
+  r.seconds = nowSeconds() - a0;
+  r.steps = n;
+
+  // Phase shares: a quarter as many steps with events on (at least 3).
+  g::PhaseEvents ev;
+  timed.events = &ev;
+  const int m = std::max(o.minSteps, n / 4);
+  const double e0 = nowSeconds();
+  for (int k = 0; k < m; ++k) {
+    driver.advance();
+    ev.collect();
+  }
+  g::synchronize();
+  r.eventWall = (nowSeconds() - e0) / m;
+  timed.events = nullptr;
+  for (int p = 0; p < kPhaseCount; ++p) r.phase[static_cast<std::size_t>(p)] = ev.seconds()[static_cast<std::size_t>(p)] / m;
+  r.eventSteps = m;
+
+  // The interaction kernels alone, on a copy of the current particles.
+  std::size_t extra = 0;
+  r.interactionCall = g::timeInteraction(*gpuSd, solverOptionsFor(def), std::max(3, n / 2), extra);
+  const std::size_t used = free0 > freeSolver ? free0 - freeSolver : 0;
+  r.bytesPerParticle = double(used + extra) / double(std::max<std::size_t>(r.particles, 1));
+  r.totalSeconds = nowSeconds() - t0;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+std::string pct(double f) { return fmtFix(100 * f, 1) + "%"; }
+
+void printHeader() {
+  std::cout << "| case | dim | particles | of which boundary | steps timed | s/step | particle-steps/s | pairs/s | "
+               "mean neighbours | IP | PRE | IC | COR | outside interaction kernels | kernel pairs/s | "
+               "FLOP/pair | GFLOP/s | of FP64 peak | GB/s at 64 B/pair | of copy BW |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+void printRow(const Row& r, const Ceilings& c) {
+  if (!r.note.empty()) {
+    std::cout << "| " << r.name << " | " << r.dim << " | " << (r.particles ? std::to_string(r.particles) : fmtSci(r.target))
+              << " | | " << r.note << " | | | | | | | | | | | | | | | |" << std::endl;
+    return;
+  }
+  const double flops = r.pairsPerSecond() * r.flopsPerPair;
+  const double bytes = r.pairsPerSecond() * kBytesPerPair;
+  std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | " << r.steps << " | "
+            << fmtStep(r.perStep()) << " | " << fmtSci(r.particleStepsPerSecond()) << " | " << fmtSci(r.pairsPerSecond())
+            << " | " << fmtFix(r.neighbours(), 1) << " | " << pct(r.phaseShare(Phase::IP)) << " | "
+            << pct(r.phaseShare(Phase::PRE)) << " | " << pct(r.phaseShare(Phase::IC)) << " | "
+            << pct(r.phaseShare(Phase::COR)) << " | " << pct(r.outsideShare()) << " | "
+            << fmtSci(r.kernelPairsPerSecond()) << " | " << fmtFix(r.flopsPerPair, 0) << " | "
+            << fmtFix(flops * 1e-9, 0) << " | "
+            << (c.dev.fp64VectorPeak > 0 ? pct(flops / c.dev.fp64VectorPeak) : "?") << " | "
+            << fmtFix(bytes * 1e-9, 0) << " | "
+            << (c.copyBytesPerSecond > 0 ? pct(bytes / c.copyBytesPerSecond) : "?") << " |" << std::endl;
+}
+
+nlohmann::json rowJson(const Row& r, const Ceilings& c) {
+  nlohmann::json j = {{"case", r.name}, {"dim", r.dim}, {"target_particles", r.target}};
+  if (!r.note.empty()) {
+    j["note"] = r.note;
+    return j;
+  }
+  const double flops = r.pairsPerSecond() * r.flopsPerPair;
+  j.update({{"particles", r.particles},
+            {"fluid", r.fluid},
+            {"boundary", r.bound},
+            {"steps", r.steps},
+            {"seconds", r.seconds},
+            {"seconds_per_step", r.perStep()},
+            {"particle_steps_per_second", r.particleStepsPerSecond()},
+            {"pairs_per_step", r.pairsPerStep},
+            {"fluid_pairs_per_step", r.fluidPairsPerStep},
+            {"pairs_per_second", r.pairsPerSecond()},
+            {"mean_neighbours_per_fluid_particle", r.neighbours()},
+            {"event_steps", r.eventSteps},
+            {"event_wall_seconds_per_step", r.eventWall},
+            {"phase_seconds_per_step",
+             {{"IP", r.phase[0]}, {"PRE", r.phase[1]}, {"IC", r.phase[2]}, {"COR", r.phase[3]}}},
+            {"interaction_launch_seconds", r.interactionCall},
+            {"outside_interaction_share", r.outsideShare()},
+            {"kernel_pairs_per_second", r.kernelPairsPerSecond()},
+            {"flops_per_pair_assumed", r.flopsPerPair},
+            {"flops_per_second", flops},
+            {"fp64_vector_peak_share", c.dev.fp64VectorPeak > 0 ? flops / c.dev.fp64VectorPeak : 0},
+            {"bytes_per_second_at_64_bytes_per_pair", r.pairsPerSecond() * kBytesPerPair},
+            {"device_bytes_per_particle", r.bytesPerParticle},
+            {"setup_seconds", r.setupSeconds},
+            {"total_seconds", r.totalSeconds}});
+  return j;
+}
+
+int run(const Options& o) {
+  std::cout << "# vrsph-bench-gpu" << (o.quick ? " (quick)" : "") << "\n\n";
+  Ceilings c;
+  c.dev = g::deviceProps();
+  if (!c.dev.usable) {
+    if (c.dev.count == 0) {
+      std::cout << "no CUDA device: skipped (" << c.dev.reason << ")\n";
+      return 0;
+    }
+    std::cerr << "vrsph-bench-gpu: CUDA device " << c.dev.name << " not usable: " << c.dev.reason << "\n";
+    return 1;
+  }
+  nowSeconds();
+  c.copyBytesPerSecond = g::copyBandwidth(std::size_t(1) << 30, 5, c.copyNote);
+  std::size_t free0 = 0, total = 0;
+  g::memInfo(free0, total);
+  std::cout << "Device: " << c.dev.name << " (compute " << c.dev.major << "." << c.dev.minor << ", " << c.dev.sms
+            << " SMs at " << fmtFix(c.dev.clockGHz, 3) << " GHz peak clock, " << fmtFix(double(total) / (1 << 30), 1)
+            << " GiB, " << fmtFix(double(free0) / (1 << 30), 1) << " GiB free, bus " << c.dev.busWidthBits
+            << " bit at " << fmtFix(c.dev.memClockGHz, 3) << " GHz)\n\n"
+            << "Ceilings:\n"
+            << "- device-to-device copy, 1 GiB, best of 5, read + write: "
+            << (c.copyBytesPerSecond > 0 ? fmtFix(c.copyBytesPerSecond * 1e-9, 0) + " GB/s" : "not measured: " + c.copyNote)
+            << "\n- FP64 vector peak (assumed: SMs x " << c.dev.fp64LanesPerSm << " lanes x 2 (FMA) x peak clock; "
+            << c.dev.peakNote << "): " << fmtFix(c.dev.fp64VectorPeak * 1e-12, 1) << " TFLOP/s"
+            << (c.dev.fp64TensorPeak > 0 ? "; FP64 tensor (DMMA, unused by the pair loop): " +
+                                               fmtFix(c.dev.fp64TensorPeak * 1e-12, 1) + " TFLOP/s"
+                                         : "")
+            << "\n- the build uses --fmad=false (no FMA contraction, unless VRSPH_CUDA_FMAD=ON), so each"
+               " FP64 instruction does 1 FLOP: half the vector peak is the ceiling of this code\n"
+            << "- FLOP/pair: fluidPair body (laminar " << kBodyFlopsLaminar << ", dam break " << kBodyFlopsDamBreak
+            << ", pow excluded) + " << kFlopsPerCandidate << " per neighbour-loop candidate x candidates/pair (2D "
+            << fmtFix(candidatesPerPair(2), 2) << ", 3D " << fmtFix(candidatesPerPair(3), 2)
+            << "); bytes/pair: " << kBytesPerPair << " (neighbour pos, vel, rho, press, no cache reuse)\n"
+            << "- target " << o.target << " s per measurement (at least " << o.minSteps << " steps), budget " << o.budget
+            << " s\n\n";
+  printHeader();
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::map<std::string, double> bppByCase;  // device bytes per particle, measured
+  double bppMax = 0;
+  int failures = 0;
+  for (const CaseInfo& ci : kCases) {
+    if (!o.cases.empty() && std::find(o.cases.begin(), o.cases.end(), ci.name) == o.cases.end()) continue;
+    const bool periodic = ci.kind == CaseKind::TaylorGreen2D || ci.kind == CaseKind::PeriodicBox3D;
+    double lastParticles = 0, lastTotal = 0;
+    for (double size : o.sizes) {
+      Row r;
+      r.name = ci.name;
+      r.dim = ci.dim;
+      r.target = size;
+      if (!o.sizesSet && size > 1e7 && !periodic) continue;  // 2e7: periodic cases only
+      // Memory: bytes per particle of this case if measured, else the largest seen, + 10%.
+      const double bpp = bppByCase.count(ci.name) ? bppByCase[ci.name] : bppMax;
+      std::size_t freeNow = 0, tot = 0;
+      g::memInfo(freeNow, tot);
+      if (bpp > 0 && 1.1 * bpp * size > 0.95 * double(freeNow)) {
+        r.note = "skipped: needs about " + fmtFix(1.1 * bpp * size / (1 << 30), 1) + " GiB (" + fmtFix(bpp, 0) +
+                 " B/particle measured), " + fmtFix(double(freeNow) / (1 << 30), 1) + " GiB free";
+      } else if (lastTotal > 0) {
+        // Time: the last size's whole measurement scaled by particle count.
+        const double predicted = lastTotal * size / lastParticles;
+        if (nowSeconds() + predicted > o.budget)
+          r.note = "skipped: predicted " + fmtFix(predicted, 0) + " s would pass the " + fmtFix(o.budget, 0) +
+                   " s budget (at " + fmtFix(nowSeconds(), 0) + " s)";
+      }
+      if (r.note.empty()) {
+        try {
+          measure(ci, size, o, r);
+          bppByCase[ci.name] = std::max(bppByCase[ci.name], r.bytesPerParticle);
+          bppMax = std::max(bppMax, r.bytesPerParticle);
+          lastParticles = double(r.particles);
+          lastTotal = r.totalSeconds;
+        } catch (const std::exception& e) {
+          r.note = std::string("failed: ") + e.what();
+          ++failures;
+        }
+      }
+      printRow(r, c);
+      rows.push_back(rowJson(r, c));
+      if (!r.note.empty() && r.note.rfind("failed", 0) == 0) break;  // larger sizes would fail too
+    }
+  }
+  std::cout << "\nTotal " << fmtFix(nowSeconds(), 1) << " s\n";
+  if (!o.json.empty()) {
+    nlohmann::json j = {{"quick", o.quick},
+                        {"target_seconds", o.target},
+                        {"budget_seconds", o.budget},
+                        {"device",
+                         {{"name", c.dev.name},
+                          {"compute", std::to_string(c.dev.major) + "." + std::to_string(c.dev.minor)},
+                          {"sms", c.dev.sms},
+                          {"clock_ghz", c.dev.clockGHz},
+                          {"memory_bytes", c.dev.totalBytes},
+                          {"fp64_lanes_per_sm", c.dev.fp64LanesPerSm},
+                          {"fp64_vector_peak", c.dev.fp64VectorPeak},
+                          {"fp64_tensor_peak", c.dev.fp64TensorPeak},
+                          {"peak_note", c.dev.peakNote},
+                          {"copy_bytes_per_second", c.copyBytesPerSecond}}},
+                        {"bytes_per_pair_assumed", kBytesPerPair},
+                        {"total_seconds", nowSeconds()},
+                        {"rows", rows}};
+    std::ofstream out(o.json);
+    out << j.dump(2) << "\n";
+    if (!out) {
+      std::cerr << "vrsph-bench-gpu: cannot write " << o.json << "\n";
+      return 1;
+    }
+  }
+  return failures > 0 ? 1 : 0;
+}
+
+}  // namespace
+}  // namespace vrsph
+
+int main(int argc, char** argv) {
+  try {
+    return vrsph::run(vrsph::parse(argc, argv));
+  } catch (const std::exception& e) {
+    std::cerr << "vrsph-bench-gpu: " << e.what() << "\n";
+    return 1;
+  }
+}
