@@ -73,11 +73,12 @@ void checkAgainstBruteForce(const GridCase& s, int n) {
   GridView grid = makeGridGeometry(p);
   for (int d = 0; d < 3; ++d) {
     if (p.periodic[d]) {
-      ASSERT_GE(grid.nc[d], 3) << "axis " << d << ": need >= 3 cells on a periodic axis";
+      ASSERT_GE(grid.nc[d], 2 * grid.reach + 1) << "axis " << d << ": need >= 2 reach + 1 cells on a periodic axis";
     }
-    // Cells are never smaller than the support (that is what makes a 3x3x3 sweep sufficient).
+    // Cells are never smaller than support / reach (what makes a sweep of reach cells per side
+    // sufficient).
     if (grid.nc[d] > 1) {
-      ASSERT_GE(1 / grid.invCell[d], p.support * (1 - 1e-12)) << "axis " << d;
+      ASSERT_GE(grid.reach / grid.invCell[d], p.support * (1 - 1e-12)) << "axis " << d;
     }
   }
 
@@ -208,7 +209,7 @@ TEST(CellSort, ClampsOutsideAndEmptyCells) {
   GridCase s{"clamp", 3, make3(0, 0, 0), make3(1, 1, 1), 0.1, {0, 0, 0}};
   const SimParams p = makeParams(s);
   GridView grid = makeGridGeometry(p);
-  std::vector<Real3> pos = {make3(-5, 0.5, 0.5), make3(5, 5, 5), make3(0.05, 0.05, 0.05), make3(-1, -1, -1)};
+  std::vector<Real3> pos = {make3(-5, 0.5, 0.5), make3(5, 5, 5), make3(0.02, 0.02, 0.02), make3(-1, -1, -1)};
   CellSort sort;
   sort.build(grid, pos.data(), static_cast<int>(pos.size()));
   const auto& start = sort.cellStart();

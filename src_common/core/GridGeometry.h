@@ -1,4 +1,6 @@
-// Cell grid of a subdomain: cells no smaller than the kernel support over the domain box.
+// Cell grid of a subdomain: cells no smaller than half the kernel support over the domain box,
+// scanned two cells to each side. Against cells of a whole support (3x3x3), the 5x5x5 scan of
+// half-support cells visits 43% fewer candidates per neighbour in 3D (3.7 instead of 6.45).
 #pragma once
 #include <cmath>
 
@@ -7,14 +9,19 @@
 
 namespace vrsph {
 
-/// A GridView with its geometry filled in (no particle data yet).
+constexpr int kCellReach = 2;
+
+/// A GridView with its geometry filled in (no particle data yet). 2D cases (x-z) get one cell in y.
+
 inline GridView makeGridGeometry(const SimParams& p) {
   GridView g;
+  g.reach = kCellReach;
+  const real cellMin = p.support / kCellReach;
   g.origin = p.domainMin;
   g.support2 = p.support * p.support;
   for (int d = 0; d < 3; ++d) {
     const real len = component(p.domainMax, d) - component(p.domainMin, d);
-    const int n = len > 0 ? static_cast<int>(std::floor(len / p.support)) : 1;
+    const int n = (len > 0 && !(p.dim == 2 && d == 1)) ? static_cast<int>(std::floor(len / cellMin)) : 1;
     g.nc[d] = n < 1 ? 1 : n;
     g.invCell[d] = len > 0 ? g.nc[d] / len : 0;
     g.period[d] = p.periodic[d] ? len : 0;

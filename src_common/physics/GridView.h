@@ -15,6 +15,7 @@ struct GridView {
   real invCell[3] = {0, 0, 0};  // 1 / cell size per axis
   real period[3] = {0, 0, 0};   // domain length on periodic axes, 0 elsewhere
   real support2 = 0;            // (kernel support)^2
+  int reach = 1;                // cells scanned on each side: cells are >= support / reach
 
   VRSPH_HD int cellCoord(real x, int axis) const {
     int c = static_cast<int>((x - component(origin, axis)) * invCell[axis]);
@@ -44,10 +45,10 @@ VRSPH_HD void forEachNeighbour(const GridView& g, Real3 pa, F&& f) {
   const int c[3] = {g.cellCoord(pa.x, 0), g.cellCoord(pa.y, 1), g.cellCoord(pa.z, 2)};
   int lo[3], hi[3];
   for (int d = 0; d < 3; ++d) {
-    const bool wrap = g.period[d] > 0;
-    lo[d] = (wrap || c[d] > 0) ? -1 : 0;
-    hi[d] = (wrap || c[d] < g.nc[d] - 1) ? 1 : 0;
-    if (g.nc[d] == 1) lo[d] = hi[d] = 0;
+    // Periodic axes have at least 2 reach + 1 cells (the generator checks), so one wrap suffices.
+    const bool wrap = g.period[d] > 0 && g.nc[d] > 1;
+    lo[d] = wrap ? -g.reach : (c[d] < g.reach ? -c[d] : -g.reach);
+    hi[d] = wrap ? g.reach : (g.nc[d] - 1 - c[d] < g.reach ? g.nc[d] - 1 - c[d] : g.reach);
   }
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
     int cz = c[2] + dz;
