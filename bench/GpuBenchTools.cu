@@ -1,11 +1,10 @@
-#include "bench/GpuBenchTools.h"
-
 #include <cuda_runtime.h>
 
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
 
+#include "bench/GpuBenchTools.h"
 #include "core/GridGeometry.h"
 #include "gpu/GpuCellSort.h"
 #include "gpu/GpuCheck.cuh"
@@ -46,7 +45,8 @@ DeviceProps deviceProps() {
     d.peakNote = "32 FP64 FMA lanes/SM (GA100 data sheet)";
   } else {
     int ratio = 0;
-    if (cudaDeviceGetAttribute(&ratio, cudaDevAttrSingleToDoublePrecisionPerfRatio, 0) != cudaSuccess || ratio <= 0)
+    if (cudaDeviceGetAttribute(&ratio, cudaDevAttrSingleToDoublePrecisionPerfRatio, 0) != cudaSuccess ||
+        ratio <= 0)
       ratio = 64;
     cudaGetLastError();
     d.fp64LanesPerSm = std::max(1, 128 / ratio);
@@ -64,13 +64,16 @@ void memInfo(std::size_t& freeBytes, std::size_t& totalBytes) {
   VRSPH_CUDA_CHECK(cudaMemGetInfo(&freeBytes, &totalBytes));
 }
 
-void synchronize() { VRSPH_CUDA_CHECK(cudaDeviceSynchronize()); }
+void synchronize() {
+  VRSPH_CUDA_CHECK(cudaDeviceSynchronize());
+}
 
 double copyBandwidth(std::size_t bytes, int reps, std::string& why) {
   void* a = nullptr;
   void* b = nullptr;
   if (cudaMalloc(&a, bytes) != cudaSuccess || cudaMalloc(&b, bytes) != cudaSuccess) {
-    why = std::string("cannot allocate 2 x ") + std::to_string(bytes) + " bytes: " + cudaGetErrorString(cudaGetLastError());
+    why = std::string("cannot allocate 2 x ") + std::to_string(bytes) +
+          " bytes: " + cudaGetErrorString(cudaGetLastError());
     cudaFree(a);
     cudaFree(b);
     return 0;
@@ -160,7 +163,8 @@ namespace {
 
 template <class T>
 std::vector<T> part(const std::vector<T>& a, std::size_t from, std::size_t to) {
-  return std::vector<T>(a.begin() + static_cast<std::ptrdiff_t>(from), a.begin() + static_cast<std::ptrdiff_t>(to));
+  return std::vector<T>(a.begin() + static_cast<std::ptrdiff_t>(from),
+                        a.begin() + static_cast<std::ptrdiff_t>(to));
 }
 
 std::size_t freeBytes() {

@@ -15,13 +15,13 @@ namespace vrsph::bench::gpu {
 
 struct DeviceProps {
   bool usable = false;
-  int count = 0;  // CUDA devices visible
+  int count = 0;       // CUDA devices visible
   std::string reason;  // why not usable
   std::string name;
   int major = 0, minor = 0, sms = 0;
-  double clockGHz = 0;        // cudaDevAttrClockRate: the peak (boost) SM clock
-  double memClockGHz = 0;     // cudaDevAttrMemoryClockRate
-  int busWidthBits = 0;       // cudaDevAttrGlobalMemoryBusWidth
+  double clockGHz = 0;     // cudaDevAttrClockRate: the peak (boost) SM clock
+  double memClockGHz = 0;  // cudaDevAttrMemoryClockRate
+  int busWidthBits = 0;    // cudaDevAttrGlobalMemoryBusWidth
   std::size_t totalBytes = 0;
   int fp64LanesPerSm = 0;     // FP64 FMA lanes per SM assumed for this compute capability
   double fp64VectorPeak = 0;  // FLOP/s = sms x lanes x 2 (FMA) x clock

@@ -22,11 +22,10 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "app/SolverSetup.h"
 #include "bench/BenchCases.h"
@@ -216,7 +215,9 @@ struct Row {
   int attempts = 1;
   std::string error;
 
-  double particleStepsPerSecond() const { return t.seconds > 0 ? double(particles) * t.steps / t.seconds : 0; }
+  double particleStepsPerSecond() const {
+    return t.seconds > 0 ? double(particles) * t.steps / t.seconds : 0;
+  }
   double pairsPerSecond() const { return t.seconds > 0 ? double(pairsPerStep) * t.steps / t.seconds : 0; }
   /// Neighbours of a fluid particle (fluid and boundary, self excluded) per interaction.
   double neighbours() const { return fluid > 0 ? double(fluidPairsPerStep) / 2 / double(fluid) : 0; }
@@ -236,10 +237,10 @@ void printRow(const Row& r) {
               << r.threads << " | failed: " << r.error << " | | | | | |\n";
     return;
   }
-  std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | " << r.threads
-            << " | " << r.t.steps << " | " << fmtStep(r.t.perStep()) << " | " << fmtSci(r.particleStepsPerSecond())
-            << " | " << fmtSci(r.pairsPerSecond()) << " | " << fmtFix(r.neighbours(), 1) << " | "
-            << fmtFix(r.cpuShare(), 2) << " |" << std::endl;
+  std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | "
+            << r.threads << " | " << r.t.steps << " | " << fmtStep(r.t.perStep()) << " | "
+            << fmtSci(r.particleStepsPerSecond()) << " | " << fmtSci(r.pairsPerSecond()) << " | "
+            << fmtFix(r.neighbours(), 1) << " | " << fmtFix(r.cpuShare(), 2) << " |" << std::endl;
 }
 
 nlohmann::json rowJson(const Row& r) {
@@ -293,7 +294,8 @@ nlohmann::json featureDemo(const Options& o) {
   }
   std::cout << "\n### Feature skipping: " << ci.name << ", " << plain.particles
             << " particles (laminar viscosity only) vs the same with forceAllFeatures()\n\n"
-            << "| threads | rounds | steps timed (each) | s/step as is | s/step all features | ratio all/as-is | cpu share |\n"
+            << "| threads | rounds | steps timed (each) | s/step as is | s/step all features | ratio "
+               "all/as-is | cpu share |\n"
             << "|---|---|---|---|---|---|---|\n";
   nlohmann::json out = nlohmann::json::array();
   const int rounds = 4;
@@ -317,10 +319,14 @@ nlohmann::json featureDemo(const Options& o) {
     out.push_back({{"threads", th},
                    {"particles", plain.particles},
                    {"as_is",
-                    {{"steps", a.steps}, {"seconds", a.seconds}, {"interaction_seconds", a.interactSeconds},
+                    {{"steps", a.steps},
+                     {"seconds", a.seconds},
+                     {"interaction_seconds", a.interactSeconds},
                      {"cpu_seconds", a.cpuSeconds}}},
                    {"all_features",
-                    {{"steps", b.steps}, {"seconds", b.seconds}, {"interaction_seconds", b.interactSeconds},
+                    {{"steps", b.steps},
+                     {"seconds", b.seconds},
+                     {"interaction_seconds", b.interactSeconds},
                      {"cpu_seconds", b.cpuSeconds}}},
                    {"ratio_seconds_per_step", ratio}});
   }
@@ -333,9 +339,10 @@ nlohmann::json featureDemo(const Options& o) {
   for (std::size_t i = 0; i < sb.size(); ++i)
     dmax = std::max(dmax, seen[sb.id[i]] ? double(norm(sb.pos[i] - byId[sb.id[i]])) : HUGE_VAL);
   const double rel = dmax / double(plain.def.dp);
-  std::cout << "\nAfter " << plain.solver.driver->globalSteps() << " steps each: max |x_all - x_as_is| = "
-            << fmtSci(rel) << " dp\n";
-  return {{"runs", out}, {"steps_each", plain.solver.driver->globalSteps()}, {"max_position_difference_dp", rel}};
+  std::cout << "\nAfter " << plain.solver.driver->globalSteps()
+            << " steps each: max |x_all - x_as_is| = " << fmtSci(rel) << " dp\n";
+  return {
+      {"runs", out}, {"steps_each", plain.solver.driver->globalSteps()}, {"max_position_difference_dp", rel}};
 }
 
 int run(const Options& o) {

@@ -21,10 +21,9 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "app/SolverSetup.h"
 #include "bench/BenchCases.h"
@@ -53,7 +52,9 @@ constexpr double kBodyFlopsDamBreak = 64;
 /// inside the support: 3x3 cells of side >= support in 2D (9/pi), 3x3x3 in 3D (27/(4 pi/3)).
 constexpr double kFlopsPerCandidate = 8;
 constexpr double kPi = 3.14159265358979323846;
-double candidatesPerPair(int dim) { return dim == 2 ? 9 / kPi : 27 / (4 * kPi / 3); }
+double candidatesPerPair(int dim) {
+  return dim == 2 ? 9 / kPi : 27 / (4 * kPi / 3);
+}
 double flopsPerPair(const CaseInfo& ci) {
   const bool laminar = ci.kind == CaseKind::TaylorGreen2D || ci.kind == CaseKind::PeriodicBox3D;
   return (laminar ? kBodyFlopsLaminar : kBodyFlopsDamBreak) + kFlopsPerCandidate * candidatesPerPair(ci.dim);
@@ -184,15 +185,15 @@ struct Row {
   std::size_t particles = 0, fluid = 0, bound = 0;
   std::uint64_t pairsPerStep = 0, fluidPairsPerStep = 0;
   int steps = 0;
-  double seconds = 0;                   // timed block, wall
+  double seconds = 0;                       // timed block, wall
   std::array<double, kPhaseCount> phase{};  // event block: GPU-timeline seconds per phase
   int eventSteps = 0;
-  double eventWall = 0;                 // event block, wall
-  double interactionCall = 0;           // seconds per interaction launch (kernels only)
+  double eventWall = 0;        // event block, wall
+  double interactionCall = 0;  // seconds per interaction launch (kernels only)
   double flopsPerPair = 0;
-  double bytesPerParticle = 0;          // device memory of solver + interaction copy
+  double bytesPerParticle = 0;  // device memory of solver + interaction copy
   double setupSeconds = 0, totalSeconds = 0;
-  std::string note;                     // skipped / failed
+  std::string note;  // skipped / failed
 
   double perStep() const { return steps > 0 ? seconds / steps : 0; }
   double particleStepsPerSecond() const { return seconds > 0 ? double(particles) * steps / seconds : 0; }
@@ -265,7 +266,8 @@ void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
   g::synchronize();
   const double oneStep = nowSeconds() - s0;
   r.setupSeconds = s0 - t0;
-  const int n = static_cast<int>(std::clamp(std::ceil(o.target / std::max(oneStep, 1e-6)), double(o.minSteps), 1e5));
+  const int n =
+      static_cast<int>(std::clamp(std::ceil(o.target / std::max(oneStep, 1e-6)), double(o.minSteps), 1e5));
 
   // Timed: N steps, counting and events off.
   g::synchronize();
@@ -287,7 +289,8 @@ void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
   g::synchronize();
   r.eventWall = (nowSeconds() - e0) / m;
   timed.events = nullptr;
-  for (int p = 0; p < kPhaseCount; ++p) r.phase[static_cast<std::size_t>(p)] = ev.seconds()[static_cast<std::size_t>(p)] / m;
+  for (int p = 0; p < kPhaseCount; ++p)
+    r.phase[static_cast<std::size_t>(p)] = ev.seconds()[static_cast<std::size_t>(p)] / m;
   r.eventSteps = m;
 
   // The interaction kernels alone, on a copy of the current particles.
@@ -300,30 +303,34 @@ void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
 
 // ---------------------------------------------------------------------------------------------
 
-std::string pct(double f) { return fmtFix(100 * f, 1) + "%"; }
+std::string pct(double f) {
+  return fmtFix(100 * f, 1) + "%";
+}
 
 void printHeader() {
-  std::cout << "| case | dim | particles | of which boundary | steps timed | s/step | particle-steps/s | pairs/s | "
-               "mean neighbours | IP | PRE | IC | COR | outside interaction kernels | kernel pairs/s | "
-               "FLOP/pair | GFLOP/s | of FP64 peak | GB/s at 64 B/pair | of copy BW |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout
+      << "| case | dim | particles | of which boundary | steps timed | s/step | particle-steps/s | pairs/s | "
+         "mean neighbours | IP | PRE | IC | COR | outside interaction kernels | kernel pairs/s | "
+         "FLOP/pair | GFLOP/s | of FP64 peak | GB/s at 64 B/pair | of copy BW |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 void printRow(const Row& r, const Ceilings& c) {
   if (!r.note.empty()) {
-    std::cout << "| " << r.name << " | " << r.dim << " | " << (r.particles ? std::to_string(r.particles) : fmtSci(r.target))
-              << " | | " << r.note << " | | | | | | | | | | | | | | | |" << std::endl;
+    std::cout << "| " << r.name << " | " << r.dim << " | "
+              << (r.particles ? std::to_string(r.particles) : fmtSci(r.target)) << " | | " << r.note
+              << " | | | | | | | | | | | | | | | |" << std::endl;
     return;
   }
   const double flops = r.pairsPerSecond() * r.flopsPerPair;
   const double bytes = r.pairsPerSecond() * kBytesPerPair;
-  std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | " << r.steps << " | "
-            << fmtStep(r.perStep()) << " | " << fmtSci(r.particleStepsPerSecond()) << " | " << fmtSci(r.pairsPerSecond())
-            << " | " << fmtFix(r.neighbours(), 1) << " | " << pct(r.phaseShare(Phase::IP)) << " | "
-            << pct(r.phaseShare(Phase::PRE)) << " | " << pct(r.phaseShare(Phase::IC)) << " | "
-            << pct(r.phaseShare(Phase::COR)) << " | " << pct(r.outsideShare()) << " | "
-            << fmtSci(r.kernelPairsPerSecond()) << " | " << fmtFix(r.flopsPerPair, 0) << " | "
-            << fmtFix(flops * 1e-9, 0) << " | "
+  std::cout << "| " << r.name << " | " << r.dim << " | " << r.particles << " | " << r.bound << " | "
+            << r.steps << " | " << fmtStep(r.perStep()) << " | " << fmtSci(r.particleStepsPerSecond())
+            << " | " << fmtSci(r.pairsPerSecond()) << " | " << fmtFix(r.neighbours(), 1) << " | "
+            << pct(r.phaseShare(Phase::IP)) << " | " << pct(r.phaseShare(Phase::PRE)) << " | "
+            << pct(r.phaseShare(Phase::IC)) << " | " << pct(r.phaseShare(Phase::COR)) << " | "
+            << pct(r.outsideShare()) << " | " << fmtSci(r.kernelPairsPerSecond()) << " | "
+            << fmtFix(r.flopsPerPair, 0) << " | " << fmtFix(flops * 1e-9, 0) << " | "
             << (c.dev.fp64VectorPeak > 0 ? pct(flops / c.dev.fp64VectorPeak) : "?") << " | "
             << fmtFix(bytes * 1e-9, 0) << " | "
             << (c.copyBytesPerSecond > 0 ? pct(bytes / c.copyBytesPerSecond) : "?") << " |" << std::endl;
@@ -380,26 +387,30 @@ int run(const Options& o) {
   c.copyBytesPerSecond = g::copyBandwidth(std::size_t(1) << 30, 5, c.copyNote);
   std::size_t free0 = 0, total = 0;
   g::memInfo(free0, total);
-  std::cout << "Device: " << c.dev.name << " (compute " << c.dev.major << "." << c.dev.minor << ", " << c.dev.sms
-            << " SMs at " << fmtFix(c.dev.clockGHz, 3) << " GHz peak clock, " << fmtFix(double(total) / (1 << 30), 1)
-            << " GiB, " << fmtFix(double(free0) / (1 << 30), 1) << " GiB free, bus " << c.dev.busWidthBits
-            << " bit at " << fmtFix(c.dev.memClockGHz, 3) << " GHz)\n\n"
+  std::cout << "Device: " << c.dev.name << " (compute " << c.dev.major << "." << c.dev.minor << ", "
+            << c.dev.sms << " SMs at " << fmtFix(c.dev.clockGHz, 3) << " GHz peak clock, "
+            << fmtFix(double(total) / (1 << 30), 1) << " GiB, " << fmtFix(double(free0) / (1 << 30), 1)
+            << " GiB free, bus " << c.dev.busWidthBits << " bit at " << fmtFix(c.dev.memClockGHz, 3)
+            << " GHz)\n\n"
             << "Ceilings:\n"
             << "- device-to-device copy, 1 GiB, best of 5, read + write: "
-            << (c.copyBytesPerSecond > 0 ? fmtFix(c.copyBytesPerSecond * 1e-9, 0) + " GB/s" : "not measured: " + c.copyNote)
-            << "\n- FP64 vector peak (assumed: SMs x " << c.dev.fp64LanesPerSm << " lanes x 2 (FMA) x peak clock; "
-            << c.dev.peakNote << "): " << fmtFix(c.dev.fp64VectorPeak * 1e-12, 1) << " TFLOP/s"
+            << (c.copyBytesPerSecond > 0 ? fmtFix(c.copyBytesPerSecond * 1e-9, 0) + " GB/s"
+                                         : "not measured: " + c.copyNote)
+            << "\n- FP64 vector peak (assumed: SMs x " << c.dev.fp64LanesPerSm
+            << " lanes x 2 (FMA) x peak clock; " << c.dev.peakNote
+            << "): " << fmtFix(c.dev.fp64VectorPeak * 1e-12, 1) << " TFLOP/s"
             << (c.dev.fp64TensorPeak > 0 ? "; FP64 tensor (DMMA, unused by the pair loop): " +
                                                fmtFix(c.dev.fp64TensorPeak * 1e-12, 1) + " TFLOP/s"
                                          : "")
             << "\n- the build uses --fmad=false (no FMA contraction, unless VRSPH_CUDA_FMAD=ON), so each"
                " FP64 instruction does 1 FLOP: half the vector peak is the ceiling of this code\n"
-            << "- FLOP/pair: fluidPair body (laminar " << kBodyFlopsLaminar << ", dam break " << kBodyFlopsDamBreak
-            << ", pow excluded) + " << kFlopsPerCandidate << " per neighbour-loop candidate x candidates/pair (2D "
-            << fmtFix(candidatesPerPair(2), 2) << ", 3D " << fmtFix(candidatesPerPair(3), 2)
-            << "); bytes/pair: " << kBytesPerPair << " (neighbour pos, vel, rho, press, no cache reuse)\n"
-            << "- target " << o.target << " s per measurement (at least " << o.minSteps << " steps), budget " << o.budget
-            << " s\n\n";
+            << "- FLOP/pair: fluidPair body (laminar " << kBodyFlopsLaminar << ", dam break "
+            << kBodyFlopsDamBreak << ", pow excluded) + " << kFlopsPerCandidate
+            << " per neighbour-loop candidate x candidates/pair (2D " << fmtFix(candidatesPerPair(2), 2)
+            << ", 3D " << fmtFix(candidatesPerPair(3), 2) << "); bytes/pair: " << kBytesPerPair
+            << " (neighbour pos, vel, rho, press, no cache reuse)\n"
+            << "- target " << o.target << " s per measurement (at least " << o.minSteps << " steps), budget "
+            << o.budget << " s\n\n";
   printHeader();
 
   nlohmann::json rows = nlohmann::json::array();
@@ -421,8 +432,9 @@ int run(const Options& o) {
       std::size_t freeNow = 0, tot = 0;
       g::memInfo(freeNow, tot);
       if (bpp > 0 && 1.1 * bpp * size > 0.95 * double(freeNow)) {
-        r.note = "skipped: needs about " + fmtFix(1.1 * bpp * size / (1 << 30), 1) + " GiB (" + fmtFix(bpp, 0) +
-                 " B/particle measured), " + fmtFix(double(freeNow) / (1 << 30), 1) + " GiB free";
+        r.note = "skipped: needs about " + fmtFix(1.1 * bpp * size / (1 << 30), 1) + " GiB (" +
+                 fmtFix(bpp, 0) + " B/particle measured), " + fmtFix(double(freeNow) / (1 << 30), 1) +
+                 " GiB free";
       } else if (lastTotal > 0) {
         // Time: the last size's whole measurement scaled by particle count.
         const double predicted = lastTotal * size / lastParticles;

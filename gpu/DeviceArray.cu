@@ -1,7 +1,6 @@
-#include "gpu/DeviceArray.h"
-
 #include <string>
 
+#include "gpu/DeviceArray.h"
 #include "gpu/GpuCheck.cuh"
 
 namespace vrsph::gpu {
@@ -11,8 +10,8 @@ void* deviceAlloc(std::size_t bytes) {
   void* p = nullptr;
   const cudaError_t e = cudaMalloc(&p, bytes);
   if (e != cudaSuccess)
-    throw std::runtime_error("GPU: cannot allocate " + std::to_string(bytes) + " bytes of device memory: " +
-                             cudaGetErrorString(e));
+    throw std::runtime_error("GPU: cannot allocate " + std::to_string(bytes) +
+                             " bytes of device memory: " + cudaGetErrorString(e));
   return p;
 }
 
@@ -29,6 +28,8 @@ void copyDeviceToHost(void* dst, const void* src, std::size_t bytes) {
 void copyDeviceToDevice(void* dst, const void* src, std::size_t bytes) {
   VRSPH_CUDA_CHECK(cudaMemcpy(dst, src, bytes, cudaMemcpyDeviceToDevice));
 }
-void deviceZero(void* p, std::size_t bytes) { VRSPH_CUDA_CHECK(cudaMemset(p, 0, bytes)); }
+void deviceZero(void* p, std::size_t bytes) {
+  VRSPH_CUDA_CHECK(cudaMemset(p, 0, bytes));
+}
 
 }  // namespace vrsph::gpu

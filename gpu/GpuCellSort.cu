@@ -1,7 +1,6 @@
-#include "gpu/GpuCellSort.h"
-
 #include <cub/device/device_radix_sort.cuh>
 
+#include "gpu/GpuCellSort.h"
 #include "gpu/GpuCheck.cuh"
 
 namespace vrsph::gpu {
@@ -17,7 +16,8 @@ __global__ void cellKeysKernel(GridView grid, const Real3* __restrict__ pos, int
 }
 
 /// cellStart[c] = first sorted position whose cell is >= c (lower bound), c = 0..ncell.
-__global__ void cellStartKernel(const int* __restrict__ sortedCell, int n, int ncell, int* __restrict__ cellStart) {
+__global__ void cellStartKernel(const int* __restrict__ sortedCell, int n, int ncell,
+                                int* __restrict__ cellStart) {
   const int c = blockIdx.x * blockDim.x + threadIdx.x;
   if (c > ncell) return;
   int lo = 0, hi = n;
@@ -52,8 +52,8 @@ void GpuCellSort::build(const GridView& grid, const Real3* pos, int n) {
     VRSPH_CUDA_LAUNCHED(cellKeysKernel);
     std::size_t bytes = 0;
     const int bits = keyBits(ncell);
-    VRSPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, bytes, cell_.data(), cellSorted_.data(), index_.data(),
-                                                     perm_.data(), n, 0, bits));
+    VRSPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, bytes, cell_.data(), cellSorted_.data(),
+                                                     index_.data(), perm_.data(), n, 0, bits));
     temp_.resize(bytes);
     VRSPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(temp_.data(), bytes, cell_.data(), cellSorted_.data(),
                                                      index_.data(), perm_.data(), n, 0, bits));

@@ -12,9 +12,9 @@ namespace vrsph::gpu {
                            "): " + cudaGetErrorName(e) + ": " + cudaGetErrorString(e));
 }
 
-#define VRSPH_CUDA_CHECK(expr)                                                   \
-  do {                                                                           \
-    const cudaError_t vrsphErr_ = (expr);                                        \
+#define VRSPH_CUDA_CHECK(expr)                                                                        \
+  do {                                                                                                \
+    const cudaError_t vrsphErr_ = (expr);                                                             \
     if (vrsphErr_ != cudaSuccess) ::vrsph::gpu::throwCudaError(vrsphErr_, #expr, __FILE__, __LINE__); \
   } while (0)
 
@@ -22,6 +22,8 @@ namespace vrsph::gpu {
 #define VRSPH_CUDA_LAUNCHED(name) VRSPH_CUDA_CHECK(cudaGetLastError())
 
 constexpr int kBlock = 256;  // threads per block of the per-particle kernels
-inline int blocksFor(int n) { return (n + kBlock - 1) / kBlock; }
+inline int blocksFor(int n) {
+  return (n + kBlock - 1) / kBlock;
+}
 
 }  // namespace vrsph::gpu

@@ -1,8 +1,8 @@
-#include "gpu/GpuDevice.h"
-
 #include <cuda_runtime.h>
 
 #include <cstdio>
+
+#include "gpu/GpuDevice.h"
 
 namespace vrsph::gpu {
 
@@ -38,8 +38,8 @@ DeviceInfo queryDevice() {
   if (e != cudaSuccess) {
     d.reason = "this build has no GPU code for compute capability " + std::to_string(d.major) + "." +
                std::to_string(d.minor) + " (built for " + d.builtFor +
-               "; reconfigure with -DCMAKE_CUDA_ARCHITECTURES=" + std::to_string(d.major) + std::to_string(d.minor) +
-               "): " + cudaGetErrorString(e);
+               "; reconfigure with -DCMAKE_CUDA_ARCHITECTURES=" + std::to_string(d.major) +
+               std::to_string(d.minor) + "): " + cudaGetErrorString(e);
     cudaGetLastError();
     return d;
   }

@@ -11,8 +11,8 @@ struct DeviceInfo {
   std::string name;          // e.g. "NVIDIA H100 80GB HBM3"
   int major = 0, minor = 0;  // compute capability
   std::size_t memoryBytes = 0;
-  std::string reason;        // why not usable (for the user), empty when usable
-  std::string builtFor;      // CUDA architectures compiled in, e.g. "90"
+  std::string reason;    // why not usable (for the user), empty when usable
+  std::string builtFor;  // CUDA architectures compiled in, e.g. "90"
 };
 
 /// Device 0 of the visible devices. Never throws.

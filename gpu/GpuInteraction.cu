@@ -1,7 +1,6 @@
 // The interaction phases (IP, IC) of the GPU backend: sort at IP, pressure, the instantiated
 // interaction launch chosen once at construction, and the stability maxima reduced on the device.
 #include <cub/device/device_reduce.cuh>
-
 #include <string>
 
 #include "core/FeatureDispatch.h"
@@ -14,7 +13,8 @@ namespace vrsph::gpu {
 namespace {
 
 struct MaxCriteria {
-  __host__ __device__ StabilityCriteria operator()(const StabilityCriteria& a, const StabilityCriteria& b) const {
+  __host__ __device__ StabilityCriteria operator()(const StabilityCriteria& a,
+                                                   const StabilityCriteria& b) const {
     StabilityCriteria c;
     c.aceMax = a.aceMax < b.aceMax ? b.aceMax : a.aceMax;  // std::max's choice, as the CPU reduction
     c.viscDtMax = a.viscDtMax < b.viscDtMax ? b.viscDtMax : a.viscDtMax;
@@ -28,8 +28,8 @@ __global__ void mergeCriteriaKernel(StabilityCriteria* crit, const StabilityCrit
   *crit = MaxCriteria{}(*crit, *step);
 }
 
-__global__ void pressureKernel(int n, const real* __restrict__ rho, real* __restrict__ press, real rho0, real B,
-                               real gamma, real pBackground) {
+__global__ void pressureKernel(int n, const real* __restrict__ rho, real* __restrict__ press, real rho0,
+                               real B, real gamma, real pBackground) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) press[i] = momentumPressure(rho[i], rho0, B, gamma, pBackground);
 }
@@ -44,7 +44,9 @@ __global__ void pairCountKernel(InteractionView v, int n, unsigned long long* co
   atomicAdd(counter, c);
 }
 
-const char* kernelName(KernelType k) { return k == KernelType::Wendland ? "Wendland" : "Cubic"; }
+const char* kernelName(KernelType k) {
+  return k == KernelType::Wendland ? "Wendland" : "Cubic";
+}
 const char* viscoName(ViscoType v) {
   return v == ViscoType::None ? "None" : (v == ViscoType::Artificial ? "Artificial" : "Laminar");
 }
@@ -53,10 +55,11 @@ const char* viscoName(ViscoType v) {
 
 InteractionLauncher selectInteraction(const SolverOptions& o) {
   InteractionLauncher fn = nullptr;
-  dispatchFeatures(o.kernel, o.visco, o.ddt, o.shifting, [&](auto f) { fn = &launchInteraction<decltype(f)>; });
+  dispatchFeatures(o.kernel, o.visco, o.ddt, o.shifting,
+                   [&](auto f) { fn = &launchInteraction<decltype(f)>; });
   if (!fn)
-    throw std::runtime_error(std::string("GPU backend: no interaction kernel for kernel ") + kernelName(o.kernel) +
-                             ", viscosity " + viscoName(o.visco));
+    throw std::runtime_error(std::string("GPU backend: no interaction kernel for kernel ") +
+                             kernelName(o.kernel) + ", viscosity " + viscoName(o.visco));
   return fn;
 }
 
@@ -85,7 +88,8 @@ void GpuSubdomain::computePressure() {
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
   if (nf > 0) {
-    pressureKernel<<<blocksFor(nf), kBlock>>>(nf, rho_.data(), press_.data(), p_.rho0, p_.B, p_.gamma, p_.pBackground);
+    pressureKernel<<<blocksFor(nf), kBlock>>>(nf, rho_.data(), press_.data(), p_.rho0, p_.B, p_.gamma,
+                                              p_.pBackground);
     VRSPH_CUDA_LAUNCHED(pressureKernel);
   }
   if (nb > 0) {
@@ -117,8 +121,8 @@ void GpuSubdomain::interact(Phase phase) {
     VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, critParticle_.data(), critStep_.data(), nf,
                                                MaxCriteria{}, StabilityCriteria{}));
     if (bytes > temp_.size()) temp_.resize(bytes);
-    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(temp_.data(), bytes, critParticle_.data(), critStep_.data(), nf,
-                                               MaxCriteria{}, StabilityCriteria{}));
+    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(temp_.data(), bytes, critParticle_.data(), critStep_.data(),
+                                               nf, MaxCriteria{}, StabilityCriteria{}));
     mergeCriteriaKernel<<<1, 1>>>(crit_.data(), critStep_.data());
     VRSPH_CUDA_LAUNCHED(mergeCriteriaKernel);
   }
@@ -134,7 +138,9 @@ StabilityCriteria GpuSubdomain::criteria() const {
   return c;
 }
 
-void GpuSubdomain::resetCriteria() { crit_.zero(); }
+void GpuSubdomain::resetCriteria() {
+  crit_.zero();
+}
 
 std::uint64_t GpuSubdomain::takePairCount() {
   if (!pairsCounted_) return 0;  // no copy back unless a count ran

@@ -12,15 +12,16 @@
 namespace vrsph::gpu {
 
 template <class F>
-__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS) boundInteractionKernel(InteractionView v, real* __restrict__ drho,
-                                                                 Real3* __restrict__ viscVel, int n) {
+__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
+    boundInteractionKernel(InteractionView v, real* __restrict__ drho, Real3* __restrict__ viscVel, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a < n) interactBoundParticle<F>(a, v, drho, viscVel);
 }
 
 template <class F>
-__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS) fluidInteractionKernel(InteractionView v, FluidDerivatives out,
-                                                                 StabilityCriteria* __restrict__ crit, int n) {
+__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
+    fluidInteractionKernel(InteractionView v, FluidDerivatives out, StabilityCriteria* __restrict__ crit,
+                           int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;
   interactFluidParticle<F>(a, v, out);
@@ -47,14 +48,21 @@ void launchInteraction(const InteractionArgs& a) {
 }  // namespace vrsph::gpu
 
 /// Explicit instantiations for one kernel and viscosity, every density diffusion and shifting.
-#define VRSPH_GPU_INSTANTIATE_DS(K, V)                                                                   \
-  namespace vrsph::gpu {                                                                                 \
-  template void launchInteraction<Features<K, V, DensityDiffusionType::None, false>>(const InteractionArgs&); \
-  template void launchInteraction<Features<K, V, DensityDiffusionType::None, true>>(const InteractionArgs&);  \
-  template void launchInteraction<Features<K, V, DensityDiffusionType::Molteni, false>>(const InteractionArgs&); \
-  template void launchInteraction<Features<K, V, DensityDiffusionType::Molteni, true>>(const InteractionArgs&);  \
-  template void launchInteraction<Features<K, V, DensityDiffusionType::Fourtakas, false>>(const InteractionArgs&); \
-  template void launchInteraction<Features<K, V, DensityDiffusionType::Fourtakas, true>>(const InteractionArgs&);  \
-  template void launchInteraction<Features<K, V, DensityDiffusionType::FourtakasFull, false>>(const InteractionArgs&); \
-  template void launchInteraction<Features<K, V, DensityDiffusionType::FourtakasFull, true>>(const InteractionArgs&);  \
+#define VRSPH_GPU_INSTANTIATE_DS(K, V)                                                                       \
+  namespace vrsph::gpu {                                                                                     \
+  template void launchInteraction<Features<K, V, DensityDiffusionType::None, false>>(                        \
+      const InteractionArgs&);                                                                               \
+  template void launchInteraction<Features<K, V, DensityDiffusionType::None, true>>(const InteractionArgs&); \
+  template void launchInteraction<Features<K, V, DensityDiffusionType::Molteni, false>>(                     \
+      const InteractionArgs&);                                                                               \
+  template void launchInteraction<Features<K, V, DensityDiffusionType::Molteni, true>>(                      \
+      const InteractionArgs&);                                                                               \
+  template void launchInteraction<Features<K, V, DensityDiffusionType::Fourtakas, false>>(                   \
+      const InteractionArgs&);                                                                               \
+  template void launchInteraction<Features<K, V, DensityDiffusionType::Fourtakas, true>>(                    \
+      const InteractionArgs&);                                                                               \
+  template void launchInteraction<Features<K, V, DensityDiffusionType::FourtakasFull, false>>(               \
+      const InteractionArgs&);                                                                               \
+  template void launchInteraction<Features<K, V, DensityDiffusionType::FourtakasFull, true>>(                \
+      const InteractionArgs&);                                                                               \
   }

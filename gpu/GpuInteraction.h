@@ -11,10 +11,10 @@ namespace vrsph::gpu {
 
 /// Device pointers and sizes of one interaction (IP or IC).
 struct InteractionArgs {
-  InteractionView view;         // device pointers, cell order
-  FluidDerivatives out;         // fluid derivatives (device)
-  real* boundDrho = nullptr;    // walls' d rho / dt (device)
-  Real3* boundViscVel = nullptr;  // walls' no-slip velocity (device), read by the fluid pass
+  InteractionView view;               // device pointers, cell order
+  FluidDerivatives out;               // fluid derivatives (device)
+  real* boundDrho = nullptr;          // walls' d rho / dt (device)
+  Real3* boundViscVel = nullptr;      // walls' no-slip velocity (device), read by the fluid pass
   StabilityCriteria* crit = nullptr;  // per fluid particle: |a|, viscDt, |v| (device)
   int nFluid = 0, nBound = 0;
 };

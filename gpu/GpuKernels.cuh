@@ -6,7 +6,8 @@
 namespace vrsph::gpu {
 
 template <class T>
-__global__ void gatherKernel(int n, const int* __restrict__ perm, const T* __restrict__ in, T* __restrict__ out) {
+__global__ void gatherKernel(int n, const int* __restrict__ perm, const T* __restrict__ in,
+                             T* __restrict__ out) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) out[i] = in[perm[i]];
 }

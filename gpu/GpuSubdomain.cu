@@ -1,13 +1,12 @@
 // Construction, the per-step sort and the integrator phases (PRE, COR) of the GPU backend. The
 // per-particle updates call physics/Integrator.h, as the CPU backend does.
-#include "gpu/GpuSubdomain.h"
-
 #include <stdexcept>
 
 #include "core/GridGeometry.h"
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuDevice.h"
 #include "gpu/GpuKernels.cuh"
+#include "gpu/GpuSubdomain.h"
 #include "physics/Integrator.h"
 
 namespace vrsph::gpu {
@@ -20,9 +19,9 @@ std::vector<T> slice(const std::vector<T>& a, std::size_t from, std::size_t to) 
 }
 
 __global__ void predictSymplecticKernel(int n, real dt, Real3* __restrict__ pos, Real3* __restrict__ vel,
-                                        real* __restrict__ rho, Real3* __restrict__ pos0, Real3* __restrict__ vel0,
-                                        real* __restrict__ rho0, const Real3* __restrict__ ace,
-                                        const real* __restrict__ drho) {
+                                        real* __restrict__ rho, Real3* __restrict__ pos0,
+                                        Real3* __restrict__ vel0, real* __restrict__ rho0,
+                                        const Real3* __restrict__ ace, const real* __restrict__ drho) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   pos0[i] = pos[i];
@@ -70,8 +69,8 @@ __global__ void correctKernel(int n, real dt, SimParams p, const StabilityCriter
   symplecticCorrect(dt, pos0[i], vel0[i], rho0[i], ace[i], drho[i], d, pos[i], vel[i], rho[i]);
 }
 
-__global__ void correctBoundKernel(int n, real dt, real rhoMin, real* __restrict__ rho, const real* __restrict__ rho0,
-                                   const real* __restrict__ drho) {
+__global__ void correctBoundKernel(int n, real dt, real rhoMin, real* __restrict__ rho,
+                                   const real* __restrict__ rho0, const real* __restrict__ drho) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) rho[i] = wallDensityCorrect(dt, rho0[i], rho[i], drho[i], rhoMin);
 }
@@ -169,13 +168,14 @@ void GpuSubdomain::predict(real dt) {
   const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
   if (opt_.integrator == Integrator::Symplectic) {
     if (nf > 0) {
-      predictSymplecticKernel<<<blocksFor(nf), kBlock>>>(nf, dt, pos_.data(), vel_.data(), rho_.data(), pos0_.data(),
-                                                         vel0_.data(), rho0_.data(), ace_.data(), drho_.data());
+      predictSymplecticKernel<<<blocksFor(nf), kBlock>>>(nf, dt, pos_.data(), vel_.data(), rho_.data(),
+                                                         pos0_.data(), vel0_.data(), rho0_.data(),
+                                                         ace_.data(), drho_.data());
       VRSPH_CUDA_LAUNCHED(predictSymplecticKernel);
     }
     if (nb > 0) {
-      predictBoundSymplecticKernel<<<blocksFor(nb), kBlock>>>(nb, dt, rhoMinBound, bRho_.data(), bRho0_.data(),
-                                                              bDrho_.data());
+      predictBoundSymplecticKernel<<<blocksFor(nb), kBlock>>>(nb, dt, rhoMinBound, bRho_.data(),
+                                                              bRho0_.data(), bDrho_.data());
       VRSPH_CUDA_LAUNCHED(predictBoundSymplecticKernel);
     }
     return;
@@ -183,8 +183,8 @@ void GpuSubdomain::predict(real dt) {
   // Euler on the first step and every VerletSteps, as the CPU backend.
   const bool euler = stepCount_ == 0 || (stepCount_ + 1) % opt_.verletSteps == 0;
   if (nf > 0) {
-    verletKernel<<<blocksFor(nf), kBlock>>>(nf, dt, euler, pos_.data(), vel_.data(), rho_.data(), velM1_.data(),
-                                            rhoM1_.data(), ace_.data(), drho_.data());
+    verletKernel<<<blocksFor(nf), kBlock>>>(nf, dt, euler, pos_.data(), vel_.data(), rho_.data(),
+                                            velM1_.data(), rhoM1_.data(), ace_.data(), drho_.data());
     VRSPH_CUDA_LAUNCHED(verletKernel);
   }
   if (nb > 0) {
@@ -206,9 +206,9 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   const int nb = static_cast<int>(bPos_.size());
   if (nf > 0) {
     if (opt_.shifting) {
-      correctKernel<true><<<blocksFor(nf), kBlock>>>(nf, dt, p_, crit_.data(), pos_.data(), vel_.data(), rho_.data(),
-                                                     pos0_.data(), vel0_.data(), rho0_.data(), ace_.data(),
-                                                     drho_.data(), gradC_.data(), divR_.data());
+      correctKernel<true><<<blocksFor(nf), kBlock>>>(nf, dt, p_, crit_.data(), pos_.data(), vel_.data(),
+                                                     rho_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
+                                                     ace_.data(), drho_.data(), gradC_.data(), divR_.data());
     } else {
       correctKernel<false><<<blocksFor(nf), kBlock>>>(nf, dt, p_, crit_.data(), pos_.data(), vel_.data(),
                                                       rho_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
@@ -217,7 +217,8 @@ void GpuSubdomain::correct(real dt, double tEnd) {
     VRSPH_CUDA_LAUNCHED(correctKernel);
   }
   if (nb > 0) {
-    correctBoundKernel<<<blocksFor(nb), kBlock>>>(nb, dt, p_.rho0, bRho_.data(), bRho0_.data(), bDrho_.data());
+    correctBoundKernel<<<blocksFor(nb), kBlock>>>(nb, dt, p_.rho0, bRho_.data(), bRho0_.data(),
+                                                  bDrho_.data());
     VRSPH_CUDA_LAUNCHED(correctBoundKernel);
   }
   ++stepCount_;

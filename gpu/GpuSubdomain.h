@@ -21,7 +21,8 @@ class GpuSubdomain : public Subdomain {
  public:
   /// Throws std::runtime_error when no usable CUDA device is found or the feature combination
   /// is not compiled in.
-  GpuSubdomain(int index, const SimParams& params, const SolverOptions& options, const ParticleSet& particles);
+  GpuSubdomain(int index, const SimParams& params, const SolverOptions& options,
+               const ParticleSet& particles);
 
   int index() const override { return index_; }
   const SimParams& params() const override { return p_; }

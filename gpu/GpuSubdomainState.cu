@@ -1,9 +1,8 @@
 // Exclusion, periodic wrap, the finiteness check, snapshots and checkpoint state of the GPU
 // backend. One pass flags every particle; only two counts come back to the host, and particle
 // data only when a particle leaves (rare) or the state is not finite.
-#include <cub/device/device_scan.cuh>
-
 #include <cmath>
+#include <cub/device/device_scan.cuh>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -20,9 +19,9 @@ namespace {
 
 /// why[i]: -1 not finite, 0 kept, 1 position, 2 rhopmin, 3 rhopmax (the CPU's rules and order);
 /// counts[0] += non-finite, counts[1] += excluded. keep[i] = why[i] == 0.
-__global__ void flagKernel(int n, SimParams p, bool checkFinite, Real3* __restrict__ pos, const Real3* __restrict__ vel,
-                           const real* __restrict__ rho, int* __restrict__ why, int* __restrict__ keep,
-                           int* __restrict__ counts) {
+__global__ void flagKernel(int n, SimParams p, bool checkFinite, Real3* __restrict__ pos,
+                           const Real3* __restrict__ vel, const real* __restrict__ rho, int* __restrict__ why,
+                           int* __restrict__ keep, int* __restrict__ counts) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   Real3 x = pos[i];
@@ -87,7 +86,8 @@ void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck) {
   const std::vector<std::uint32_t> id = id_.download();
   for (int i = 0; i < nf; ++i) {
     if (!why[i]) continue;
-    excluded_.push_back(ExcludedParticle{id[i], mk[i], index_, tEnd, kReason[why[i]], pos[i], vel[i], rho[i]});
+    excluded_.push_back(
+        ExcludedParticle{id[i], mk[i], index_, tEnd, kReason[why[i]], pos[i], vel[i], rho[i]});
   }
   excludedCount_ += nOut;
 
@@ -117,8 +117,8 @@ void GpuSubdomain::reportNonFinite(const char* where) const {
   int shown = 0;
   for (std::size_t i = 0; i < pos.size() && shown < 5; ++i) {
     if (std::isfinite(pos[i].x + pos[i].y + pos[i].z + vel[i].x + vel[i].y + vel[i].z + rho[i])) continue;
-    s << " [id " << id[i] << " pos (" << pos[i].x << "," << pos[i].y << "," << pos[i].z << ") vel (" << vel[i].x
-      << "," << vel[i].y << "," << vel[i].z << ") rho " << rho[i] << "]";
+    s << " [id " << id[i] << " pos (" << pos[i].x << "," << pos[i].y << "," << pos[i].z << ") vel ("
+      << vel[i].x << "," << vel[i].y << "," << vel[i].z << ") rho " << rho[i] << "]";
     ++shown;
   }
   throw InstabilityError(s.str());

@@ -52,13 +52,19 @@ double Driver::advance() {
     const real dtLocal = static_cast<real>(dtMin * std::ldexp(1.0, e.level));
     switch (e.phase) {
       case Phase::IP:
-      case Phase::IC: s->interact(e.phase); break;
-      case Phase::PRE: s->predict(dtLocal); break;
+      case Phase::IC:
+        s->interact(e.phase);
+        break;
+      case Phase::PRE:
+        s->predict(dtLocal);
+        break;
       case Phase::COR:
         s->correct(dtLocal, st_.time + tickLen * static_cast<double>(e.tick));
         ++st_.localSteps[e.subdomain];
         break;
-      case Phase::VR: coupler_->couple(e.tick); break;
+      case Phase::VR:
+        coupler_->couple(e.tick);
+        break;
     }
     phaseSeconds_[static_cast<int>(e.phase)] += std::chrono::duration<double>(Clock::now() - t0).count();
   }

@@ -12,8 +12,8 @@ std::vector<int> assignLevels(const std::vector<double>& dt, bool lts, LevelRule
   const double dtMin = *std::min_element(dt.begin(), dt.end());
   for (std::size_t i = 0; i < dt.size(); ++i) {
     const double x = std::log2(dt[i] / dtMin);
-    const int k = rule == LevelRule::Floor ? static_cast<int>(std::floor(x + 1e-12))
-                                           : static_cast<int>(std::lround(x));
+    const int k =
+        rule == LevelRule::Floor ? static_cast<int>(std::floor(x + 1e-12)) : static_cast<int>(std::lround(x));
     levels[i] = std::clamp(k, 0, maxLevel);
   }
   return levels;
@@ -67,7 +67,8 @@ struct Builder {
 std::vector<Event> buildSchedule(const std::vector<int>& levels, int stages, bool coupled) {
   if (stages != 1 && stages != 2) throw std::invalid_argument("buildSchedule: stages must be 1 or 2");
   const int K = levels.empty() ? 0 : *std::max_element(levels.begin(), levels.end());
-  if (stages == 1 && K > 0) throw std::invalid_argument("local time stepping needs the symplectic integrator");
+  if (stages == 1 && K > 0)
+    throw std::invalid_argument("local time stepping needs the symplectic integrator");
   Builder b{levels, stages, coupled, {}};
   b.step(K, 0);
   return b.events;

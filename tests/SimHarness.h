@@ -11,7 +11,9 @@
 
 namespace vrsph::test {
 
-inline std::string sourcePath(const std::string& rel) { return std::string(VRSPH_SOURCE_DIR) + "/" + rel; }
+inline std::string sourcePath(const std::string& rel) {
+  return std::string(VRSPH_SOURCE_DIR) + "/" + rel;
+}
 
 /// VRSPH_TEST_BACKEND=gpu runs the physics tests on the CUDA backend (on the GPU machine):
 /// the same assertions, the same tolerances.

@@ -22,11 +22,11 @@
 // test or cap) flips under a one-ulp change and runs split at 1e-10 dp, which is no discrepancy
 // of the backends but would need a looser bound.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <unistd.h>
 #include <filesystem>
 #include <functional>
 #include <ostream>
@@ -60,9 +60,13 @@ struct CaseSpec {
 };
 
 /// For gtest's and ctest's test names: the case's name, not its bytes.
-void PrintTo(const CaseSpec& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const CaseSpec& c, std::ostream* os) {
+  *os << c.name;
+}
 
-void coarse(CaseDef& c, double dp) { c.dp = dp; }
+void coarse(CaseDef& c, double dp) {
+  c.dp = dp;
+}
 
 std::vector<CaseSpec> cases() {
   return {
@@ -140,7 +144,9 @@ Divergence compare(const SnapshotData& a, const SnapshotData& b, const SimParams
   return d;
 }
 
-std::string why() { return gpuUnavailableReason(); }
+std::string why() {
+  return gpuUnavailableReason();
+}
 
 class GpuVsCpu : public ::testing::TestWithParam<CaseSpec> {
  protected:
@@ -150,7 +156,9 @@ class GpuVsCpu : public ::testing::TestWithParam<CaseSpec> {
   }
 };
 
-std::string caseName(const ::testing::TestParamInfo<CaseSpec>& i) { return i.param.name; }
+std::string caseName(const ::testing::TestParamInfo<CaseSpec>& i) {
+  return i.param.name;
+}
 
 }  // namespace
 
@@ -184,8 +192,9 @@ TEST_P(GpuVsCpu, SameParticlesAfterNSteps) {
   EXPECT_EQ(oc.excluded, og.excluded);
   EXPECT_NEAR(og.time, oc.time, kTol * oc.time);  // the same time steps, to rounding
   const Divergence d = compare(oc.snap, og.snap, p.g.params);
-  std::printf("%s: %d steps, %zu particles, %zu excluded: GPU - CPU = pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
-              spec.name, spec.steps, oc.snap.size(), oc.excluded.size(), d.pos, d.vel, d.rho);
+  std::printf(
+      "%s: %d steps, %zu particles, %zu excluded: GPU - CPU = pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
+      spec.name, spec.steps, oc.snap.size(), oc.excluded.size(), d.pos, d.vel, d.rho);
   EXPECT_EQ(d.unmatched, 0u);
   EXPECT_LT(d.worst(), kTol);
 }

@@ -73,7 +73,8 @@ void checkAgainstBruteForce(const GridCase& s, int n) {
   GridView grid = makeGridGeometry(p);
   for (int d = 0; d < 3; ++d) {
     if (p.periodic[d]) {
-      ASSERT_GE(grid.nc[d], 2 * grid.reach + 1) << "axis " << d << ": need >= 2 reach + 1 cells on a periodic axis";
+      ASSERT_GE(grid.nc[d], 2 * grid.reach + 1)
+          << "axis " << d << ": need >= 2 reach + 1 cells on a periodic axis";
     }
     // Cells are never smaller than support / reach (what makes a sweep of reach cells per side
     // sufficient).

@@ -34,10 +34,11 @@ TEST(Hydrostatic, BottomPressureAndRest) {
   }
   ASSERT_GT(n, 5);
   const double err = std::fabs(sumP - sumRef) / sumRef;
-  std::printf("hydrostatic: H = %.4f, bottom-layer pressure %.1f Pa vs rho0 g (H - z) %.1f Pa: error %.2f%%, "
-              "max |v| %.4f m/s (sqrt(gH) = %.3f)\n",
-              H, sumP / n, sumRef / n, 100 * err, vmax, std::sqrt(g * H));
-  EXPECT_LT(err, 0.03);                      // the tolerance: 3% of rho0 g H
-  EXPECT_LT(vmax, 0.02 * std::sqrt(g * H));  // at rest: below 2% of the gravity wave speed
+  std::printf(
+      "hydrostatic: H = %.4f, bottom-layer pressure %.1f Pa vs rho0 g (H - z) %.1f Pa: error %.2f%%, "
+      "max |v| %.4f m/s (sqrt(gH) = %.3f)\n",
+      H, sumP / n, sumRef / n, 100 * err, vmax, std::sqrt(g * H));
+  EXPECT_LT(err, 0.03);                                    // the tolerance: 3% of rho0 g H
+  EXPECT_LT(vmax, 0.02 * std::sqrt(g * H));                // at rest: below 2% of the gravity wave speed
   EXPECT_EQ(s.sd().fluidCount(), s.g.particles.nFluid());  // nothing leaked or was excluded
 }

@@ -47,7 +47,8 @@ TgResult runTaylorGreen(int nx, double tEnd) {
   // Least-squares slope of log A(t).
   const double n = static_cast<double>(t.size());
   double st = 0, sa = 0, stt = 0, sta = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) st += t[i], sa += logA[i], stt += t[i] * t[i], sta += t[i] * logA[i];
+  for (std::size_t i = 0; i < t.size(); ++i)
+    st += t[i], sa += logA[i], stt += t[i] * t[i], sta += t[i] * logA[i];
   TgResult r;
   r.decayRate = -(n * sta - st * sa) / (n * stt - st * st);
   const SnapshotData p = s.snap();

@@ -2,15 +2,13 @@
 // names file and line; an unstable run stops with exit code 3, a diagnosis in run.json, and keeps
 // the frames it had written.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "SimHarness.h"
 #include "app/RunCommand.h"
@@ -20,7 +18,8 @@ using namespace vrsph;
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("vrsph_run_" + name + "_" + std::to_string(::getpid()));
+  const auto p =
+      std::filesystem::temp_directory_path() / ("vrsph_run_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;

@@ -1,6 +1,5 @@
 // `vrsph tovtk`: a run's binary snapshots become .vtp files in a time-ordered parts.pvd.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>

@@ -16,7 +16,8 @@ FrameOutput::FrameOutput(std::string outDir, double timeOut)
 void FrameOutput::write(const std::vector<Subdomain*>& sds, double t, std::int64_t step) {
   for (Subdomain* s : sds) {
     char name[64];
-    std::snprintf(name, sizeof name, "particles/parts_sd%d_%05d.%s", s->index(), nextIndex_, vtk_ ? "vtp" : "vrs");
+    std::snprintf(name, sizeof name, "particles/parts_sd%d_%05d.%s", s->index(), nextIndex_,
+                  vtk_ ? "vtp" : "vrs");
     const SnapshotData snap = s->snapshot(t, step);
     diag_.add(snap, s->params().massFluid);
     if (vtk_) {

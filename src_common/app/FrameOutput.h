@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/Subdomain.h"
 #include "app/Diagnostics.h"
+#include "core/Subdomain.h"
 #include "io/PvdCollection.h"
 
 namespace vrsph {

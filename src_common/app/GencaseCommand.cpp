@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "app/RunCommand.h"
@@ -73,7 +72,8 @@ int infoCommand() {
   std::cout << "VRSPH " << VRSPH_VERSION << "\n"
             << "  precision:      " << (sizeof(real) == 8 ? "double" : "single") << "\n"
             << "  OpenMP threads: " << omp_get_max_threads() << "\n"
-            << "  VTK output:     " << (vtkAvailable() ? "yes (.vtp + .pvd)" : "no (own .vrs snapshots)") << "\n"
+            << "  VTK output:     " << (vtkAvailable() ? "yes (.vtp + .pvd)" : "no (own .vrs snapshots)")
+            << "\n"
             << "  GPU backend:    " << gpuBackendStatus() << "\n";
   return 0;
 }

@@ -74,8 +74,8 @@ struct RunContext {
         if (report.excludedFirst.size() < kExcludedDetails) report.excludedFirst.push_back(e);
         if (report.excludedTotal <= 10) {
           std::ostringstream m;
-          m << "excluded particle id " << e.id << " (" << e.reason << ") at t=" << e.time << " pos (" << e.pos.x
-            << "," << e.pos.y << "," << e.pos.z << ") rhop " << e.rho;
+          m << "excluded particle id " << e.id << " (" << e.reason << ") at t=" << e.time << " pos ("
+            << e.pos.x << "," << e.pos.y << "," << e.pos.z << ") rhop " << e.rho;
           log.info(m.str());
         }
       }
@@ -88,7 +88,8 @@ void restore(RunContext& rc, FrameOutput& frames) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint to restart from: " + path);
   CheckpointData ck = readCheckpoint(path);
   if (ck.caseHash != hashFile(rc.c.file))
-    rc.log.warn("the case file changed since the checkpoint was written; continuing with the checkpoint's particles");
+    rc.log.warn(
+        "the case file changed since the checkpoint was written; continuing with the checkpoint's particles");
   if (ck.subdomains.size() != rc.sds.size())
     throw std::runtime_error(path + ": checkpoint has " + std::to_string(ck.subdomains.size()) +
                              " subdomains, the case has " + std::to_string(rc.sds.size()));
@@ -123,14 +124,16 @@ std::size_t fluidNow(const std::vector<Subdomain*>& sds) {
 
 /// A blow-up shows as fluid leaving in bulk: stop when the excluded fraction passes PartsOutMax
 /// (DualSPHysics' key, default 1), or when one global step loses more than 5% of the fluid.
-void checkExclusions(const RunContext& rc, std::size_t fluid0, std::uint64_t thisStep, std::size_t fluidLeft) {
+void checkExclusions(const RunContext& rc, std::size_t fluid0, std::uint64_t thisStep,
+                     std::size_t fluidLeft) {
   const double limit = rc.c.params.partsOutMax * static_cast<double>(fluid0);
   if (fluidLeft == 0 || static_cast<double>(rc.report.excludedTotal) > limit)
     throw InstabilityError(std::to_string(rc.report.excludedTotal) + " of " + std::to_string(fluid0) +
                            " fluid particles excluded, more than PartsOutMax = " +
                            std::to_string(rc.c.params.partsOutMax) + " (see excluded in run.json)");
   if (thisStep > 10 && static_cast<double>(thisStep) > 0.05 * static_cast<double>(fluidLeft + thisStep))
-    throw InstabilityError(std::to_string(thisStep) + " fluid particles excluded in one step (more than 5% of " +
+    throw InstabilityError(std::to_string(thisStep) +
+                           " fluid particles excluded in one step (more than 5% of " +
                            std::to_string(fluidLeft + thisStep) +
                            "): the run has blown up; reduce CFLnumber or DtFixed, or check the case");
 }
@@ -163,9 +166,9 @@ int loop(RunContext& rc) {
         const double dw = std::chrono::duration<double>(now - lastProgress).count();
         const double rate = (drv.time() - tLast) / dw;
         char line[200];
-        std::snprintf(line, sizeof line, "t = %.5g / %.5g s (%.1f%%)  step %lld  %.1f steps/s  left %s", drv.time(),
-                      timeMax, 100 * drv.time() / timeMax, static_cast<long long>(drv.globalSteps()),
-                      (drv.globalSteps() - stepLast) / dw,
+        std::snprintf(line, sizeof line, "t = %.5g / %.5g s (%.1f%%)  step %lld  %.1f steps/s  left %s",
+                      drv.time(), timeMax, 100 * drv.time() / timeMax,
+                      static_cast<long long>(drv.globalSteps()), (drv.globalSteps() - stepLast) / dw,
                       rate > 0 ? formatDuration((timeMax - drv.time()) / rate).c_str() : "?");
         rc.log.progress(line);
         lastProgress = now;
@@ -196,8 +199,9 @@ int loop(RunContext& rc) {
   rc.report.framesWritten = frames.framesWritten();
   rc.writeSummary();
   char line[200];
-  std::snprintf(line, sizeof line, "done: t = %.6g s, %lld steps, %.2f s wall, %llu excluded; see %s/run.json",
-                drv.time(), static_cast<long long>(drv.globalSteps()), rc.report.wallSeconds,
+  std::snprintf(line, sizeof line,
+                "done: t = %.6g s, %lld steps, %.2f s wall, %llu excluded; see %s/run.json", drv.time(),
+                static_cast<long long>(drv.globalSteps()), rc.report.wallSeconds,
                 static_cast<unsigned long long>(rc.report.excludedTotal), rc.opt.outDir.c_str());
   rc.log.info(line);
   return 0;

@@ -8,13 +8,13 @@ namespace vrsph {
 struct RunOptions {
   std::string caseFile;
   std::string outDir;
-  std::string restartDir;        // empty: fresh start
-  int threads = 0;               // 0: OpenMP default
-  std::optional<double> timeMax; // overrides the case's TimeMax
-  double checkpointEvery = 600;  // wall seconds between checkpoints (one is always written at the end)
-  double progressEvery = 5;      // wall seconds between progress lines
+  std::string restartDir;         // empty: fresh start
+  int threads = 0;                // 0: OpenMP default
+  std::optional<double> timeMax;  // overrides the case's TimeMax
+  double checkpointEvery = 600;   // wall seconds between checkpoints (one is always written at the end)
+  double progressEvery = 5;       // wall seconds between progress lines
   bool quiet = false;
-  bool gpu = false;              // the CUDA backend instead of the CPU one
+  bool gpu = false;  // the CUDA backend instead of the CPU one
 };
 
 /// Exit codes: 0 done, 2 bad case, 3 unstable run, 4 I/O or internal error (or --gpu without a

@@ -10,16 +10,28 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   j["vrsph_version"] = VRSPH_VERSION;
   j["status"] = r.status;
   if (!r.diagnosis.empty()) j["diagnosis"] = r.diagnosis;
-  j["case"] = {{"name", c.name}, {"file", c.file}, {"dim", c.dim}, {"dp", c.dp}, {"h", p.h},
-               {"speedsound", p.c0}, {"b", p.B}, {"rhop0", p.rho0}, {"hswl", g.hswl},
-               {"timemax", c.params.timeMax}, {"timeout", c.params.timeOut}};
+  j["case"] = {{"name", c.name},
+               {"file", c.file},
+               {"dim", c.dim},
+               {"dp", c.dp},
+               {"h", p.h},
+               {"speedsound", p.c0},
+               {"b", p.B},
+               {"rhop0", p.rho0},
+               {"hswl", g.hswl},
+               {"timemax", c.params.timeMax},
+               {"timeout", c.params.timeOut}};
   std::size_t total = 0;
   for (std::size_t n : particlesPerSubdomain) total += n;
-  j["particles"] = {{"initial_bound", g.particles.nBound}, {"initial_fluid", g.particles.nFluid()},
-                    {"final_total", total}, {"per_subdomain", particlesPerSubdomain}};
+  j["particles"] = {{"initial_bound", g.particles.nBound},
+                    {"initial_fluid", g.particles.nFluid()},
+                    {"final_total", total},
+                    {"per_subdomain", particlesPerSubdomain}};
   const double meanDt = d.globalSteps > 0 ? d.dtSum / static_cast<double>(d.globalSteps) : 0;
   j["steps"] = {{"global", d.globalSteps}, {"per_subdomain", d.localSteps}, {"simulated_time", d.time}};
-  j["dt"] = {{"min", d.globalSteps > 0 ? d.dtMinSeen : 0.0}, {"max", d.dtMaxSeen}, {"mean", meanDt},
+  j["dt"] = {{"min", d.globalSteps > 0 ? d.dtMinSeen : 0.0},
+             {"max", d.dtMaxSeen},
+             {"mean", meanDt},
              {"dtmin_hits", d.dtMinHits}};
   json phases;
   for (int i = 0; i < kPhaseCount; ++i) phases[phaseName(static_cast<Phase>(i))] = r.phaseSeconds[i];
@@ -33,8 +45,14 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   json ex = {{"total", r.excludedTotal}, {"by_reason", r.excludedByReason}};
   json list = json::array();
   for (const ExcludedParticle& e : r.excludedFirst)
-    list.push_back({{"id", e.id}, {"mk", e.mk}, {"subdomain", e.subdomain}, {"time", e.time}, {"reason", e.reason},
-                    {"pos", {e.pos.x, e.pos.y, e.pos.z}}, {"vel", {e.vel.x, e.vel.y, e.vel.z}}, {"rhop", e.rho}});
+    list.push_back({{"id", e.id},
+                    {"mk", e.mk},
+                    {"subdomain", e.subdomain},
+                    {"time", e.time},
+                    {"reason", e.reason},
+                    {"pos", {e.pos.x, e.pos.y, e.pos.z}},
+                    {"vel", {e.vel.x, e.vel.y, e.vel.z}},
+                    {"rhop", e.rho}});
   ex["first"] = list;
   j["excluded"] = ex;
   j["warnings"] = r.warnings;

@@ -3,10 +3,9 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "case/CaseDef.h"
 #include "case/GeneratedCase.h"

@@ -20,7 +20,8 @@ int tovtkCommand(const std::string& outDir) {
     }
     const fs::path dir = fs::path(outDir) / "particles";
     if (!fs::is_directory(dir)) {
-      std::cerr << "error: " << dir.string() << ": no particles folder (is " << outDir << " a run's output?)\n";
+      std::cerr << "error: " << dir.string() << ": no particles folder (is " << outDir
+                << " a run's output?)\n";
       return 4;
     }
     std::vector<fs::path> files;
@@ -40,7 +41,8 @@ int tovtkCommand(const std::string& outDir) {
       writeVtkParticles(out.string(), s);
       entries.push_back({s.time, s.subdomain, "particles/" + out.filename().string()});
     }
-    std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const auto& a, const auto& b) { return a.time < b.time; });
     for (const auto& e : entries) pvd.add(e.time, e.part, e.file);
     pvd.write((fs::path(outDir) / "parts.pvd").string());
     std::cout << "converted " << files.size() << " snapshots; open " << outDir << "/parts.pvd in ParaView\n";

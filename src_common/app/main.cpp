@@ -1,11 +1,10 @@
 // vrsph: command-line entry point.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "app/RunCommand.h"
-#include "app/ToVtkCommand.h"
 #include "app/SolverSetup.h"
+#include "app/ToVtkCommand.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"VRSPH: variable-resolution SPH with local time stepping"};
@@ -16,7 +15,8 @@ int main(int argc, char** argv) {
   CLI::App* runCmd = app.add_subcommand("run", "Run a case from its XML definition");
   runCmd->add_option("case", run.caseFile, "Case XML file")->required()->check(CLI::ExistingFile);
   runCmd->add_option("-o,--out", run.outDir, "Output folder")->required();
-  runCmd->add_option("--threads", run.threads, "OpenMP threads (default: all)")->check(CLI::NonNegativeNumber);
+  runCmd->add_option("--threads", run.threads, "OpenMP threads (default: all)")
+      ->check(CLI::NonNegativeNumber);
   runCmd->add_option("--timemax", timeMax, "Simulated time to reach (overrides TimeMax)")
       ->check(CLI::PositiveNumber);
   runCmd->add_option("--restart", run.restartDir, "Continue from the checkpoint in this output folder")

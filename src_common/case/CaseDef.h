@@ -48,7 +48,17 @@ struct Constants {
   SourceLoc loc;
 };
 
-enum class GeoCommandKind { SetDrawMode, SetMkFluid, SetMkBound, SetMkVoid, DrawBox, FillBox, DrawCylinder, DrawSphere, ShapeOut };
+enum class GeoCommandKind {
+  SetDrawMode,
+  SetMkFluid,
+  SetMkBound,
+  SetMkVoid,
+  DrawBox,
+  FillBox,
+  DrawCylinder,
+  DrawSphere,
+  ShapeOut
+};
 enum class DrawMode { Full, Solid, Face, Wire };
 
 /// Faces of drawbox/boxfill; Solid fills the volume.
@@ -67,21 +77,21 @@ enum BoxFace : unsigned {
 struct GeoCommand {
   GeoCommandKind kind = GeoCommandKind::DrawBox;
   SourceLoc loc;
-  int mk = 0;                       // SetMkFluid / SetMkBound
-  DrawMode mode = DrawMode::Full;   // SetDrawMode
-  unsigned faces = kFaceSolid;      // DrawBox
-  Real3 point;                      // box corner, cylinder first axis point, sphere centre, fillbox box corner
-  Real3 size;                       // box size, fillbox box size
-  Real3 point2;                     // cylinder second axis point
-  real radius = 0;                  // cylinder, sphere
-  Real3 seed;                       // fillbox seed point (its x, y, z attributes)
-  std::string file;                 // ShapeOut
+  int mk = 0;                      // SetMkFluid / SetMkBound
+  DrawMode mode = DrawMode::Full;  // SetDrawMode
+  unsigned faces = kFaceSolid;     // DrawBox
+  Real3 point;                     // box corner, cylinder first axis point, sphere centre, fillbox box corner
+  Real3 size;                      // box size, fillbox box size
+  Real3 point2;                    // cylinder second axis point
+  real radius = 0;                 // cylinder, sphere
+  Real3 seed;                      // fillbox seed point (its x, y, z attributes)
+  std::string file;                // ShapeOut
 };
 
 /// One end of <simulationdomain>: "default", "default + 0.5", "default - 10%" or a number.
 struct DomainBound {
   bool useDefault = true;
-  real value = 0;      // absolute value (useDefault == false) or increment
+  real value = 0;  // absolute value (useDefault == false) or increment
   bool percent = false;
 };
 
@@ -121,13 +131,13 @@ struct Parameters {
   real visco = 0.01;  // alpha (artificial) or kinematic viscosity nu (laminar)
   real viscoBoundFactor = 1;
   real backgroundPressure = 0;  // VRSPH key BackgroundPressure (Pa), added in the momentum equation
-  bool wallNoSlip = false;  // VRSPH key WallNoSlip: no-slip wall velocity for viscous terms (DBC)
+  bool wallNoSlip = false;      // VRSPH key WallNoSlip: no-slip wall velocity for viscous terms (DBC)
   DensityDiffusionType densityDT = DensityDiffusionType::None;
   real densityDTValue = 0.1;
   ShiftingMode shifting = ShiftingMode::None;
   real shiftCoef = -2;
   int shiftModel = 0;  // VRSPH key ShiftingModel: 0 Fickian (DualSPHysics), 1 PST (delta+-SPH)
-  real shiftTFS = 0;  // 0: default threshold (1.5 in 2D, 2.75 in 3D)
+  real shiftTFS = 0;   // 0: default threshold (1.5 in 2D, 2.75 in 3D)
   BoundaryMethod boundary = BoundaryMethod::DBC;
   real timeMax = 1;
   real timeOut = 0.1;
@@ -146,7 +156,7 @@ struct CaseDef {
   std::string file;  // path of the XML
   std::string name;  // file stem
   Constants constants;
-  int dim = 3;       // 2 when pointmin.y == pointmax.y
+  int dim = 3;  // 2 when pointmin.y == pointmax.y
   real dp = 0;
   Real3 pointMin, pointMax;
   SourceLoc definitionLoc;

@@ -11,8 +11,8 @@ namespace vrsph {
 
 struct GeneratedCase {
   ParticleSet particles;
-  SimParams params;           // derived constants of the (single) subdomain
-  real hswl = 0;              // as used for speedsystem (auto or given)
+  SimParams params;  // derived constants of the (single) subdomain
+  real hswl = 0;     // as used for speedsystem (auto or given)
   real speedSystem = 0;
   std::vector<std::string> warnings;
 };

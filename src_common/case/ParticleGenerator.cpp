@@ -2,8 +2,6 @@
 // command overwrites an earlier one), then every painted node becomes one particle.
 #include "case/ParticleGenerator.h"
 
-#include "physics/Kernels.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "physics/Kernels.h"
 
 namespace vrsph {
 namespace {
@@ -342,7 +342,8 @@ void Generator::derive() {
   p.support = 2 * p.h;
   const real h = p.h;
   const bool wendland = pr.kernel == KernelType::Wendland;
-  p.kernelNorm = wendland ? Kernel<KernelType::Wendland>::norm(dim, h) : Kernel<KernelType::Cubic>::norm(dim, h);
+  p.kernelNorm =
+      wendland ? Kernel<KernelType::Wendland>::norm(dim, h) : Kernel<KernelType::Cubic>::norm(dim, h);
   p.rho0 = c.rho0;
   p.gamma = c.gamma;
   p.gravity = c.gravity;

@@ -592,9 +592,9 @@ void CaseReader::readParameter(const XMLElement* e) {
        }},
       {"Visco", [&] { p.visco = nonNeg(); }},
       {"ViscoBoundFactor", [&] { p.viscoBoundFactor = nonNeg(); }},
-      {"WallNoSlip", [&] { p.wallNoSlip = integer(0, 1) == 1; }},  // VRSPH extension
+      {"WallNoSlip", [&] { p.wallNoSlip = integer(0, 1) == 1; }},        // VRSPH extension
       {"BackgroundPressure", [&] { p.backgroundPressure = nonNeg(); }},  // VRSPH extension
-      {"ShiftingModel", [&] { p.shiftModel = integer(0, 1); }},           // VRSPH extension
+      {"ShiftingModel", [&] { p.shiftModel = integer(0, 1); }},          // VRSPH extension
       {"PartsOutMax",
        [&] {
          p.partsOutMax = nonNeg();
@@ -642,9 +642,9 @@ void CaseReader::readParameter(const XMLElement* e) {
   static const char* const kHarmless[] = {"SavePosDouble", "PosDouble",      "WrnPartsOut",  "SlipMode",
                                           "NoPenetration", "MdbcFastSingle", "MdbcThreshold"};
   static const char* const kIgnored[] = {
-      "RigidAlgorithm",  "FtPause",         "FtIgnoreRadius",  "DtAllParticles",
-      "MinFluidStop",    "NstepsBreak",     "SvTimers",        "DomainFixed",     "DomainFixedXmin",
-      "DomainFixedXmax", "DomainFixedYmin", "DomainFixedYmax", "DomainFixedZmin", "DomainFixedZmax"};
+      "RigidAlgorithm",  "FtPause",         "FtIgnoreRadius",  "DtAllParticles",  "MinFluidStop",
+      "NstepsBreak",     "SvTimers",        "DomainFixed",     "DomainFixedXmin", "DomainFixedXmax",
+      "DomainFixedYmin", "DomainFixedYmax", "DomainFixedZmin", "DomainFixedZmax"};
   if (const auto it = keys.find(key); it != keys.end()) {
     it->second();
     return;

@@ -23,8 +23,8 @@ template <class F>
 void dispatchFeatures(KernelType k, ViscoType v, DensityDiffusionType d, bool shift, F&& f) {
   using KL = ValueList<KernelType::Wendland, KernelType::Cubic>;
   using VL = ValueList<ViscoType::None, ViscoType::Artificial, ViscoType::Laminar>;
-  using DL = ValueList<DensityDiffusionType::None, DensityDiffusionType::Molteni, DensityDiffusionType::Fourtakas,
-                       DensityDiffusionType::FourtakasFull>;
+  using DL = ValueList<DensityDiffusionType::None, DensityDiffusionType::Molteni,
+                       DensityDiffusionType::Fourtakas, DensityDiffusionType::FourtakasFull>;
   dispatchValue(k, KL{}, [&](auto kc) {
     dispatchValue(v, VL{}, [&](auto vc) {
       dispatchValue(d, DL{}, [&](auto dc) {

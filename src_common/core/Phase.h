@@ -8,11 +8,16 @@ constexpr int kPhaseCount = 5;
 
 inline const char* phaseName(Phase p) {
   switch (p) {
-    case Phase::IP: return "IP";
-    case Phase::PRE: return "PRE";
-    case Phase::IC: return "IC";
-    case Phase::COR: return "COR";
-    case Phase::VR: return "VR";
+    case Phase::IP:
+      return "IP";
+    case Phase::PRE:
+      return "PRE";
+    case Phase::IC:
+      return "IC";
+    case Phase::COR:
+      return "COR";
+    case Phase::VR:
+      return "VR";
   }
   return "?";
 }

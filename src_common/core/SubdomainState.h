@@ -9,9 +9,9 @@
 namespace vrsph {
 
 struct SubdomainState {
-  SnapshotData particles;     // boundary particles first, then fluid, in the solver's order
-  std::vector<Real3> velM1;   // Verlet: fluid velocity at t^{n-1}
-  std::vector<real> rhoM1;    // Verlet: density at t^{n-1} (boundary then fluid)
+  SnapshotData particles;    // boundary particles first, then fluid, in the solver's order
+  std::vector<Real3> velM1;  // Verlet: fluid velocity at t^{n-1}
+  std::vector<real> rhoM1;   // Verlet: density at t^{n-1} (boundary then fluid)
   std::int64_t stepCount = 0;
   StabilityCriteria criteria;
   std::uint64_t excludedCount = 0;

@@ -1,5 +1,6 @@
-#include "cpu/OmpPolicy.h"
 #include "cpu/CellSort.h"
+
+#include "cpu/OmpPolicy.h"
 
 namespace vrsph {
 

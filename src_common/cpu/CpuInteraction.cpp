@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "core/FeatureDispatch.h"
-#include "cpu/OmpPolicy.h"
 #include "cpu/CpuSubdomain.h"
+#include "cpu/OmpPolicy.h"
 
 namespace vrsph {
 
@@ -54,9 +54,8 @@ void CpuSubdomain::interactWith() {
 
 void CpuSubdomain::selectInteraction() {
   const bool shift = opt_.shifting;
-  dispatchFeatures(opt_.kernel, opt_.visco, opt_.ddt, shift, [&](auto f) {
-    interactFn_ = &CpuSubdomain::interactWith<decltype(f)>;
-  });
+  dispatchFeatures(opt_.kernel, opt_.visco, opt_.ddt, shift,
+                   [&](auto f) { interactFn_ = &CpuSubdomain::interactWith<decltype(f)>; });
 }
 
 void CpuSubdomain::countPairs(const InteractionView& v) {

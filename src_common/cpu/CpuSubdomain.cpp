@@ -1,4 +1,3 @@
-#include "cpu/OmpPolicy.h"
 #include "cpu/CpuSubdomain.h"
 
 #include <algorithm>
@@ -7,6 +6,7 @@
 
 #include "core/GridGeometry.h"
 #include "core/InstabilityError.h"
+#include "cpu/OmpPolicy.h"
 #include "physics/Eos.h"
 #include "physics/Integrator.h"
 
@@ -91,7 +91,8 @@ void CpuSubdomain::computePressure() {
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i) press_[i] = momentumPressure(rho_[i], p_.rho0, p_.B, p_.gamma, p_.pBackground);
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
-  for (int i = 0; i < nb; ++i) bPress_[i] = momentumPressure(bRho_[i], p_.rho0, p_.B, p_.gamma, p_.pBackground);
+  for (int i = 0; i < nb; ++i)
+    bPress_[i] = momentumPressure(bRho_[i], p_.rho0, p_.B, p_.gamma, p_.pBackground);
 }
 
 void CpuSubdomain::predict(real dt) {
@@ -136,14 +137,14 @@ void CpuSubdomain::correct(real dt, double tEnd) {
   for (int i = 0; i < nf; ++i) {
     Real3 d;
     if (shift) {
-      const real D = shiftingCoefficient(p_.shiftModel, p_.shiftA, p_.h, dt, vel_[i], p_.cfl, crit_.velMax, p_.c0);
+      const real D =
+          shiftingCoefficient(p_.shiftModel, p_.shiftA, p_.h, dt, vel_[i], p_.cfl, crit_.velMax, p_.c0);
       d = shiftingDisplacement(D, p_.shiftCap, p_.shiftTFS, gradC_[i], divR_[i]);
     }
     symplecticCorrect(dt, pos0_[i], vel0_[i], rho0_[i], ace_[i], drho_[i], d, pos_[i], vel_[i], rho_[i]);
   }
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
-  for (int i = 0; i < nb; ++i)
-    bRho_[i] = wallDensityCorrect(dt, bRho0_[i], bRho_[i], bDrho_[i], p_.rho0);
+  for (int i = 0; i < nb; ++i) bRho_[i] = wallDensityCorrect(dt, bRho0_[i], bRho_[i], bDrho_[i], p_.rho0);
   ++stepCount_;
   checkFinite("symplectic corrector");
   excludeAndWrap(tEnd);
@@ -165,7 +166,8 @@ void CpuSubdomain::checkFinite(const char* where) const {
     << stepCount_ << "); particles:";
   int shown = 0;
   for (int i = 0; i < nf && shown < 5; ++i) {
-    if (std::isfinite(pos_[i].x + pos_[i].y + pos_[i].z + vel_[i].x + vel_[i].y + vel_[i].z + rho_[i])) continue;
+    if (std::isfinite(pos_[i].x + pos_[i].y + pos_[i].z + vel_[i].x + vel_[i].y + vel_[i].z + rho_[i]))
+      continue;
     s << " [id " << id_[i] << " pos (" << pos_[i].x << "," << pos_[i].y << "," << pos_[i].z << ") vel ("
       << vel_[i].x << "," << vel_[i].y << "," << vel_[i].z << ") rho " << rho_[i] << "]";
     ++shown;

@@ -14,7 +14,8 @@ namespace vrsph {
 
 class CpuSubdomain : public Subdomain {
  public:
-  CpuSubdomain(int index, const SimParams& params, const SolverOptions& options, const ParticleSet& particles);
+  CpuSubdomain(int index, const SimParams& params, const SolverOptions& options,
+               const ParticleSet& particles);
 
   int index() const override { return index_; }
   const SimParams& params() const override { return p_; }

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "cpu/OmpPolicy.h"
 #include "cpu/CpuSubdomain.h"
+#include "cpu/OmpPolicy.h"
 #include "physics/Eos.h"
 
 namespace vrsph {
@@ -46,7 +46,8 @@ void CpuSubdomain::excludeAndWrap(double tEnd) {
   static const char* kReason[] = {"", "position", "rhopmin", "rhopmax"};
   for (int i = 0; i < nf; ++i) {
     if (!out[i]) continue;
-    excluded_.push_back(ExcludedParticle{id_[i], mk_[i], index_, tEnd, kReason[int(out[i])], pos_[i], vel_[i], rho_[i]});
+    excluded_.push_back(
+        ExcludedParticle{id_[i], mk_[i], index_, tEnd, kReason[int(out[i])], pos_[i], vel_[i], rho_[i]});
   }
   excludedCount_ += nOut;
   compact(pos_, out);

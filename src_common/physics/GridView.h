@@ -9,7 +9,7 @@ namespace vrsph {
 
 struct GridView {
   const int* cellStart = nullptr;
-  const Real3* pos = nullptr;   // positions in cell order
+  const Real3* pos = nullptr;  // positions in cell order
   int nc[3] = {1, 1, 1};
   Real3 origin;                 // domain minimum
   real invCell[3] = {0, 0, 0};  // 1 / cell size per axis
@@ -75,7 +75,8 @@ VRSPH_HD void forEachNeighbour(const GridView& g, Real3 pa, F&& f) {
         if (cx < 0) cx += g.nc[0], sx = -g.period[0];
         if (cx >= g.nc[0]) cx -= g.nc[0], sx = g.period[0];
         // b seen from a through the periodic image: rab = pa - (pb + shift)
-        scanRange(g, g.cellStart[row + cx], g.cellStart[row + cx + 1], make3(paRow.x - sx, paRow.y, paRow.z), f);
+        scanRange(g, g.cellStart[row + cx], g.cellStart[row + cx + 1], make3(paRow.x - sx, paRow.y, paRow.z),
+                  f);
       }
     }
   }

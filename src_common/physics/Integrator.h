@@ -30,7 +30,9 @@ VRSPH_HD void symplecticCorrect(real dt, Real3 pos0, Real3 vel0, real rho0, Real
 
 /// Wall particles (DBC) only integrate density, floored at rhoMin (rho0) so that walls never
 /// pull fluid in. v < lo ? lo : v keeps a NaN visible.
-VRSPH_HD real floorAt(real v, real lo) { return v < lo ? lo : v; }
+VRSPH_HD real floorAt(real v, real lo) {
+  return v < lo ? lo : v;
+}
 
 VRSPH_HD real wallDensityPredict(real dt, real rho0, real drho, real rhoMin) {
   return floorAt(rho0 + real(0.5) * dt * drho, rhoMin);
@@ -68,7 +70,8 @@ VRSPH_HD void verletUpdate(real dt, bool eulerStep, Real3 ace, real drho, Real3&
 /// Shifting displacement -D grad C, capped, and zero at the free surface (div r below the
 /// threshold). D = A h |v| dt (Fickian, Skillen et al. 2013) or, with the PST of delta+-SPH
 /// (Sun et al. 2017), D = CFL Ma (2h)^2 with Ma = max|v| / c0: active where |v| vanishes too.
-VRSPH_HD real shiftingCoefficient(int model, real A, real h, real dt, Real3 vel, real cfl, real velMax, real c0) {
+VRSPH_HD real shiftingCoefficient(int model, real A, real h, real dt, Real3 vel, real cfl, real velMax,
+                                  real c0) {
   return model == 0 ? A * h * norm(vel) * dt : cfl * (velMax / c0) * 4 * h * h;
 }
 

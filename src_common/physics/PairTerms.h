@@ -61,8 +61,8 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
 
   // Continuity, plus delta-SPH density diffusion between fluid particles (and walls when full).
   real drho = a.rho * volB * vr * fac;
-  constexpr bool ddtHere = F::ddt != DensityDiffusionType::None &&
-                           (!kBound || F::ddt == DensityDiffusionType::FourtakasFull);
+  constexpr bool ddtHere =
+      F::ddt != DensityDiffusionType::None && (!kBound || F::ddt == DensityDiffusionType::FourtakasFull);
   if constexpr (ddtHere) {
     real jump = a.rho - b.rho;
     if constexpr (F::ddt != DensityDiffusionType::Molteni) jump += hydrostaticDensityJump(p, rab);

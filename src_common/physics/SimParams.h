@@ -13,22 +13,22 @@ struct SimParams {
   real kernelNorm = 0;  // aD of the kernel (dimension dependent)
   real rho0 = 1000;
   real gamma = 7;
-  real B = 0;           // Tait coefficient rho0 c0^2 / gamma
-  real pBackground = 0; // added to the EOS pressure in the momentum equation (internal flows)
+  real B = 0;            // Tait coefficient rho0 c0^2 / gamma
+  real pBackground = 0;  // added to the EOS pressure in the momentum equation (internal flows)
   real c0 = 0;
   real cfl = 0.2;
   Real3 gravity;
   real massFluid = 0;
   real massBound = 0;
-  real alpha = 0;       // artificial viscosity
-  real nu = 0;          // laminar kinematic viscosity
+  real alpha = 0;  // artificial viscosity
+  real nu = 0;     // laminar kinematic viscosity
   real viscoBoundFactor = 1;
-  int wallNoSlip = 0;   // walls take the no-slip velocity 2 v_wall - v_fluid in viscous terms
-  real eta2 = 0;        // 0.01 h^2
-  real ddtCoef = 0;     // 2 delta h c0 of the density diffusion term
-  real shiftA = 2;      // Fickian shifting coefficient (positive)
-  real shiftTFS = 1.5;  // free-surface threshold on div r
-  real shiftCap = 0;    // max shift per step (0.1 dp)
+  int wallNoSlip = 0;         // walls take the no-slip velocity 2 v_wall - v_fluid in viscous terms
+  real eta2 = 0;              // 0.01 h^2
+  real ddtCoef = 0;           // 2 delta h c0 of the density diffusion term
+  real shiftA = 2;            // Fickian shifting coefficient (positive)
+  real shiftTFS = 1.5;        // free-surface threshold on div r
+  real shiftCap = 0;          // max shift per step (0.1 dp)
   int shiftModel = 0;         // 0: Fickian (Skillen et al. 2013), 1: PST of delta+-SPH (Sun et al. 2017)
   real shiftR = 0;            // PST anti-clumping weight R (0.2); 0 for Fickian
   real shiftW0 = 0;           // W at r = dp (PST)
