@@ -2,6 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/SnapshotAssembly.h"
 #include "cpu/CpuSubdomain.h"
 #include "cpu/OmpPolicy.h"
 #include "physics/Eos.h"
@@ -74,26 +75,7 @@ std::uint64_t CpuSubdomain::takePairCount() {
 }
 
 SnapshotData CpuSubdomain::snapshot(double time, std::int64_t step) const {
-  SnapshotData s;
-  s.subdomain = index_;
-  s.time = time;
-  s.step = step;
-  const std::size_t nb = bPos_.size(), nf = pos_.size();
-  s.pos = bPos_;
-  s.pos.insert(s.pos.end(), pos_.begin(), pos_.end());
-  s.vel = bVel_;
-  s.vel.insert(s.vel.end(), vel_.begin(), vel_.end());
-  s.rho = bRho_;
-  s.rho.insert(s.rho.end(), rho_.begin(), rho_.end());
-  s.mk = bMk_;
-  s.mk.insert(s.mk.end(), mk_.begin(), mk_.end());
-  s.id = bId_;
-  s.id.insert(s.id.end(), id_.begin(), id_.end());
-  s.type.assign(nb, 0);
-  s.type.insert(s.type.end(), nf, 1);
-  s.press.resize(nb + nf);
-  for (std::size_t i = 0; i < nb + nf; ++i) s.press[i] = taitPressure(s.rho[i], p_.rho0, p_.B, p_.gamma);
-  return s;
+  return assembleSnapshot(index_, time, step, p_, {bPos_, bVel_, bRho_, bMk_, bId_}, {pos_, vel_, rho_, mk_, id_});
 }
 
 SubdomainState CpuSubdomain::saveState() const {

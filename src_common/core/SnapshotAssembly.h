@@ -1,0 +1,44 @@
+// A subdomain's host-side arrays (boundary and fluid kept apart, as both backends store them)
+// joined into one SnapshotData, boundary first, with the EOS pressure. Shared by the backends.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/SnapshotData.h"
+#include "physics/Eos.h"
+#include "physics/SimParams.h"
+
+namespace vrsph {
+
+struct ParticleArraysRef {
+  const std::vector<Real3>& pos;
+  const std::vector<Real3>& vel;
+  const std::vector<real>& rho;
+  const std::vector<std::int32_t>& mk;
+  const std::vector<std::uint32_t>& id;
+};
+
+inline SnapshotData assembleSnapshot(int subdomain, double time, std::int64_t step, const SimParams& p,
+                                     const ParticleArraysRef& bound, const ParticleArraysRef& fluid) {
+  auto join = [](const auto& b, const auto& f) {
+    auto all = b;
+    all.insert(all.end(), f.begin(), f.end());
+    return all;
+  };
+  SnapshotData s;
+  s.subdomain = subdomain;
+  s.time = time;
+  s.step = step;
+  s.pos = join(bound.pos, fluid.pos);
+  s.vel = join(bound.vel, fluid.vel);
+  s.rho = join(bound.rho, fluid.rho);
+  s.mk = join(bound.mk, fluid.mk);
+  s.id = join(bound.id, fluid.id);
+  s.type.assign(bound.pos.size(), 0);
+  s.type.insert(s.type.end(), fluid.pos.size(), 1);
+  s.press.resize(s.rho.size());
+  for (std::size_t i = 0; i < s.rho.size(); ++i) s.press[i] = taitPressure(s.rho[i], p.rho0, p.B, p.gamma);
+  return s;
+}
+
+}  // namespace vrsph
