@@ -40,7 +40,11 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("info", "Build features and version");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;  // --help is 0; any command-line error is 1
+  }
   if (runCmd->parsed()) {
     if (timeMax > 0) run.timeMax = timeMax;
     if (run.gpu) {
