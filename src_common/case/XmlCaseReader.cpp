@@ -1,4 +1,4 @@
-// XmlElementReader of DualSPHysics-style case XML (TinyXML2). Every value is checked where it is read, so
+// Reader of DualSPHysics-style case XML (TinyXML2). Every value is checked where it is read, so
 // that an error points at the element that holds it; cross-field rules are left to the generator.
 #include "case/XmlCaseReader.h"
 
