@@ -2,7 +2,7 @@
 # Benchmark, so that the particle-steps/s and pairs/s figures come out as one table.
 add_executable(vrsph-bench vrsph_bench.cpp)
 target_compile_options(vrsph-bench PRIVATE ${VRSPH_WARNINGS})
-target_link_libraries(vrsph-bench PRIVATE vrsph_app)
+target_link_libraries(vrsph-bench PRIVATE vrsph_app CLI11::CLI11)
 
 # GPU throughput benchmark (docs/results/gpu-throughput.md), only with the CUDA backend. The main
 # is plain C++ (the project's warnings); the CUDA runtime calls live in GpuBenchTools.cu.
@@ -14,5 +14,5 @@ if(VRSPH_HAVE_CUDA)
     $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra>
     $<$<AND:$<COMPILE_LANGUAGE:CUDA>,$<BOOL:${VRSPH_WERROR}>>:-Xcompiler=-Werror --Werror=all-warnings>)
   set_target_properties(vrsph-bench-gpu PROPERTIES CUDA_STANDARD 17 CUDA_STANDARD_REQUIRED ON)
-  target_link_libraries(vrsph-bench-gpu PRIVATE vrsph_app CUDA::cudart)
+  target_link_libraries(vrsph-bench-gpu PRIVATE vrsph_app CUDA::cudart CLI11::CLI11)
 endif()

@@ -11,6 +11,8 @@
 // fluid particle gathers from fluid and boundary neighbours (CpuSubdomain::takePairCount), and in
 // the boundary pass each boundary particle gathers from its fluid neighbours (counted here, since
 // the subdomain's count leaves that pass out). Both interaction phases of a step (IP, IC) count.
+#include <CLI/CLI.hpp>
+
 #include <omp.h>
 #include <time.h>
 
@@ -133,64 +135,32 @@ struct Options {
 /// Below this share of its cores a measurement counts as disturbed by other processes.
 constexpr double kMinShare = 0.9;
 
-void usage() {
-  std::cout << "usage: vrsph-bench [--quick] [--json FILE] [--sizes 1e4,1e5,1e6] [--threads 1,2]\n"
-               "                   [--cases taylorgreen2d,periodicbox3d,dambreak2d,dambreak3d]\n"
-               "                   [--target SECONDS] [--retries N]\n"
-               "                   [--no-feature-demo | --only-feature-demo]\n"
-               "  --quick    sizes 1e4 and 1e5 only and a 0.4 s target per measurement (a smoke run)\n"
-               "  --target   seconds of timed steps per case, size and thread count (default 1.5;\n"
-               "             at least 2 steps are always timed)\n"
-               "  --retries  on a shared machine: repeat a measurement up to N times while this process\n"
-               "             got less than 90% of its threads' cores (cpu share), keep the fastest\n";
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  bool targetSet = false, sizesSet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << "vrsph-bench: " << a << " needs a value\n";
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--quick") {
-      o.quick = true;
-    } else if (a == "--json") {
-      o.json = value();
-    } else if (a == "--sizes") {
-      o.sizes.clear();
-      for (const auto& s : splitList(value())) o.sizes.push_back(std::stod(s));
-      sizesSet = true;
-    } else if (a == "--threads") {
-      o.threads.clear();
-      for (const auto& s : splitList(value())) o.threads.push_back(std::stoi(s));
-    } else if (a == "--cases") {
-      o.cases = splitList(value());
-    } else if (a == "--target") {
-      o.target = std::stod(value());
-      targetSet = true;
-    } else if (a == "--retries") {
-      o.retries = std::stoi(value());
-    } else if (a == "--only-feature-demo") {
-      o.cases = {"none"};
-    } else if (a == "--no-feature-demo") {
-      o.featureDemo = false;
-    } else if (a == "-h" || a == "--help") {
-      usage();
-      std::exit(0);
-    } else {
-      std::cerr << "vrsph-bench: unknown argument " << a << "\n";
-      usage();
-      std::exit(2);
-    }
+  CLI::App app{"vrsph-bench: CPU particle-steps/s and pair interactions/s (docs/results/cpu-throughput.md)"};
+  app.add_flag("--quick", o.quick, "sizes 1e4 and 1e5 only, 0.4 s per measurement");
+  app.add_option("--json", o.json, "also write the rows as JSON to this file");
+  CLI::Option* sizes = app.add_option("--sizes", o.sizes, "particle counts (default 1e4,1e5,1e6)")->delimiter(',');
+  app.add_option("--threads", o.threads, "OpenMP thread counts (default 1,2)")->delimiter(',');
+  app.add_option("--cases", o.cases, "taylorgreen2d, periodicbox3d, dambreak2d, dambreak3d (default: all)")
+      ->delimiter(',');
+  CLI::Option* target = app.add_option("--target", o.target, "seconds of timed steps per measurement (1.5)");
+  app.add_option("--retries", o.retries,
+                 "repeat a measurement while the process got less than 90% of its threads' cores (cpu share), "
+                 "keep the fastest");
+  bool onlyDemo = false, noDemo = false;
+  app.add_flag("--only-feature-demo", onlyDemo, "only the feature-skipping comparison");
+  app.add_flag("--no-feature-demo", noDemo, "skip the feature-skipping comparison");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::exit(app.exit(e) == 0 ? 0 : 2);
   }
+  if (onlyDemo) o.cases = {"none"};
+  if (noDemo) o.featureDemo = false;
   if (o.quick) {
-    if (!sizesSet) o.sizes = {1e4, 1e5};
-    if (!targetSet) o.target = 0.4;
+    if (sizes->count() == 0) o.sizes = {1e4, 1e5};
+    if (target->count() == 0) o.target = 0.4;
   }
   for (const auto& c : o.cases) {
     bool known = false;

@@ -12,6 +12,8 @@
 //
 // Exit status: 0 on success and when no CUDA device is visible ("no CUDA device: skipped");
 // 1 when a device is there but unusable, or on a CUDA / solver error.
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -120,52 +122,25 @@ struct Options {
   int minSteps = 3;
 };
 
-void usage() {
-  std::cout << "usage: vrsph-bench-gpu [--quick] [--json FILE] [--sizes 1e5,1e6,1e7,2e7]\n"
-               "                       [--cases taylorgreen2d,periodicbox3d,dambreak2d,dambreak3d]\n"
-               "                       [--target SECONDS] [--budget SECONDS]\n"
-               "  --quick    sizes 1e5 and 1e6 only\n"
-               "  --sizes    particle counts (default 1e5,1e6,1e7,2e7; sizes above 1e7 only for the\n"
-               "             periodic cases unless --sizes is given)\n"
-               "  --target   seconds of timed steps per measurement (default 1.5; at least 3 steps)\n"
-               "  --budget   wall seconds for the whole run (default 270): a measurement predicted\n"
-               "             to end past it is skipped with a note\n";
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << "vrsph-bench-gpu: " << a << " needs a value\n";
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--quick") {
-      o.quick = true;
-    } else if (a == "--json") {
-      o.json = value();
-    } else if (a == "--sizes") {
-      o.sizes.clear();
-      for (const auto& s : splitList(value())) o.sizes.push_back(std::stod(s));
-      o.sizesSet = true;
-    } else if (a == "--cases") {
-      o.cases = splitList(value());
-    } else if (a == "--target") {
-      o.target = std::stod(value());
-    } else if (a == "--budget") {
-      o.budget = std::stod(value());
-    } else if (a == "-h" || a == "--help") {
-      usage();
-      std::exit(0);
-    } else {
-      std::cerr << "vrsph-bench-gpu: unknown argument " << a << "\n";
-      usage();
-      std::exit(2);
-    }
+  CLI::App app{"vrsph-bench-gpu: GPU throughput against the card's ceilings (docs/results/gpu-throughput.md)"};
+  app.add_flag("--quick", o.quick, "sizes 1e5 and 1e6 only");
+  app.add_option("--json", o.json, "also write the rows as JSON to this file");
+  CLI::Option* sizes =
+      app.add_option("--sizes", o.sizes, "particle counts (default 1e5,1e6,1e7,2e7; 2e7 only for the periodic cases)")
+          ->delimiter(',');
+  app.add_option("--cases", o.cases, "taylorgreen2d, periodicbox3d, dambreak2d, dambreak3d (default: all)")
+      ->delimiter(',');
+  app.add_option("--target", o.target, "seconds of timed steps per measurement (1.5; at least 3 steps)");
+  app.add_option("--budget", o.budget,
+                 "wall seconds for the whole run (270): a measurement predicted to end past it is skipped");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::exit(app.exit(e) == 0 ? 0 : 2);
   }
+  o.sizesSet = sizes->count() > 0;
   if (o.quick && !o.sizesSet) o.sizes = {1e5, 1e6};
   for (const auto& c : o.cases) {
     bool known = false;
