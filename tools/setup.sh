@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make libtinyxml2-dev libvtk9-dev libgtest-dev libbenchmark-dev libfftw3-dev
+packages=(cmake g++ make pkg-config libtinyxml2-dev libvtk9-dev libgtest-dev libbenchmark-dev libfftw3-dev
           libcli11-dev nlohmann-json3-dev python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,223 @@
+#include "ForceSeries.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "Spectrum.h"
+
+namespace vrsph::post {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  const auto last = s.find_last_not_of(" \t\r\n");
+  return s.substr(first, last - first + 1);
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<std::string> splitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream stream(line);
+  while (std::getline(stream, field, ',')) fields.push_back(trim(field));
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+bool parseDouble(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value);
+}
+
+constexpr std::array<const char*, 6> kColumns = {"time", "fx", "fy", "fz", "cd", "cl"};
+
+struct Row {
+  std::array<double, 6> v;
+  std::size_t order;
+};
+
+}  // namespace
+
+ForceSeries readForcesCsv(std::istream& in, const std::string& name, const std::optional<std::string>& body) {
+  std::string line;
+  std::size_t lineNo = 0;
+  bool haveHeader = false;
+  while (!haveHeader && std::getline(in, line)) {
+    ++lineNo;
+    const std::string t = trim(line);
+    haveHeader = !t.empty() && t.front() != '#';
+  }
+  if (!haveHeader) throw InputError(name + ": no header row");
+
+  const std::vector<std::string> header = splitFields(line);
+  std::array<std::size_t, 6> index{};
+  for (std::size_t c = 0; c < kColumns.size(); ++c) {
+    const auto it = std::find_if(header.begin(), header.end(),
+                                 [&](const std::string& h) { return lower(h) == kColumns[c]; });
+    if (it == header.end()) {
+      throw InputError(name + ":" + std::to_string(lineNo) + ": missing column '" + kColumns[c] +
+                       "' in the header");
+    }
+    index[c] = static_cast<std::size_t>(it - header.begin());
+  }
+  std::optional<std::size_t> bodyIndex;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const std::string h = lower(header[i]);
+    if (h == "body" || h == "mk") {
+      bodyIndex = i;
+      break;
+    }
+  }
+  if (body && !bodyIndex) throw InputError(name + ": --body given but the file has no 'body' or 'mk' column");
+
+  std::vector<Row> rows;
+  std::set<std::string> bodiesSeen;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const std::string t = trim(line);
+    if (t.empty() || t.front() == '#') continue;
+    const std::vector<std::string> fields = splitFields(t);
+    const std::string where = name + ":" + std::to_string(lineNo) + ": ";
+    if (fields.size() != header.size()) {
+      throw InputError(where + "expected " + std::to_string(header.size()) + " fields, found " +
+                       std::to_string(fields.size()));
+    }
+    if (bodyIndex) {
+      const std::string& b = fields[*bodyIndex];
+      if (body && b != *body) continue;
+      bodiesSeen.insert(b);
+    }
+    Row row{};
+    row.order = rows.size();
+    for (std::size_t c = 0; c < kColumns.size(); ++c) {
+      if (!parseDouble(fields[index[c]], row.v[c])) {
+        throw InputError(where + "malformed value '" + fields[index[c]] + "' in column '" + kColumns[c] +
+                         "'");
+      }
+    }
+    rows.push_back(row);
+  }
+  if (!body && bodiesSeen.size() > 1) {
+    throw InputError(name + ": the file holds " + std::to_string(bodiesSeen.size()) +
+                     " bodies; choose one with --body");
+  }
+  if (body && rows.empty()) throw InputError(name + ": no rows for body '" + *body + "'");
+
+  // Sort by time; for repeated times (e.g. a restart overlap) keep the row written last.
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.v[0] < b.v[0]; });
+  ForceSeries s;
+  std::vector<double>* cols[6] = {&s.time, &s.fx, &s.fy, &s.fz, &s.cd, &s.cl};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i + 1 < rows.size() && rows[i + 1].v[0] == rows[i].v[0]) continue;
+    for (std::size_t c = 0; c < 6; ++c) cols[c]->push_back(rows[i].v[c]);
+  }
+  return s;
+}
+
+ForceSeries readForcesFile(const std::string& path, const std::optional<std::string>& body) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  return readForcesCsv(in, path, body);
+}
+
+ForceSeries trimBefore(const ForceSeries& series, double t0) {
+  ForceSeries out;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (series.time[i] < t0) continue;
+    out.time.push_back(series.time[i]);
+    out.fx.push_back(series.fx[i]);
+    out.fy.push_back(series.fy[i]);
+    out.fz.push_back(series.fz[i]);
+    out.cd.push_back(series.cd[i]);
+    out.cl.push_back(series.cl[i]);
+  }
+  return out;
+}
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+double rmsAboutMean(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  const double m = mean(v);
+  double sum = 0.0;
+  for (double x : v) sum += (x - m) * (x - m);
+  return std::sqrt(sum / static_cast<double>(v.size()));
+}
+
+double halfPeakToPeak(const std::vector<double>& time, const std::vector<double>& v) {
+  double maxSum = 0.0, minSum = 0.0;
+  std::size_t maxCount = 0, minCount = 0;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    const bool isMax = v[i] > v[i - 1] && v[i] >= v[i + 1];
+    const bool isMin = v[i] < v[i - 1] && v[i] <= v[i + 1];
+    if (!isMax && !isMin) continue;
+    // Vertex of the parabola through the three (possibly unevenly spaced) points.
+    const double x0 = time[i - 1] - time[i], x2 = time[i + 1] - time[i];
+    const double d0 = (v[i - 1] - v[i]) / x0, d2 = (v[i + 1] - v[i]) / x2;
+    const double a = (d2 - d0) / (x2 - x0);  // y = v[i] + b x + a x^2
+    const double b = d0 - a * x0;
+    double peak = v[i];
+    if (a != 0.0) {
+      const double xv = -b / (2.0 * a);
+      if (xv > x0 && xv < x2) peak = v[i] - b * b / (4.0 * a);
+    }
+    if (isMax) {
+      maxSum += peak;
+      ++maxCount;
+    } else {
+      minSum += peak;
+      ++minCount;
+    }
+  }
+  if (maxCount == 0 || minCount == 0) return 0.0;
+  return 0.5 * (maxSum / static_cast<double>(maxCount) - minSum / static_cast<double>(minCount));
+}
+
+ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
+                        std::optional<double> velocity, std::size_t nseg) {
+  ForceStats st;
+  st.samples = series.size();
+  if (st.samples < 64) {
+    throw InputError("only " + std::to_string(st.samples) + " samples after --from; at least 64 are needed");
+  }
+  st.tStart = series.time.front();
+  st.tEnd = series.time.back();
+  st.cdMean = mean(series.cd);
+  st.cdRms = rmsAboutMean(series.cd);
+  st.clMean = mean(series.cl);
+  st.clRms = rmsAboutMean(series.cl);
+  st.clAmplitude = halfPeakToPeak(series.time, series.cl);
+  Psd psd;
+  try {
+    psd = welchPsd(series.time, series.cl, nseg);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("PSD: ") + e.what());
+  }
+  st.stFrequency = peakFrequency(psd);
+  st.segmentLength = psd.segmentLength;
+  st.segmentCount = psd.segmentCount;
+  st.dt = psd.dt;
+  if (length && velocity && *velocity != 0.0) st.st = st.stFrequency * *length / *velocity;
+  return st;
+}
+
+}  // namespace vrsph::post

@@ -1,0 +1,60 @@
+// Reading of the solver's forces CSV and statistics of the drag / lift coefficients.
+#pragma once
+
+#include <cstddef>
+#include <istream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vrsph::post {
+
+// Bad input (unreadable file, missing column, malformed row, too few samples): vrsph-post exits 2.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Columns of a forces CSV, sorted by time (rows with a repeated time keep the later row).
+struct ForceSeries {
+  std::vector<double> time, fx, fy, fz, cd, cl;
+  std::size_t size() const { return time.size(); }
+};
+
+// Reads a CSV whose header names at least time,fx,fy,fz,cd,cl (any order, case-insensitive, extra
+// columns ignored; blank lines and lines starting with '#' skipped). If the header has a `body` or `mk`
+// column, `body` selects the rows whose value equals it; without `body` the file must hold one body
+// only. `name` is used in error messages ("NAME:LINE: ...").
+ForceSeries readForcesCsv(std::istream& in, const std::string& name,
+                          const std::optional<std::string>& body = std::nullopt);
+ForceSeries readForcesFile(const std::string& path, const std::optional<std::string>& body = std::nullopt);
+
+// The rows with time >= t0.
+ForceSeries trimBefore(const ForceSeries& series, double t0);
+
+double mean(const std::vector<double>& v);
+// Root mean square of v - mean(v).
+double rmsAboutMean(const std::vector<double>& v);
+// Half the mean peak-to-peak: (average of local maxima - average of local minima) / 2, each extremum
+// refined by the parabola through it and its two neighbours. Returns 0 when there is no maximum or
+// no minimum. Meant for smooth (periodic) signals; noise adds spurious extrema.
+double halfPeakToPeak(const std::vector<double>& time, const std::vector<double>& v);
+
+struct ForceStats {
+  std::size_t samples = 0;
+  double tStart = 0.0, tEnd = 0.0;
+  double cdMean = 0.0, cdRms = 0.0;
+  double clMean = 0.0, clRms = 0.0, clAmplitude = 0.0;
+  double stFrequency = 0.0;  // Hz, peak of the Welch PSD of Cl
+  std::optional<double> st;  // stFrequency * length / velocity
+  std::size_t segmentLength = 0, segmentCount = 0;
+  double dt = 0.0;  // spacing of the uniform grid the PSD used
+};
+
+// Statistics of an already trimmed series; length/velocity give the Strouhal number when both set.
+// nseg = 0 picks the default Welch segment length. Throws InputError for too few samples.
+ForceStats computeStats(const ForceSeries& series, std::optional<double> length = std::nullopt,
+                        std::optional<double> velocity = std::nullopt, std::size_t nseg = 0);
+
+}  // namespace vrsph::post

@@ -1,0 +1,46 @@
+// Power spectral density of a force-coefficient time series (Welch's method) and its peak frequency.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace vrsph::post {
+
+// A series sampled on a uniform time grid t = t0 + i * dt.
+struct UniformSeries {
+  double t0 = 0.0;
+  double dt = 0.0;
+  std::vector<double> values;
+};
+
+// One-sided power spectral density; frequency[k] = k * df, k = 0 .. nseg/2.
+struct Psd {
+  std::vector<double> frequency;
+  std::vector<double> power;
+  std::size_t segmentLength = 0;
+  std::size_t segmentCount = 0;
+  double dt = 0.0;
+};
+
+// Median of the spacings of increasing sample times (throws std::invalid_argument for < 2 samples).
+double medianSpacing(const std::vector<double>& time);
+
+// Resamples (time, values) onto a uniform grid from time.front() with dt = median spacing, by linear
+// interpolation. Times must be strictly increasing.
+UniformSeries resampleUniform(const std::vector<double>& time, const std::vector<double>& values);
+
+// Default Welch segment length: the largest power of two <= n / 4, but at least 64.
+std::size_t defaultSegmentLength(std::size_t n);
+
+// Welch PSD of a uniformly sampled series: Hann window, segments of nseg samples (0: default),
+// 50% overlap, each segment's mean removed. Throws std::invalid_argument when nseg > n or nseg < 4.
+Psd welchPsd(const UniformSeries& series, std::size_t nseg = 0);
+
+// Convenience: resample (uneven) samples, then welchPsd.
+Psd welchPsd(const std::vector<double>& time, const std::vector<double>& values, std::size_t nseg = 0);
+
+// Frequency of the PSD maximum (DC bin excluded), refined by fitting a parabola to the log-PSD of the
+// maximum bin and its two neighbours. Returns 0 for a flat or empty spectrum.
+double peakFrequency(const Psd& psd);
+
+}  // namespace vrsph::post

@@ -1,0 +1,141 @@
+// vrsph-post forces: statistics and Strouhal frequency recovered from synthetic force series.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "ForceSeries.h"
+#include "Spectrum.h"
+
+namespace vrsph::post {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kF = 0.165;  // shedding frequency [Hz] with L = 1, U = 1 -> St = 0.165
+constexpr double kClAmp = 0.33;
+constexpr double kCdMean = 1.35;
+constexpr double kT0 = 50.0;
+
+// Uneven sample times (spacing 0.05 +- 40%), a transient for t < kT0 that must be excluded, then
+// cl = 0.33 sin(2 pi f t), cd = 1.35 + 0.01 sin(4 pi f t). Columns in a non-standard order with a
+// body column holding two bodies.
+std::string syntheticCsv() {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> jitter(0.6, 1.4);
+  std::ostringstream out;
+  out.precision(12);
+  out << "# forces\nbody,cl,time,fz,fx,cd,fy\n";
+  double t = 0.0;
+  while (t < 1000.0) {
+    double cl = kClAmp * std::sin(2.0 * kPi * kF * t);
+    double cd = kCdMean + 0.01 * std::sin(4.0 * kPi * kF * t);
+    if (t < kT0) {  // start-up transient: large drag overshoot, faster lift oscillation
+      cl = 1.5 * std::sin(2.0 * kPi * 0.4 * t);
+      cd = 3.0 - 0.02 * t;
+    }
+    out << "1," << cl << "," << t << ",0," << 10.0 * cd << "," << cd << "," << 10.0 * cl << "\n";
+    out << "2," << 0.5 * std::sin(2.0 * kPi * 0.3 * t) << "," << t << ",0,0,0.5,0\n";
+    t += 0.05 * jitter(rng);
+  }
+  return out.str();
+}
+
+TEST(PostForces, RecoversMeanAmplitudeAndStrouhal) {
+  std::istringstream in(syntheticCsv());
+  const ForceSeries all = readForcesCsv(in, "synthetic.csv", std::string("1"));
+  const ForceSeries kept = trimBefore(all, kT0);
+  ASSERT_GT(kept.size(), 10000u);
+  EXPECT_GE(kept.time.front(), kT0);
+  const ForceStats st = computeStats(kept, 1.0, 1.0);
+
+  const double cdErr = std::abs(st.cdMean - kCdMean);
+  const double ampErr = std::abs(st.clAmplitude - kClAmp) / kClAmp;
+  const double fErr = std::abs(st.stFrequency - kF) / kF;
+  std::printf("cd_mean err %.3e, cl_amplitude rel err %.3e, frequency rel err %.3e (nseg %zu, %zu segs)\n",
+              cdErr, ampErr, fErr, st.segmentLength, st.segmentCount);
+  EXPECT_LT(cdErr, 1e-3);
+  EXPECT_LT(ampErr, 0.01);
+  EXPECT_LT(fErr, 0.005);
+  ASSERT_TRUE(st.st.has_value());
+  EXPECT_NEAR(*st.st, kF, 0.005 * kF);
+  EXPECT_NEAR(st.cdRms, 0.01 / std::sqrt(2.0), 1e-4);
+  EXPECT_NEAR(st.clRms, kClAmp / std::sqrt(2.0), 0.01 * kClAmp);
+  EXPECT_NEAR(st.clMean, 0.0, 1e-2);
+}
+
+TEST(PostForces, TransientIsExcluded) {
+  std::istringstream in(syntheticCsv());
+  const ForceSeries all = readForcesCsv(in, "synthetic.csv", std::string("1"));
+  // Including the transient visibly biases the mean drag, so trimming matters.
+  EXPECT_GT(mean(all.cd) - kCdMean, 2e-3);
+}
+
+TEST(PostForces, WelchPeakOfPureSineOnUniformGrid) {
+  UniformSeries s;
+  s.dt = 0.01;
+  const double f = 3.37;
+  for (int i = 0; i < 20000; ++i) s.values.push_back(std::sin(2.0 * kPi * f * i * s.dt) + 0.2);
+  const Psd psd = welchPsd(s);
+  EXPECT_EQ(psd.segmentLength, 4096u);
+  EXPECT_EQ(psd.segmentCount, 8u);
+  EXPECT_NEAR(peakFrequency(psd), f, 0.005 * f);
+  EXPECT_EQ(defaultSegmentLength(100), 64u);
+  EXPECT_EQ(defaultSegmentLength(1024), 256u);
+}
+
+TEST(PostForces, MultipleBodiesNeedSelection) {
+  std::istringstream in(syntheticCsv());
+  EXPECT_THROW(readForcesCsv(in, "synthetic.csv"), InputError);
+}
+
+TEST(PostForces, MissingColumnNamesFileAndColumn) {
+  std::istringstream in("time,fx,fy,fz,cd\n0,1,2,3,4\n");
+  try {
+    readForcesCsv(in, "forces_missing.csv");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("forces_missing.csv"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'cl'"), std::string::npos) << msg;
+  }
+}
+
+TEST(PostForces, MalformedRowNamesLine) {
+  std::istringstream in("time,fx,fy,fz,cd,cl\n0,1,2,3,4,5\n0.1,1,2,abc,4,5\n");
+  try {
+    readForcesCsv(in, "forces_bad.csv");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("forces_bad.csv:3"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'fz'"), std::string::npos) << msg;
+  }
+  std::istringstream shortRow("time,fx,fy,fz,cd,cl\n0,1,2,3,4,5\n0.1,1,2\n");
+  try {
+    readForcesCsv(shortRow, "forces_short.csv");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("forces_short.csv:3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PostForces, ReadsFileAndReportsMissingFile) {
+  const auto path = std::filesystem::temp_directory_path() / "vrsph_test_post_forces.csv";
+  {
+    std::ofstream out(path);
+    out << "time,fx,fy,fz,cd,cl\n0,1,2,3,4,5\n1,1,2,3,6,7\n";
+  }
+  const ForceSeries s = readForcesFile(path.string());
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_DOUBLE_EQ(mean(s.cd), 5.0);
+  std::filesystem::remove(path);
+  EXPECT_THROW(readForcesFile(path.string()), InputError);
+}
+
+}  // namespace
+}  // namespace vrsph::post
