@@ -42,6 +42,13 @@ inline const CaseInfo kCases[] = {
     {CaseKind::DamBreak3D, "dambreak3d", 3},
 };
 
+/// The case names, for the --cases check of both benchmarks.
+inline std::vector<std::string> caseNames() {
+  std::vector<std::string> n;
+  for (const CaseInfo& c : kCases) n.push_back(c.name);
+  return n;
+}
+
 inline SourceLoc benchLoc(const char* element) {
   return SourceLoc{"<vrsph-bench>", 0, element};
 }

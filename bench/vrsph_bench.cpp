@@ -143,7 +143,8 @@ Options parse(int argc, char** argv) {
   CLI::Option* sizes = app.add_option("--sizes", o.sizes, "particle counts (default 1e4,1e5,1e6)")->delimiter(',');
   app.add_option("--threads", o.threads, "OpenMP thread counts (default 1,2)")->delimiter(',');
   app.add_option("--cases", o.cases, "taylorgreen2d, periodicbox3d, dambreak2d, dambreak3d (default: all)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::IsMember(caseNames()));
   CLI::Option* target = app.add_option("--target", o.target, "seconds of timed steps per measurement (1.5)");
   app.add_option("--retries", o.retries,
                  "repeat a measurement while the process got less than 90% of its threads' cores (cpu share), "
@@ -161,14 +162,6 @@ Options parse(int argc, char** argv) {
   if (o.quick) {
     if (sizes->count() == 0) o.sizes = {1e4, 1e5};
     if (target->count() == 0) o.target = 0.4;
-  }
-  for (const auto& c : o.cases) {
-    bool known = false;
-    for (const CaseInfo& ci : kCases) known = known || c == ci.name || c == "none";
-    if (!known) {
-      std::cerr << "vrsph-bench: unknown case " << c << "\n";
-      std::exit(2);
-    }
   }
   return o;
 }

@@ -131,7 +131,8 @@ Options parse(int argc, char** argv) {
       app.add_option("--sizes", o.sizes, "particle counts (default 1e5,1e6,1e7,2e7; 2e7 only for the periodic cases)")
           ->delimiter(',');
   app.add_option("--cases", o.cases, "taylorgreen2d, periodicbox3d, dambreak2d, dambreak3d (default: all)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::IsMember(caseNames()));
   app.add_option("--target", o.target, "seconds of timed steps per measurement (1.5; at least 3 steps)");
   app.add_option("--budget", o.budget,
                  "wall seconds for the whole run (270): a measurement predicted to end past it is skipped");
@@ -142,14 +143,6 @@ Options parse(int argc, char** argv) {
   }
   o.sizesSet = sizes->count() > 0;
   if (o.quick && !o.sizesSet) o.sizes = {1e5, 1e6};
-  for (const auto& c : o.cases) {
-    bool known = false;
-    for (const CaseInfo& ci : kCases) known = known || c == ci.name;
-    if (!known) {
-      std::cerr << "vrsph-bench-gpu: unknown case " << c << "\n";
-      std::exit(2);
-    }
-  }
   return o;
 }
 
