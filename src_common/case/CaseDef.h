@@ -5,17 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "case/ProbeDef.h"
+#include "case/SourceLoc.h"
 #include "physics/PhysicsOptions.h"
 #include "physics/Real3.h"
 
 namespace vrsph {
-
-/// Where a value came from, so that a later check can point the user at it.
-struct SourceLoc {
-  std::string file;
-  int line = 0;
-  std::string element;
-};
 
 enum class StepAlgorithm { Verlet = 1, Symplectic = 2 };
 enum class ShiftingMode { None = 0, IgnoreBound = 1, IgnoreFixed = 2, Full = 3 };
@@ -163,6 +158,7 @@ struct CaseDef {
   std::vector<GeoCommand> commands;
   Initials initials;
   Parameters params;
+  ProbesDef probes;                   // <special><probes>
   std::vector<std::string> warnings;  // ignored DualSPHysics elements and keys
 };
 

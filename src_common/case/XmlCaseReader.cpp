@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "case/ProbesXml.h"
 #include "case/XmlElementReader.h"
 
 namespace vrsph {
@@ -372,14 +373,23 @@ class CaseReader {
   }
 
   void readExecution(const XMLElement* ex) {
-    r_.forChildren(ex, {{"special",
-                         [&](const XMLElement* sp) {
-                           for (const XMLElement* c = sp->FirstChildElement(); c; c = c->NextSiblingElement())
-                             if (!isComment(c)) r_.ignore(c, "special/" + std::string(c->Name()));
-                         }},
+    r_.forChildren(ex, {{"special", [&](const XMLElement* sp) { readSpecial(sp); }},
                         {"parameters", [&](const XMLElement* e) { readParameters(e); }},
                         // Local time stepping options: read by the LTS layer, not part of CaseDef.
                         {"lts", [](const XMLElement*) {}}});
+  }
+
+  /// <special>: the VRSPH sections are read by their own files (case/*Xml.cpp); other
+  /// DualSPHysics specials are ignored with a warning.
+  void readSpecial(const XMLElement* sp) {
+    for (const XMLElement* c = sp->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (isComment(c)) continue;
+      const std::string name = c->Name();
+      if (name == "probes")
+        readProbesXml(r_, c, def_.probes);
+      else
+        r_.ignore(c, "special/" + name);
+    }
   }
 
   void readParameters(const XMLElement* ps);
