@@ -97,6 +97,9 @@ class TimedSubdomain : public Subdomain {
   std::size_t fluidCount() const override { return s_.fluidCount(); }
   std::uint64_t takePairCount() override { return s_.takePairCount(); }
   std::vector<ExcludedParticle> takeExcluded() override { return s_.takeExcluded(); }
+  std::vector<BodyLoad> bodyLoads() const override { return s_.bodyLoads(); }
+  std::uint64_t openCreated() const override { return s_.openCreated(); }
+  std::uint64_t openRemoved() const override { return s_.openRemoved(); }
   SnapshotData snapshot(double time, std::int64_t step) const override { return s_.snapshot(time, step); }
   SubdomainState saveState() const override { return s_.saveState(); }
   void loadState(const SubdomainState& st) override { s_.loadState(st); }
@@ -263,7 +266,7 @@ void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
 
   // The interaction kernels alone, on a copy of the current particles.
   std::size_t extra = 0;
-  r.interactionCall = g::timeInteraction(*gpuSd, solverOptionsFor(def), std::max(3, n / 2), extra);
+  r.interactionCall = g::timeInteraction(*gpuSd, solverOptionsFor(def, GeneratedCase{}), std::max(3, n / 2), extra);
   const std::size_t used = free0 > freeSolver ? free0 - freeSolver : 0;
   r.bytesPerParticle = double(used + extra) / double(std::max<std::size_t>(r.particles, 1));
   r.totalSeconds = nowSeconds() - t0;

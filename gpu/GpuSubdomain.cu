@@ -83,6 +83,8 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
   const DeviceInfo dev = queryDevice();
   if (!dev.usable) throw std::runtime_error("GPU backend: no usable CUDA device: " + dev.reason);
   VRSPH_CUDA_CHECK(cudaSetDevice(0));
+  if (opt_.mdbcSlip > 0 || !opt_.bodies.empty() || !opt_.zones.empty())
+    throw std::runtime_error("GPU backend: mDBC, body forces and open boundaries are not on the GPU yet");
   launch_ = selectInteraction(opt_);  // throws before any allocation if the combination is missing
   const std::size_t nb = particles.nBound;
   const std::size_t n = particles.size();

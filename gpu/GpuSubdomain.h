@@ -39,6 +39,9 @@ class GpuSubdomain : public Subdomain {
   std::size_t fluidCount() const override { return pos_.size(); }
   std::uint64_t takePairCount() override;
   std::vector<ExcludedParticle> takeExcluded() override;
+  std::vector<BodyLoad> bodyLoads() const override { return loads_; }
+  std::uint64_t openCreated() const override { return created_; }
+  std::uint64_t openRemoved() const override { return removed_; }
 
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;
@@ -89,6 +92,8 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<unsigned long long> pairCounter_;
   DeviceArray<unsigned char> temp_;  // CUB temporary storage
 
+  std::vector<BodyLoad> loads_;
+  std::uint64_t created_ = 0, removed_ = 0;
   std::int64_t stepCount_ = 0;
   bool countPairs_ = false, pairsCounted_ = false;
   std::uint64_t excludedCount_ = 0;

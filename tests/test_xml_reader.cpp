@@ -196,7 +196,7 @@ TEST_F(XmlReaderTest, UnsupportedDualSphysicsPartsWarn) {
                                    R"(<parameter key="RigidAlgorithm" value="1" />
                                       <parameter key="SavePosDouble" value="0" />)",
                                    "<normals><distanceh value=\"2\"/></normals><vres/>", "",
-                                   "<special><inout/><_gauges/><forces/></special>");
+                                   "<special><floatings/><_gauges/><damping/></special>");
   const CaseDef def = readCaseXml(write(text));
   const auto has = [&](const std::string& w) {
     for (const std::string& s : def.warnings)
@@ -204,8 +204,8 @@ TEST_F(XmlReaderTest, UnsupportedDualSphysicsPartsWarn) {
     return false;
   };
   for (const char* w :
-       {"ignored: setshapemode", "ignored: normals", "ignored: vres", "ignored: special/inout",
-        "ignored: special/forces", "ignored: parameter RigidAlgorithm"})
+       {"ignored: setshapemode", "ignored: normals", "ignored: vres", "ignored: special/floatings",
+        "ignored: special/damping", "ignored: parameter RigidAlgorithm"})
     EXPECT_TRUE(has(w)) << w;
   EXPECT_FALSE(has("ignored: special/_gauges"));
   EXPECT_FALSE(has("ignored: parameter SavePosDouble"));  // harmless: no warning
@@ -250,7 +250,7 @@ TEST_F(XmlReaderTest, ViscoZeroMeansNone) {
 
 TEST_F(XmlReaderTest, RejectsUnsupportedAndOutOfRangeValues) {
   const std::pair<std::string, std::string> cases[] = {
-      {caseXml("", R"(<parameter key="Boundary" value="2" />)"), "mDBC not supported yet"},
+      {caseXml("", R"(<parameter key="SlipMode" value="4" />)"), "[1, 3]"},
       {caseXml("", R"(<parameter key="XPeriodicIncZ" value="0.5" />)"), "periodic increments not supported"},
       {caseXml("", R"(<parameter key="Kernel" value="1.5" />)"), "must be an integer"},
       {caseXml("", R"(<parameter key="TimeMax" value="0" />)"), "TimeMax must be > 0"},

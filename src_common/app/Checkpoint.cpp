@@ -11,7 +11,7 @@ namespace vrsph {
 
 namespace {
 constexpr const char* kMagic = "VRSPHCKP";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: open-boundary state
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c) {
@@ -49,6 +49,11 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
       w.pod(s.stepCount);
       w.pod(s.criteria);
       w.pod(s.excludedCount);
+      w.vector(s.zone);
+      w.pod(s.nextId);
+      w.pod(s.time);
+      w.pod(s.created);
+      w.pod(s.removed);
     }
     w.close();
   });
@@ -92,6 +97,11 @@ CheckpointData readCheckpoint(const std::string& path) {
     s.stepCount = r.pod<std::int64_t>("step count");
     s.criteria = r.pod<StabilityCriteria>("criteria");
     s.excludedCount = r.pod<std::uint64_t>("excluded count");
+    s.zone = r.vector<std::uint8_t>("zone");
+    s.nextId = r.pod<std::uint32_t>("next id");
+    s.time = r.pod<double>("time");
+    s.created = r.pod<std::uint64_t>("created");
+    s.removed = r.pod<std::uint64_t>("removed");
     c.subdomains.push_back(std::move(s));
   }
   r.expectEnd();

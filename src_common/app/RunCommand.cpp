@@ -39,6 +39,7 @@ std::string formatDuration(double s) {
 
 /// Everything the run loop keeps besides the solver.
 struct RunContext {
+  explicit RunContext(const RunOptions& o) : opt(o) {}
   const RunOptions& opt;
   CaseDef c;
   GeneratedCase g;
@@ -211,7 +212,7 @@ int loop(RunContext& rc) {
 
 int runCommand(const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  RunContext rc{opt, {}, {}, {}, {}, {}, {}};
+  RunContext rc(opt);
   rc.log.setQuiet(opt.quiet);
   try {
     std::filesystem::create_directories(opt.outDir);

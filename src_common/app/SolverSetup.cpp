@@ -11,7 +11,7 @@
 
 namespace vrsph {
 
-SolverOptions solverOptionsFor(const CaseDef& c) {
+SolverOptions solverOptionsFor(const CaseDef& c, const GeneratedCase& g) {
   const Parameters& p = c.params;
   SolverOptions o;
   o.kernel = p.kernel;
@@ -21,6 +21,9 @@ SolverOptions solverOptionsFor(const CaseDef& c) {
   o.shiftWithBound = p.shifting == ShiftingMode::Full;
   o.integrator = p.stepAlgorithm == StepAlgorithm::Verlet ? Integrator::Verlet : Integrator::Symplectic;
   o.verletSteps = p.verletSteps > 0 ? p.verletSteps : 40;
+  o.mdbcSlip = p.boundary == BoundaryMethod::MDBC ? p.slipMode : 0;
+  o.bodies = g.bodies;
+  o.zones = g.zones;
   return o;
 }
 
@@ -46,14 +49,14 @@ Solver withDriver(Solver s, const CaseDef& c, const GeneratedCase& g) {
 
 Solver makeCpuSolver(const CaseDef& c, const GeneratedCase& g) {
   Solver s;
-  s.subdomains.push_back(std::make_unique<CpuSubdomain>(0, g.params, solverOptionsFor(c), g.particles));
+  s.subdomains.push_back(std::make_unique<CpuSubdomain>(0, g.params, solverOptionsFor(c, g), g.particles));
   return withDriver(std::move(s), c, g);
 }
 
 Solver makeGpuSolver(const CaseDef& c, const GeneratedCase& g) {
 #ifdef VRSPH_HAVE_CUDA
   Solver s;
-  s.subdomains.push_back(std::make_unique<gpu::GpuSubdomain>(0, g.params, solverOptionsFor(c), g.particles));
+  s.subdomains.push_back(std::make_unique<gpu::GpuSubdomain>(0, g.params, solverOptionsFor(c, g), g.particles));
   return withDriver(std::move(s), c, g);
 #else
   (void)c;

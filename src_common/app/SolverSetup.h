@@ -12,7 +12,7 @@
 
 namespace vrsph {
 
-SolverOptions solverOptionsFor(const CaseDef& c);
+SolverOptions solverOptionsFor(const CaseDef& c, const GeneratedCase& g);
 DriverConfig driverConfigFor(const CaseDef& c, const SimParams& p);
 
 struct Solver {

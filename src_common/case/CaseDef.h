@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "case/BoundaryDef.h"
 #include "case/ProbeDef.h"
 #include "case/SourceLoc.h"
 #include "physics/PhysicsOptions.h"
@@ -134,6 +135,7 @@ struct Parameters {
   int shiftModel = 0;  // VRSPH key ShiftingModel: 0 Fickian (DualSPHysics), 1 PST (delta+-SPH)
   real shiftTFS = 0;   // 0: default threshold (1.5 in 2D, 2.75 in 3D)
   BoundaryMethod boundary = BoundaryMethod::DBC;
+  int slipMode = 1;  // mDBC SlipMode: 1 wall velocity (DBC), 2 no-slip, 3 free slip
   real timeMax = 1;
   real timeOut = 0.1;
   real rhopOutMin = 700;
@@ -158,7 +160,9 @@ struct CaseDef {
   std::vector<GeoCommand> commands;
   Initials initials;
   Parameters params;
-  ProbesDef probes;                   // <special><probes>
+  ProbesDef probes;                 // <special><probes>
+  std::vector<BodyDef> bodies;      // <special><forces>
+  std::vector<InoutZoneDef> inout;  // <special><inout>
   std::vector<std::string> warnings;  // ignored DualSPHysics elements and keys
 };
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "case/BoundaryGeometry.h"
 #include "physics/Kernels.h"
 
 namespace vrsph {
@@ -492,7 +493,11 @@ std::uint64_t latticeNodeCount(const CaseDef& def) {
 
 GeneratedCase generateCase(const CaseDef& def) {
   if (!(def.dp > 0)) throw CaseError(def.definitionLoc, "dp must be > 0");
-  return Generator(def).run();
+  GeneratedCase g = Generator(def).run();
+  if (def.params.boundary == BoundaryMethod::MDBC) g.particles.ghost = boundaryGhosts(def, g.particles, g.warnings);
+  g.zones = buildOpenZones(def, g.particles, g.params);
+  g.bodies = buildBodies(def, g.particles);
+  return g;
 }
 
 }  // namespace vrsph

@@ -16,6 +16,7 @@ struct ParticleSet {
   std::vector<real> rho;
   std::vector<std::int32_t> mk;
   std::vector<std::uint32_t> id;
+  std::vector<Real3> ghost;  // mDBC only: boundary particle -> its ghost node (nBound entries)
   std::size_t nBound = 0;  // particles [0, nBound) are boundary, [nBound, size) fluid
 
   std::size_t size() const { return pos.size(); }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "case/BoundaryXml.h"
 #include "case/ProbesXml.h"
 #include "case/XmlElementReader.h"
 
@@ -387,6 +388,10 @@ class CaseReader {
       const std::string name = c->Name();
       if (name == "probes")
         readProbesXml(r_, c, def_.probes);
+      else if (name == "forces")
+        readBodiesXml(r_, c, def_.bodies);
+      else if (name == "inout")
+        readInoutXml(r_, c, def_.inout);
       else
         r_.ignore(c, "special/" + name);
     }
@@ -466,10 +471,8 @@ void CaseReader::readParameter(const XMLElement* e) {
       {"ShiftCoef", [&] { p.shiftCoef = num(); }},
       {"ShiftTFS", [&] { p.shiftTFS = nonNeg(); }},
       {"Boundary",
-       [&] {
-         if (integer(1, 2) == 2) r_.fail(e, "mDBC not supported yet (Boundary=2); use Boundary=1 (DBC)");
-         p.boundary = BoundaryMethod::DBC;
-       }},
+       [&] { p.boundary = integer(1, 2) == 2 ? BoundaryMethod::MDBC : BoundaryMethod::DBC; }},
+      {"SlipMode", [&] { p.slipMode = integer(1, 3); }},
       {"TimeMax", [&] { p.timeMax = positive(); }},
       {"TimeOut", [&] { p.timeOut = positive(); }},
       {"RhopOutMin", [&] { p.rhopOutMin = num(); }},
@@ -494,7 +497,7 @@ void CaseReader::readParameter(const XMLElement* e) {
        }},
   };
   // Harmless here: double positions are the default, and the mDBC options only matter with mDBC.
-  static const char* const kHarmless[] = {"SavePosDouble", "PosDouble",      "WrnPartsOut",  "SlipMode",
+  static const char* const kHarmless[] = {"SavePosDouble", "PosDouble",      "WrnPartsOut",
                                           "NoPenetration", "MdbcFastSingle", "MdbcThreshold"};
   static const char* const kIgnored[] = {
       "RigidAlgorithm",  "FtPause",         "FtIgnoreRadius",  "DtAllParticles",  "MinFluidStop",

@@ -1,5 +1,8 @@
 // Runtime options of a solver backend, chosen from the case once.
 #pragma once
+#include <vector>
+
+#include "core/BoundarySetup.h"
 #include "physics/PhysicsOptions.h"
 
 namespace vrsph {
@@ -14,6 +17,9 @@ struct SolverOptions {
   bool shiftWithBound = false;  // boundary particles enter grad C (DualSPHysics Shifting=3)
   Integrator integrator = Integrator::Symplectic;
   int verletSteps = 40;
+  int mdbcSlip = 0;  // 0: DBC; 1..3: mDBC with that SlipMode (the particles carry ghost offsets)
+  std::vector<BodySpec> bodies;
+  std::vector<OpenZoneSpec> zones;
 };
 
 }  // namespace vrsph

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/BodyLoad.h"
 #include "core/ExcludedParticle.h"
 #include "core/Phase.h"
 #include "core/SubdomainState.h"
@@ -37,6 +38,12 @@ class Subdomain {
   /// Neighbour pairs evaluated by interactions since the last call (both sides counted once each).
   virtual std::uint64_t takePairCount() = 0;
   virtual std::vector<ExcludedParticle> takeExcluded() = 0;
+
+  /// The fluid's force on each body of the case, from the last step (empty without bodies).
+  virtual std::vector<BodyLoad> bodyLoads() const = 0;
+  /// Particles created and removed by the open boundaries so far.
+  virtual std::uint64_t openCreated() const = 0;
+  virtual std::uint64_t openRemoved() const = 0;
 
   virtual SnapshotData snapshot(double time, std::int64_t step) const = 0;
   virtual SubdomainState saveState() const = 0;

@@ -15,6 +15,12 @@ struct SubdomainState {
   std::int64_t stepCount = 0;
   StabilityCriteria criteria;
   std::uint64_t excludedCount = 0;
+  // Open boundaries: zone of each fluid-array particle (empty without zones), the next new id,
+  // the time of the last step and the particles created and removed by the zones so far.
+  std::vector<std::uint8_t> zone;
+  std::uint32_t nextId = 0;
+  double time = 0;
+  std::uint64_t created = 0, removed = 0;
 };
 
 }  // namespace vrsph

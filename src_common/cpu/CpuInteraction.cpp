@@ -5,6 +5,9 @@
 #include "core/FeatureDispatch.h"
 #include "cpu/CpuSubdomain.h"
 #include "cpu/OmpPolicy.h"
+#include "physics/BodyForce.h"
+#include "physics/Eos.h"
+#include "physics/Mdbc.h"
 
 namespace vrsph {
 
@@ -33,12 +36,32 @@ void CpuSubdomain::interactWith() {
     out.gradC = gradC_.data();
     out.divR = divR_.data();
   }
-  if (nb > 0) {  // first: the fluid pass reads the walls' no-slip velocity
+  if (nb > 0) {  // first: the fluid pass reads the walls' density (mDBC) and viscous velocity
+    if (opt_.mdbcSlip > 0) {
 #pragma omp parallel for schedule(dynamic, 256) if (nb >= kOmpMinHeavy)
-    for (int a = 0; a < nb; ++a) interactBoundParticle<F>(a, v, bDrho_.data(), bViscVel_.data());
+      for (int a = 0; a < nb; ++a)
+        mdbcBoundParticle<F::kernel>(a, v, bGhost_.data(), opt_.mdbcSlip, bRho_.data(), bViscVel_.data());
+#pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
+      for (int i = 0; i < nb; ++i)
+        bPress_[i] = momentumPressure(bRho_[i], p_.rho0, p_.B, p_.gamma, p_.pBackground);
+    } else {
+#pragma omp parallel for schedule(dynamic, 256) if (nb >= kOmpMinHeavy)
+      for (int a = 0; a < nb; ++a) interactBoundParticle<F>(a, v, bDrho_.data(), bViscVel_.data());
+    }
   }
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinHeavy)
   for (int a = 0; a < nf; ++a) interactFluidParticle<F>(a, v, out);
+  if (!zone_.empty()) {  // buffer particles move with their imposed or extrapolated velocity only
+#pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
+    for (int a = 0; a < nf; ++a) {
+      if (zone_[a] == 0) continue;
+      ace_[a] = Real3{};
+      drho_[a] = 0;
+      if constexpr (F::shifting) gradC_[a] = Real3{};
+    }
+  }
+  const bool forcePhase = phase_ == (opt_.integrator == Integrator::Symplectic ? Phase::IC : Phase::IP);
+  if (!bodyIdx_.empty() && forcePhase) sumBodyLoads<F>(v);
   real aceMax = 0, viscMax = 0, velMax = 0;
 #pragma omp parallel for reduction(max : aceMax, viscMax, velMax) schedule(static) if (nf >= kOmpMinLight)
   for (int a = 0; a < nf; ++a) {
@@ -50,6 +73,26 @@ void CpuSubdomain::interactWith() {
   crit_.viscDtMax = std::max(crit_.viscDtMax, viscMax);
   crit_.velMax = std::max(crit_.velMax, velMax);
   if (countPairs_) countPairs(v);
+}
+
+template <class F>
+void CpuSubdomain::sumBodyLoads(const InteractionView& v) {
+  loads_.resize(bodyIdx_.size());
+  for (std::size_t k = 0; k < bodyIdx_.size(); ++k) {
+    const std::vector<int>& idx = bodyIdx_[k];
+    const Real3 c = opt_.bodies[k].center;
+    const int n = static_cast<int>(idx.size());
+    real fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
+#pragma omp parallel for reduction(+ : fx, fy, fz, mx, my, mz) schedule(static) if (n >= kOmpMinLight)
+    for (int i = 0; i < n; ++i) {
+      const int a = idx[i];
+      const Real3 f = boundParticleForce<F>(a, v);
+      const Real3 r = bPos_[a] - c;
+      fx += f.x, fy += f.y, fz += f.z;
+      mx += r.y * f.z - r.z * f.y, my += r.z * f.x - r.x * f.z, mz += r.x * f.y - r.y * f.x;
+    }
+    loads_[k] = BodyLoad{opt_.bodies[k].mk, 0, Real3{fx, fy, fz}, Real3{mx, my, mz}};
+  }
 }
 
 void CpuSubdomain::selectInteraction() {
@@ -73,7 +116,11 @@ void CpuSubdomain::countPairs(const InteractionView& v) {
 }
 
 void CpuSubdomain::interact(Phase phase) {
-  if (phase == Phase::IP) sortFluid();
+  phase_ = phase;
+  if (phase == Phase::IP) {
+    sortFluid();
+    if (!zone_.empty()) updateBuffers();
+  }
   computePressure();
   (this->*interactFn_)();
 }

@@ -38,7 +38,25 @@ CpuSubdomain::CpuSubdomain(int index, const SimParams& params, const SolverOptio
   bsort.apply(bRho_, scratchR_);
   bsort.apply(bMk_, scratchI_);
   bsort.apply(bId_, scratchU_);
+  if (opt_.mdbcSlip > 0) {
+    bGhost_.assign(particles.ghost.begin(), particles.ghost.end());
+    if (bGhost_.size() != nb) throw std::invalid_argument("mDBC needs a ghost offset per boundary particle");
+    bsort.apply(bGhost_, scratch3_);
+  }
   bCellStart_ = bsort.cellStart();
+  for (const BodySpec& b : opt_.bodies) {
+    bodyIdx_.emplace_back();
+    for (std::size_t i = 0; i < nb; ++i)
+      if (bMk_[i] == b.mk) bodyIdx_.back().push_back(static_cast<int>(i));
+  }
+  for (const OpenZoneSpec& z : opt_.zones) zones_.push_back(z.zone);
+  if (!zones_.empty()) {
+    zone_.assign(pos_.size(), 0);
+    for (std::size_t i = 0; i < pos_.size(); ++i)
+      for (std::size_t k = 0; k < opt_.zones.size(); ++k)
+        if (mk_[i] == opt_.zones[k].mk) zone_[i] = static_cast<std::uint8_t>(k + 1);
+  }
+  for (std::uint32_t id : particles.id) nextId_ = std::max(nextId_, id + 1);
   bPress_.resize(nb);
   bDrho_.assign(nb, 0);
   bRho0_.resize(nb);
@@ -65,6 +83,7 @@ void CpuSubdomain::sortFluid() {
   sort_.apply(rho_, scratchR_);
   sort_.apply(mk_, scratchI_);
   sort_.apply(id_, scratchU_);
+  if (!zone_.empty()) sort_.apply(zone_, scratchZ_);
   if (opt_.integrator == Integrator::Verlet) {
     sort_.apply(velM1_, scratch3_);
     sort_.apply(rhoM1_, scratchR_);
@@ -107,6 +126,7 @@ void CpuSubdomain::predict(real dt) {
       rho0_[i] = rho_[i];
       symplecticPredict(dt, pos0_[i], vel0_[i], rho0_[i], ace_[i], drho_[i], pos_[i], vel_[i], rho_[i]);
     }
+    if (opt_.mdbcSlip > 0) return;  // mDBC walls take their density from the ghost nodes
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
     for (int i = 0; i < nb; ++i) {
       bRho0_[i] = bRho_[i];
@@ -119,14 +139,18 @@ void CpuSubdomain::predict(real dt) {
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i)
     verletUpdate(dt, euler, ace_[i], drho_[i], pos_[i], vel_[i], rho_[i], velM1_[i], rhoM1_[i]);
+  if (opt_.mdbcSlip == 0) {
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
-  for (int i = 0; i < nb; ++i) wallDensityVerlet(dt, euler, bDrho_[i], rhoMinBound, bRho_[i], bRhoM1_[i]);
+    for (int i = 0; i < nb; ++i) wallDensityVerlet(dt, euler, bDrho_[i], rhoMinBound, bRho_[i], bRhoM1_[i]);
+  }
   ++stepCount_;
   checkFinite("Verlet update");
 }
 
 void CpuSubdomain::correct(real dt, double tEnd) {
+  for (BodyLoad& l : loads_) l.time = opt_.integrator == Integrator::Verlet ? tEnd - dt : tEnd - dt / 2;
   if (opt_.integrator == Integrator::Verlet) {  // one-stage integrator: the step ended in PRE
+    if (!zones_.empty()) applyZoneTransitions(tEnd);
     excludeAndWrap(tEnd);
     return;
   }
@@ -143,10 +167,13 @@ void CpuSubdomain::correct(real dt, double tEnd) {
     }
     symplecticCorrect(dt, pos0_[i], vel0_[i], rho0_[i], ace_[i], drho_[i], d, pos_[i], vel_[i], rho_[i]);
   }
+  if (opt_.mdbcSlip == 0) {
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
-  for (int i = 0; i < nb; ++i) bRho_[i] = wallDensityCorrect(dt, bRho0_[i], bRho_[i], bDrho_[i], p_.rho0);
+    for (int i = 0; i < nb; ++i) bRho_[i] = wallDensityCorrect(dt, bRho0_[i], bRho_[i], bDrho_[i], p_.rho0);
+  }
   ++stepCount_;
   checkFinite("symplectic corrector");
+  if (!zones_.empty()) applyZoneTransitions(tEnd);
   excludeAndWrap(tEnd);
 }
 

@@ -32,6 +32,9 @@ class CpuSubdomain : public Subdomain {
   std::size_t fluidCount() const override { return pos_.size(); }
   std::uint64_t takePairCount() override;
   std::vector<ExcludedParticle> takeExcluded() override;
+  std::vector<BodyLoad> bodyLoads() const override { return loads_; }
+  std::uint64_t openCreated() const override { return created_; }
+  std::uint64_t openRemoved() const override { return removed_; }
 
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;
@@ -50,6 +53,12 @@ class CpuSubdomain : public Subdomain {
   void computePressure();
   void countPairs(const InteractionView& v);
   void excludeAndWrap(double tEnd);
+  void boundaryPass(const InteractionView& v);
+  template <class F>
+  void sumBodyLoads(const InteractionView& v);
+  void updateBuffers();
+  void applyZoneTransitions(double tEnd);
+  void compactFluid(const std::vector<char>& out);
   void checkFinite(const char* where) const;
   InteractionView view() const;
 
@@ -65,6 +74,9 @@ class CpuSubdomain : public Subdomain {
   std::vector<std::int32_t> bMk_;
   std::vector<std::uint32_t> bId_;
   std::vector<int> bCellStart_;
+  std::vector<Real3> bGhost_;              // mDBC: offset to the ghost node
+  std::vector<std::vector<int>> bodyIdx_;  // boundary particles of each body (cell order)
+  std::vector<BodyLoad> loads_;
 
   // Fluid particles, re-sorted by cell at every IP.
   std::vector<Real3> pos_, vel_, pos0_, vel0_, ace_, velM1_;
@@ -73,13 +85,21 @@ class CpuSubdomain : public Subdomain {
   std::vector<real> divR_;    // shifting only
   std::vector<std::int32_t> mk_;
   std::vector<std::uint32_t> id_;
+  std::vector<std::uint8_t> zone_;  // open boundaries: 0 fluid, k buffer of zone k (empty without)
+  std::vector<OpenZone> zones_;
   CellSort sort_;
   std::vector<Real3> scratch3_;
   std::vector<real> scratchR_;
   std::vector<std::int32_t> scratchI_;
   std::vector<std::uint32_t> scratchU_;
 
+  std::vector<std::uint8_t> scratchZ_;
+
   StabilityCriteria crit_;
+  Phase phase_ = Phase::IP;
+  std::uint32_t nextId_ = 0;
+  double time_ = 0;  // end of the last step
+  std::uint64_t created_ = 0, removed_ = 0;
   std::int64_t stepCount_ = 0;
   bool countPairs_ = false;
   std::uint64_t pairs_ = 0;

@@ -3,22 +3,12 @@
 #include <stdexcept>
 
 #include "core/SnapshotAssembly.h"
+#include "cpu/Compact.h"
 #include "cpu/CpuSubdomain.h"
 #include "cpu/OmpPolicy.h"
 #include "physics/Eos.h"
 
 namespace vrsph {
-
-namespace {
-/// Keeps the entries whose flag is 0, in order.
-template <class T>
-void compact(std::vector<T>& a, const std::vector<char>& out) {
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!out[i]) a[k++] = a[i];
-  a.resize(k);
-}
-}  // namespace
 
 void CpuSubdomain::excludeAndWrap(double tEnd) {
   const int nf = static_cast<int>(pos_.size());
@@ -51,14 +41,19 @@ void CpuSubdomain::excludeAndWrap(double tEnd) {
         ExcludedParticle{id_[i], mk_[i], index_, tEnd, kReason[int(out[i])], pos_[i], vel_[i], rho_[i]});
   }
   excludedCount_ += nOut;
-  compact(pos_, out);
-  compact(vel_, out);
-  compact(rho_, out);
-  compact(mk_, out);
-  compact(id_, out);
+  compactFluid(out);
+}
+
+void CpuSubdomain::compactFluid(const std::vector<char>& out) {
+  compactArray(pos_, out);
+  compactArray(vel_, out);
+  compactArray(rho_, out);
+  compactArray(mk_, out);
+  compactArray(id_, out);
+  if (!zone_.empty()) compactArray(zone_, out);
   if (opt_.integrator == Integrator::Verlet) {
-    compact(velM1_, out);
-    compact(rhoM1_, out);
+    compactArray(velM1_, out);
+    compactArray(rhoM1_, out);
   }
 }
 
@@ -89,6 +84,11 @@ SubdomainState CpuSubdomain::saveState() const {
   st.stepCount = stepCount_;
   st.criteria = crit_;
   st.excludedCount = excludedCount_;
+  st.zone = zone_;
+  st.nextId = nextId_;
+  st.time = time_;
+  st.created = created_;
+  st.removed = removed_;
   return st;
 }
 
@@ -115,6 +115,13 @@ void CpuSubdomain::loadState(const SubdomainState& st) {
   stepCount_ = st.stepCount;
   crit_ = st.criteria;
   excludedCount_ = st.excludedCount;
+  if (st.zone.size() != (zones_.empty() ? 0 : pos_.size()))
+    throw std::runtime_error("checkpoint: open-boundary zones do not match the case");
+  zone_ = st.zone;
+  nextId_ = st.nextId;
+  time_ = st.time;
+  created_ = st.created;
+  removed_ = st.removed;
   // The boundary cell table depends only on positions, which the checkpoint restores unchanged.
   CellSort bsort;
   bsort.build(grid_, bPos_.data(), static_cast<int>(nb));

@@ -1,0 +1,222 @@
+#include "case/BoundaryGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include "case/CaseError.h"
+
+namespace vrsph {
+namespace {
+
+/// A boundary-drawing command with the pen it was drawn with.
+struct Shape {
+  const GeoCommand* cmd;
+  int mk;
+};
+
+Real3 axisUnit(int axis, real sign) {
+  Real3 n;
+  setComponent(n, axis, sign);
+  return n;
+}
+
+/// Faces of a face-drawn box that hold x, as inward normals (axis, sign).
+std::vector<std::pair<int, real>> facesHolding(const GeoCommand& c, Real3 x, int dim, real tol) {
+  std::vector<std::pair<int, real>> out;
+  const Real3 hi = c.point + c.size;
+  const unsigned lowBit[3] = {kFaceLeft, kFaceFront, kFaceBottom};
+  const unsigned highBit[3] = {kFaceRight, kFaceBack, kFaceTop};
+  for (int a = 0; a < 3; ++a) {
+    if (dim == 2 && a == 1) continue;
+    const real v = component(x, a);
+    if ((c.faces & lowBit[a]) && std::abs(v - component(c.point, a)) < tol) out.push_back({a, real(1)});
+    if ((c.faces & highBit[a]) && std::abs(v - component(hi, a)) < tol) out.push_back({a, real(-1)});
+  }
+  return out;
+}
+
+bool insideBox(const GeoCommand& c, Real3 x, int dim, real tol) {
+  const Real3 hi = c.point + c.size;
+  for (int a = 0; a < 3; ++a) {
+    if (dim == 2 && a == 1) continue;
+    if (component(x, a) < component(c.point, a) - tol || component(x, a) > component(hi, a) + tol) return false;
+  }
+  return true;
+}
+
+/// Radial vector from the cylinder axis to x, and whether x lies within the cylinder.
+bool cylinderRadial(const GeoCommand& c, Real3 x, real tol, Real3& radial) {
+  const Real3 axis = c.point2 - c.point;
+  const real len = norm(axis);
+  const Real3 u = (1 / len) * axis;
+  const Real3 d = x - c.point;
+  const real t = dot(d, u);
+  radial = d - t * u;
+  return t >= -tol && t <= len + tol && norm(radial) <= c.radius + tol;
+}
+
+}  // namespace
+
+std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, std::vector<std::string>& warnings) {
+  const real dp = def.dp, tol = real(0.01) * def.dp;
+  std::vector<Shape> shapes;
+  int pen = -1;  // boundary mk of the pen, -1 for fluid or void
+  for (const GeoCommand& c : def.commands) {
+    if (c.kind == GeoCommandKind::SetMkBound) pen = c.mk;
+    if (c.kind == GeoCommandKind::SetMkFluid || c.kind == GeoCommandKind::SetMkVoid) pen = -1;
+    const bool draws = c.kind == GeoCommandKind::DrawBox || c.kind == GeoCommandKind::DrawCylinder ||
+                       c.kind == GeoCommandKind::DrawSphere;
+    if (draws && pen >= 0) shapes.push_back({&c, pen});
+  }
+  const std::size_t nb = ps.nBound;
+  std::vector<int> owner(nb, -1);  // the last shape of the particle's mk that holds it
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Real3 x = ps.pos[i];
+    for (int s = static_cast<int>(shapes.size()) - 1; s >= 0 && owner[i] < 0; --s) {
+      const GeoCommand& c = *shapes[s].cmd;
+      if (shapes[s].mk != ps.mk[i]) continue;
+      Real3 radial;
+      bool holds = false;
+      if (c.kind == GeoCommandKind::DrawBox)
+        holds = (c.faces & kFaceSolid) ? insideBox(c, x, def.dim, tol) : !facesHolding(c, x, def.dim, tol).empty();
+      else if (c.kind == GeoCommandKind::DrawCylinder)
+        holds = cylinderRadial(c, x, tol, radial);
+      else
+        holds = norm(x - c.point) <= c.radius + tol;
+      if (holds) owner[i] = s;
+    }
+  }
+  // Surface of face-drawn walls per (mk, inward normal): dp/2 beyond the innermost layer.
+  std::map<std::pair<int, int>, real> surface;
+  for (std::size_t i = 0; i < nb; ++i) {
+    if (owner[i] < 0) continue;
+    const GeoCommand& c = *shapes[owner[i]].cmd;
+    if (c.kind != GeoCommandKind::DrawBox || (c.faces & kFaceSolid)) continue;
+    for (auto [a, sign] : facesHolding(c, ps.pos[i], def.dim, tol)) {
+      const auto key = std::make_pair(ps.mk[i], a * 2 + (sign < 0));
+      const real v = sign * component(ps.pos[i], a);
+      const auto it = surface.find(key);
+      surface[key] = it == surface.end() ? v : std::max(it->second, v);
+    }
+  }
+  std::vector<Real3> ghost(nb);
+  std::size_t unexplained = 0;
+  for (std::size_t i = 0; i < nb; ++i) {
+    if (owner[i] < 0) {
+      ++unexplained;
+      continue;
+    }
+    const GeoCommand& c = *shapes[owner[i]].cmd;
+    const Real3 x = ps.pos[i];
+    Real3 off;
+    if (c.kind == GeoCommandKind::DrawBox && !(c.faces & kFaceSolid)) {
+      for (auto [a, sign] : facesHolding(c, x, def.dim, tol)) {
+        const real s = surface[std::make_pair(ps.mk[i], a * 2 + (sign < 0))] + dp / 2;
+        off += 2 * (s - sign * component(x, a)) * axisUnit(a, sign);
+      }
+    } else if (c.kind == GeoCommandKind::DrawBox) {  // solid block: outward, through the nearest faces
+      const Real3 hi = c.point + c.size;
+      real dmin = std::numeric_limits<real>::max();
+      real d[6];
+      for (int a = 0; a < 3; ++a) {
+        d[2 * a] = component(x, a) - component(c.point, a);
+        d[2 * a + 1] = component(hi, a) - component(x, a);
+        if (def.dim == 2 && a == 1) d[2 * a] = d[2 * a + 1] = std::numeric_limits<real>::max();
+        dmin = std::min({dmin, d[2 * a], d[2 * a + 1]});
+      }
+      for (int f = 0; f < 6; ++f)
+        if (d[f] <= dmin + tol) off += 2 * (d[f] + dp / 2) * axisUnit(f / 2, f % 2 ? real(1) : real(-1));
+    } else {  // cylinder or sphere: radially, across the drawn radius
+      Real3 radial = x - c.point;
+      if (c.kind == GeoCommandKind::DrawCylinder) cylinderRadial(c, x, tol, radial);
+      const real r = norm(radial);
+      if (r > tol) off = (2 * (c.radius - r) / r) * radial;
+      else ++unexplained;
+    }
+    ghost[i] = off;
+  }
+  if (unexplained > 0)
+    warnings.push_back("mDBC: " + std::to_string(unexplained) +
+                       " boundary particles have no normal from the geometry (fillbox walls, cylinder axes); "
+                       "they keep rho0");
+  return ghost;
+}
+
+std::vector<OpenZoneSpec> buildOpenZones(const CaseDef& def, const ParticleSet& ps, const SimParams& p) {
+  std::vector<OpenZoneSpec> zones;
+  for (const InoutZoneDef& d : def.inout) {
+    OpenZoneSpec z;
+    z.mk = d.mkFluid;
+    const int axis = d.direction / 2;
+    const real sign = d.direction % 2 ? real(-1) : real(1);
+    if (def.dim == 2 && axis == 1) throw CaseError(d.loc, "a 2D case lies in the x-z plane: no front/back zone");
+    OpenZone& g = z.zone;
+    g.normal = axisUnit(axis, sign);
+    real pmin = std::numeric_limits<real>::max(), pmax = std::numeric_limits<real>::lowest();
+    Real3 lo{pmin, pmin, pmin}, hi{pmax, pmax, pmax};
+    std::size_t count = 0;
+    for (std::size_t i = ps.nBound; i < ps.size(); ++i) {
+      if (ps.mk[i] != d.mkFluid) continue;
+      ++count;
+      const real proj = dot(ps.pos[i], g.normal);
+      pmin = std::min(pmin, proj), pmax = std::max(pmax, proj);
+      for (int a = 0; a < 3; ++a) {
+        setComponent(lo, a, std::min(component(lo, a), component(ps.pos[i], a)));
+        setComponent(hi, a, std::max(component(hi, a), component(ps.pos[i], a)));
+      }
+    }
+    if (count == 0) throw CaseError(d.loc, "no fluid particles with mkfluid=" + std::to_string(d.mkFluid));
+    g.plane = pmax + def.dp / 2;
+    g.length = pmax - pmin + def.dp;
+    const int layers = static_cast<int>(std::lround(g.length / def.dp));
+    if (d.layers > 0 && d.layers != layers)
+      throw CaseError(d.loc, "<layers value=" + std::to_string(d.layers) + "> but the zone's particles are " +
+                                 std::to_string(layers) + " layers deep");
+    if (g.length < p.support - real(1e-9) * def.dp)
+      throw CaseError(d.loc, "the zone is " + std::to_string(layers) + " layers deep, less than the kernel support (" +
+                                 std::to_string(p.support / def.dp) + " dp): draw it deeper");
+    const Real3 half{def.dp / 2, def.dp / 2, def.dp / 2};
+    g.lo = lo - half;
+    g.hi = hi + half;
+    g.velocityMode = d.velocityMode == 2 ? kOpenExtrapolated : kOpenImposed;
+    z.times = d.velTimes;
+    z.speeds = d.velValues;
+    if (g.velocityMode == kOpenImposed && z.speeds.empty()) z.times = {0}, z.speeds = {0};
+    g.velocity = z.velocityAt(0);
+    g.rhoMode = d.rhoMode == 0 ? kOpenImposed : kOpenExtrapolated;
+    if (1 + d.pressure / p.B <= 0) throw CaseError(d.loc, "imposed pressure below -B: raise the speed of sound");
+    g.rhoImposed = p.rho0 * static_cast<real>(std::pow(1 + d.pressure / p.B, 1 / p.gamma));
+    zones.push_back(z);
+  }
+  // Zones must not overlap: a particle belongs to one buffer.
+  for (std::size_t i = ps.nBound; i < ps.size(); ++i) {
+    int inside = 0;
+    for (const OpenZoneSpec& z : zones) {
+      const real d = zoneDepth(z.zone, ps.pos[i]);
+      inside += d > 0 && d <= z.zone.length && inZoneLateral(z.zone, ps.pos[i]);
+    }
+    if (inside > 1) throw CaseError(def.inout.back().loc, "open-boundary zones overlap");
+  }
+  return zones;
+}
+
+std::vector<BodySpec> buildBodies(const CaseDef& def, const ParticleSet& ps) {
+  std::vector<BodySpec> bodies;
+  for (const BodyDef& d : def.bodies) {
+    BodySpec b;
+    b.mk = d.mkBound;
+    Real3 sum;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < ps.nBound; ++i)
+      if (ps.mk[i] == d.mkBound) sum += ps.pos[i], ++n;
+    if (n == 0) throw CaseError(d.loc, "no boundary particles with mkbound=" + std::to_string(d.mkBound));
+    b.center = d.centerGiven ? d.center : (real(1) / real(n)) * sum;
+    bodies.push_back(b);
+  }
+  return bodies;
+}
+
+}  // namespace vrsph

@@ -1,0 +1,23 @@
+// Force of the fluid on one boundary particle: minus the momentum its fluid neighbours receive
+// from it in the fluid pass, m_f * (pair acceleration of f due to the wall particle). Summed over
+// a body this is exactly the reaction of what the fluid feels (pressure and viscous terms).
+#pragma once
+#include "physics/ParticleInteraction.h"
+
+namespace vrsph {
+
+template <class F>
+VRSPH_HD Real3 boundParticleForce(int a, const InteractionView& v) {
+  const SimParams& p = v.params;
+  const Real3 pa = v.boundGrid.pos[a];
+  const PairSide sb{v.bound.vel[a], v.bound.rho[a], v.bound.press[a], p.massBound, v.bound.viscVel[a]};
+  FluidSums s;
+  forEachNeighbour(v.fluidGrid, pa, [&](int f, Real3 rab, real r2) {
+    if (r2 <= real(0)) return;
+    const PairSide sf{v.fluid.vel[f], v.fluid.rho[f], v.fluid.press[f], p.massFluid, v.fluid.vel[f]};
+    fluidPair<F, true>(p, -rab, r2, sf, sb, s);  // as the fluid pass: r_fa = x_f - x_a
+  });
+  return -p.massFluid * s.ace;
+}
+
+}  // namespace vrsph

@@ -1,0 +1,93 @@
+// Open boundaries (inlet / outlet) as buffer zones of fluid-array particles (Tafuni et al. 2018):
+// a buffer particle moves with its velocity but takes no forces; its velocity and density are
+// imposed or extrapolated from the fluid at its mirror point across the zone's interface. A buffer
+// particle that crosses the interface becomes fluid and a new one appears one buffer length behind
+// it; fluid that enters a zone becomes buffer; buffer that leaves the outer edge is removed.
+// Variable-resolution coupling reuses the same buffer with interpolated instead of imposed values.
+#pragma once
+#include <cstdint>
+
+#include "physics/PointInterpolation.h"
+
+namespace vrsph {
+
+enum OpenValueMode : int { kOpenImposed = 0, kOpenExtrapolated = 2 };
+
+/// One zone as the physics sees it. The buffer is { x : plane - length <= x.n < plane } within the
+/// lateral box [lo, hi] (axis-aligned normal: the box's bounds along the normal are not used).
+struct OpenZone {
+  Real3 normal;      // unit, axis-aligned, from the buffer into the fluid
+  real plane = 0;    // the interface: x . normal = plane
+  real length = 0;   // buffer thickness along the normal (a whole number of dp: keeps the lattice)
+  Real3 lo, hi;      // lateral extent
+  int velocityMode = kOpenImposed;
+  real velocity = 0;  // imposed normal velocity at the current time
+  int rhoMode = kOpenExtrapolated;
+  real rhoImposed = 0;
+};
+
+/// Depth of x inside the buffer, measured from the interface (> 0 on the buffer side).
+VRSPH_HD real zoneDepth(const OpenZone& z, Real3 x) { return z.plane - dot(x, z.normal); }
+
+VRSPH_HD bool inZoneLateral(const OpenZone& z, Real3 x) {
+  for (int a = 0; a < 3; ++a) {
+    if (component(z.normal, a) != 0) continue;
+    const real c = component(x, a);
+    if (c < component(z.lo, a) || c > component(z.hi, a)) return false;
+  }
+  return true;
+}
+
+/// Zone number (1-based) whose buffer holds x, or 0.
+VRSPH_HD int zoneContaining(const OpenZone* zones, int n, Real3 x) {
+  for (int k = 0; k < n; ++k) {
+    const real d = zoneDepth(zones[k], x);
+    if (d > 0 && d <= zones[k].length && inZoneLateral(zones[k], x)) return k + 1;
+  }
+  return 0;
+}
+
+/// What happens to a particle at the end of a step.
+enum ZoneEvent : int { kZoneStay = 0, kZoneToFluid = 1, kZoneToBuffer = 2, kZoneRemove = 3 };
+
+/// The event for a particle of zone `zone` (0: fluid) at x; *next is its zone afterwards. A buffer
+/// particle that becomes fluid leaves a new buffer particle at x - length n (kZoneToFluid).
+VRSPH_HD int zoneTransition(const OpenZone* zones, int n, int zone, Real3 x, int* next) {
+  *next = zone;
+  if (zone == 0) {
+    const int k = zoneContaining(zones, n, x);
+    if (k == 0) return kZoneStay;
+    *next = k;
+    return kZoneToBuffer;
+  }
+  const OpenZone& z = zones[zone - 1];
+  const real d = zoneDepth(z, x);
+  if (d <= 0) {
+    *next = 0;
+    return kZoneToFluid;
+  }
+  return d > z.length ? kZoneRemove : kZoneStay;
+}
+
+/// Velocity and density of a buffer particle at x: imposed, or extrapolated linearly from the
+/// fluid (zone 0 only) at the mirror point x + 2 d n.
+template <KernelType K>
+VRSPH_HD void openBufferState(const OpenZone& z, const GridView& g, const real* rho, const Real3* vel,
+                              const std::uint8_t* zone, const SimParams& p, Real3 x, Real3& velOut,
+                              real& rhoOut) {
+  const bool needSample = z.velocityMode == kOpenExtrapolated || z.rhoMode == kOpenExtrapolated;
+  PointSample s;
+  const Real3 toGhost = 2 * zoneDepth(z, x) * z.normal;
+  if (needSample) s = samplePoint<K>(g, rho, vel, p, x + toGhost, zone);
+  const bool have = s.order >= 0;
+  if (z.velocityMode == kOpenImposed)
+    velOut = z.velocity * z.normal;
+  else if (have)
+    velOut = s.velAt(-toGhost);
+  if (z.rhoMode == kOpenImposed)
+    rhoOut = z.rhoImposed;
+  else if (have)
+    rhoOut = s.rhoAt(-toGhost);
+}
+
+}  // namespace vrsph

@@ -1,0 +1,116 @@
+// SPH interpolation of the fluid at an arbitrary point (a ghost node of mDBC, the mirror of an
+// open-boundary buffer particle): first-order corrected (Liu & Liu 2006) so that a linear field is
+// reproduced at a truncated support, with Shepard's zeroth order where the correction matrix is
+// ill-conditioned. Written once for both backends.
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+#include "physics/GridView.h"
+#include "physics/Kernels.h"
+#include "physics/SimParams.h"
+
+namespace vrsph {
+
+/// Interpolated fluid state at a point: rho and velocity with their gradients.
+struct PointSample {
+  real shepard = 0;  // sum_j V_j W_j: about 1 inside the fluid, 0 away from it
+  int order = -1;    // 1 corrected, 0 Shepard, -1 no fluid within the support
+  real value[4] = {0, 0, 0, 0};  // rho, vx, vy, vz at the point
+  Real3 grad[4];                 // their gradients (zero unless order == 1)
+
+  /// Linear extrapolation to the point + dx.
+  VRSPH_HD real rhoAt(Real3 dx) const { return value[0] + dot(grad[0], dx); }
+  VRSPH_HD Real3 velAt(Real3 dx) const {
+    return make3(value[1] + dot(grad[1], dx), value[2] + dot(grad[2], dx), value[3] + dot(grad[3], dx));
+  }
+  VRSPH_HD Real3 vel() const { return make3(value[1], value[2], value[3]); }
+};
+
+namespace detail {
+/// Solves A X = B in place (4x4, 4 right-hand sides in B's columns) by Gaussian elimination with
+/// partial pivoting; returns det(A).
+VRSPH_HD real solve4(real A[4][4], real B[4][4]) {
+  real det = 1;
+  for (int c = 0; c < 4; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < 4; ++r)
+      if (fabs(A[r][c]) > fabs(A[piv][c])) piv = r;
+    if (A[piv][c] == 0) return 0;
+    if (piv != c) {
+      det = -det;
+      for (int k = 0; k < 4; ++k) {
+        const real ta = A[c][k], tb = B[c][k];
+        A[c][k] = A[piv][k], B[c][k] = B[piv][k];
+        A[piv][k] = ta, B[piv][k] = tb;
+      }
+    }
+    det *= A[c][c];
+    const real inv = 1 / A[c][c];
+    for (int r = c + 1; r < 4; ++r) {
+      const real f = A[r][c] * inv;
+      for (int k = c; k < 4; ++k) A[r][k] -= f * A[c][k];
+      for (int k = 0; k < 4; ++k) B[r][k] -= f * B[c][k];
+    }
+  }
+  for (int c = 3; c >= 0; --c) {
+    for (int k = 0; k < 4; ++k) {
+      real s = B[c][k];
+      for (int j = c + 1; j < 4; ++j) s -= A[c][j] * B[j][k];
+      B[c][k] = s / A[c][c];
+    }
+  }
+  return det;
+}
+}  // namespace detail
+
+/// |det| of the correction matrix below which the first-order form is not trusted (it is 1 for a
+/// full support on a lattice; DualSPHysics uses the same order of magnitude for mDBC).
+constexpr real kCorrectionDetMin = real(1e-3);
+
+/// Samples the particles of grid g (fields f, mass massFluid) at point x. With zone set, only the
+/// particles whose zone is 0 (fluid, not an open-boundary buffer) take part.
+template <KernelType K>
+VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3* vel, const SimParams& p,
+                                 Real3 x, const std::uint8_t* zone) {
+  // Rows: the Taylor expansion f_j = f + grad f . (x_j - x) weighted by V W and by V grad W.
+  real A[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
+  real B[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
+  forEachNeighbour(g, x, [&](int j, Real3 rxj, real r2) {
+    if (zone && zone[j] != 0) return;
+    const real q = std::sqrt(r2) / p.h;
+    const real V = p.massFluid / rho[j];
+    const real w = Kernel<K>::w(q, p.kernelNorm) * V;
+    const real fac = Kernel<K>::gradFactor(q, p.h, p.kernelNorm) * V;
+    const real wv[4] = {w, fac * rxj.x, fac * rxj.y, fac * rxj.z};  // V W and V grad_x W
+    const real d[3] = {-rxj.x, -rxj.y, -rxj.z};                        // x_j - x
+    const real f[4] = {rho[j], vel[j].x, vel[j].y, vel[j].z};
+    for (int r = 0; r < 4; ++r) {
+      A[r][0] += wv[r];
+      for (int k = 0; k < 3; ++k) A[r][k + 1] += wv[r] * d[k];
+      for (int k = 0; k < 4; ++k) B[r][k] += wv[r] * f[k];
+    }
+  });
+  PointSample s;
+  s.shepard = A[0][0];
+  if (!(A[0][0] > real(1e-6))) return s;
+  const real shep[4] = {B[0][0] / A[0][0], B[0][1] / A[0][0], B[0][2] / A[0][0], B[0][3] / A[0][0]};
+  if (p.dim == 2) {  // the flat axis (y) carries nothing: identity row and column
+    for (int k = 0; k < 4; ++k) A[2][k] = A[k][2] = 0, B[2][k] = 0;
+    A[2][2] = 1;
+  }
+  const real det = detail::solve4(A, B);
+  if (fabs(det) >= kCorrectionDetMin) {
+    s.order = 1;
+    for (int k = 0; k < 4; ++k) {
+      s.value[k] = B[0][k];
+      s.grad[k] = make3(B[1][k], B[2][k], B[3][k]);
+    }
+  } else {
+    s.order = 0;
+    for (int k = 0; k < 4; ++k) s.value[k] = shep[k];
+  }
+  return s;
+}
+
+}  // namespace vrsph
