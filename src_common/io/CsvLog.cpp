@@ -1,0 +1,96 @@
+#include "io/CsvLog.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <iterator>
+#include <stdexcept>
+#include <utility>
+
+#include "io/AtomicFile.h"
+
+namespace vrsph {
+
+namespace {
+
+constexpr std::size_t kFlushThreshold = std::size_t(1) << 20;
+
+// The rows of text (after the header) that resume keeps: complete lines whose first column
+// parses as a time <= limit. A line without its '\n' is the remains of an interrupted write.
+std::string keptRows(const std::string& text, std::size_t from, double limit) {
+  std::string kept;
+  std::size_t start = from;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    const char* begin = line.c_str();
+    char* stop = nullptr;
+    const double time = std::strtod(begin, &stop);
+    const bool parsed = stop != begin && (*stop == ',' || *stop == '\0' || *stop == '\r');
+    if (parsed && time <= limit) kept.append(line).push_back('\n');
+  }
+  return kept;
+}
+
+}  // namespace
+
+CsvLog::CsvLog(std::string path, std::string header) : path_(std::move(path)), header_(std::move(header)) {}
+
+CsvLog::~CsvLog() {
+  try {
+    flush();
+  } catch (const std::exception& e) {
+    std::cerr << "vrsph: " << e.what() << "\n";
+  }
+}
+
+void CsvLog::openForAppend() {
+  out_.open(path_, std::ios::binary | std::ios::app);
+  if (!out_) throw std::runtime_error(path_ + ": cannot open for appending: " + std::strerror(errno));
+  started_ = true;
+}
+
+void CsvLog::resume(double t) {
+  if (out_.is_open()) {
+    flush();
+    out_.close();
+  }
+  std::string text;
+  {
+    std::ifstream in(path_, std::ios::binary);
+    if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::string content = header_ + "\n";
+  const std::size_t eol = text.find('\n');
+  if (eol != std::string::npos && text.compare(0, eol, header_) == 0) {
+    content += keptRows(text, eol + 1, t + 1e-12 * std::abs(t));
+  }
+  writeTextAtomically(path_, content);
+  openForAppend();
+}
+
+void CsvLog::append(const std::string& rows) {
+  buffer_ += rows;
+  if (buffer_.size() > kFlushThreshold) flush();
+}
+
+void CsvLog::flush() {
+  if (!started_) {
+    // First write of a fresh run: truncate whatever an earlier run left.
+    out_.open(path_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw std::runtime_error(path_ + ": cannot open for writing: " + std::strerror(errno));
+    started_ = true;
+    buffer_.insert(0, header_ + "\n");
+  }
+  if (buffer_.empty()) return;
+  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  out_.flush();
+  if (!out_) throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+  buffer_.clear();
+}
+
+}  // namespace vrsph
