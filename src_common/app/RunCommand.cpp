@@ -11,6 +11,7 @@
 #include "app/Checkpoint.h"
 #include "app/FrameOutput.h"
 #include "app/Log.h"
+#include "app/ProbeOutput.h"
 #include "app/RunSummary.h"
 #include "app/SolverSetup.h"
 #include "case/CaseError.h"
@@ -142,7 +143,11 @@ int loop(RunContext& rc) {
   const auto wall0 = Clock::now();
   Driver& drv = *rc.solver.driver;
   FrameOutput frames(rc.opt.outDir, rc.c.params.timeOut);
-  if (!rc.opt.restartDir.empty()) restore(rc, frames);
+  ProbeOutput probes(rc.opt.outDir, rc.c, rc.sds);
+  if (!rc.opt.restartDir.empty()) {
+    restore(rc, frames);
+    probes.resume(drv.time());
+  }
   const double timeMax = rc.c.params.timeMax;
   const std::size_t fluid0 = rc.g.particles.nFluid();
   auto lastProgress = Clock::now(), lastCheckpoint = Clock::now();
@@ -151,15 +156,18 @@ int loop(RunContext& rc) {
   auto output = [&]() {
     const auto t0 = Clock::now();
     frames.write(rc.sds, drv.time(), drv.globalSteps());
+    probes.flush();
     rc.report.outputSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
   };
   try {
+    probes.sampleIfDue(rc.sds, drv.time(), drv.globalSteps());
     if (frames.due(drv.time()) && drv.time() < timeMax) output();
     while (drv.time() < timeMax) {
       const std::uint64_t excludedBefore = rc.report.excludedTotal;
       drv.advance();
       rc.collectExcluded();
       checkExclusions(rc, fluid0, rc.report.excludedTotal - excludedBefore, fluidNow(rc.sds));
+      probes.sampleIfDue(rc.sds, drv.time(), drv.globalSteps());
       if (frames.due(drv.time())) output();
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - lastProgress).count() >= rc.opt.progressEvery) {
@@ -176,11 +184,13 @@ int loop(RunContext& rc) {
         stepLast = drv.globalSteps();
       }
       if (std::chrono::duration<double>(now - lastCheckpoint).count() >= rc.opt.checkpointEvery) {
+        probes.flush();  // the rows up to the checkpoint are on disk before a restart may need them
         rc.checkpoint(frames.nextIndex());
         lastCheckpoint = now;
       }
     }
   } catch (const InstabilityError& e) {
+    probes.flush();
     rc.report.status = "unstable";
     rc.report.diagnosis = std::string(e.what()) + " at t=" + std::to_string(drv.time()) + ", global step " +
                           std::to_string(drv.globalSteps());
@@ -192,6 +202,7 @@ int loop(RunContext& rc) {
     rc.writeSummary();
     return 3;
   }
+  probes.flush();
   rc.checkpoint(frames.nextIndex());
   rc.report.status = "done";
   rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
