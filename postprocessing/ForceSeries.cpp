@@ -2,48 +2,16 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <numeric>
 #include <set>
-#include <sstream>
 
+#include "CsvReader.h"
 #include "Spectrum.h"
 
 namespace vrsph::post {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::vector<std::string> splitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream stream(line);
-  while (std::getline(stream, field, ',')) fields.push_back(trim(field));
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-bool parseDouble(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value);
-}
 
 constexpr std::array<const char*, 6> kColumns = {"time", "fx", "fy", "fz", "cd", "cl"};
 
@@ -55,62 +23,24 @@ struct Row {
 }  // namespace
 
 ForceSeries readForcesCsv(std::istream& in, const std::string& name, const std::optional<std::string>& body) {
-  std::string line;
-  std::size_t lineNo = 0;
-  bool haveHeader = false;
-  while (!haveHeader && std::getline(in, line)) {
-    ++lineNo;
-    const std::string t = trim(line);
-    haveHeader = !t.empty() && t.front() != '#';
-  }
-  if (!haveHeader) throw InputError(name + ": no header row");
-
-  const std::vector<std::string> header = splitFields(line);
+  CsvReader csv(in, name);
   std::array<std::size_t, 6> index{};
-  for (std::size_t c = 0; c < kColumns.size(); ++c) {
-    const auto it = std::find_if(header.begin(), header.end(),
-                                 [&](const std::string& h) { return lower(h) == kColumns[c]; });
-    if (it == header.end()) {
-      throw InputError(name + ":" + std::to_string(lineNo) + ": missing column '" + kColumns[c] +
-                       "' in the header");
-    }
-    index[c] = static_cast<std::size_t>(it - header.begin());
-  }
-  std::optional<std::size_t> bodyIndex;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    const std::string h = lower(header[i]);
-    if (h == "body" || h == "mk") {
-      bodyIndex = i;
-      break;
-    }
-  }
+  for (std::size_t c = 0; c < kColumns.size(); ++c) index[c] = csv.required(kColumns[c]);
+  std::optional<std::size_t> bodyIndex = csv.find("body");
+  if (!bodyIndex) bodyIndex = csv.find("mk");
   if (body && !bodyIndex) throw InputError(name + ": --body given but the file has no 'body' or 'mk' column");
 
   std::vector<Row> rows;
   std::set<std::string> bodiesSeen;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    const std::string t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    const std::vector<std::string> fields = splitFields(t);
-    const std::string where = name + ":" + std::to_string(lineNo) + ": ";
-    if (fields.size() != header.size()) {
-      throw InputError(where + "expected " + std::to_string(header.size()) + " fields, found " +
-                       std::to_string(fields.size()));
-    }
+  while (csv.next()) {
     if (bodyIndex) {
-      const std::string& b = fields[*bodyIndex];
+      const std::string& b = csv.field(*bodyIndex);
       if (body && b != *body) continue;
       bodiesSeen.insert(b);
     }
     Row row{};
     row.order = rows.size();
-    for (std::size_t c = 0; c < kColumns.size(); ++c) {
-      if (!parseDouble(fields[index[c]], row.v[c])) {
-        throw InputError(where + "malformed value '" + fields[index[c]] + "' in column '" + kColumns[c] +
-                         "'");
-      }
-    }
+    for (std::size_t c = 0; c < kColumns.size(); ++c) row.v[c] = csv.number(index[c]);
     rows.push_back(row);
   }
   if (!body && bodiesSeen.size() > 1) {

@@ -4,17 +4,12 @@
 #include <cstddef>
 #include <istream>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace vrsph::post {
+#include "InputError.h"
 
-// Bad input (unreadable file, missing column, malformed row, too few samples): vrsph-post exits 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace vrsph::post {
 
 // Columns of a forces CSV, sorted by time (rows with a repeated time keep the later row).
 struct ForceSeries {

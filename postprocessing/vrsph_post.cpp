@@ -2,88 +2,117 @@
 //
 //   vrsph-post forces FILE --from T0 [--body MK] [--length L --velocity U] [--nseg N]
 //                          [--json OUT.json] [--psd OUT.csv]
+//   vrsph-post compare A.csv B.csv --from T0 [--labels A,B] [--body MK] [--length L --velocity U]
+//                          [--nseg N] [--json OUT.json] [--csv OUT.csv]
+//   vrsph-post probes FILE --from T0 [--probe NAME] [--csv OUT.csv] [--json OUT.json]
 //
-// Prints JSON statistics of the drag and lift coefficients for time >= T0:
+// forces prints JSON statistics of the drag and lift coefficients for time >= T0:
 //   cd_mean, cd_rms, cl_mean, cl_rms  (rms = root mean square of the fluctuation about the mean)
 //   cl_amplitude                      (half the mean peak-to-peak of Cl: (mean of local maxima -
 //                                      mean of local minima) / 2)
 //   st_frequency                      (Hz: peak of the Welch PSD of Cl, parabolic on the log-PSD)
 //   st                                (st_frequency * L / U, only with --length and --velocity)
-// Exit codes: 0 success, 2 bad input (unreadable file, missing column, malformed row, too few samples).
+// compare prints the same quantities of two runs side by side with (B-A)/A in %.
+// probes prints, per probe, the extremes along it of the time mean and rms of vx, vy, vz, p, rho;
+// --csv writes one row per point.
+// Exit codes: 0 success, 1 other failure (e.g. unwritable output), 2 bad input (unreadable file,
+// missing column, malformed row, too few samples), CLI11's own (e.g. 114) for a bad command line.
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "ForceSeries.h"
+#include "ForceComparison.h"
+#include "ForceOptions.h"
+#include "ForceReport.h"
+#include "ProbeSeries.h"
+#include "ProbeStats.h"
 #include "Spectrum.h"
 
 namespace vrsph::post {
 namespace {
 
-struct ForcesOptions {
+// Writes through `write` to `path`, failing loudly rather than leaving a truncated file unnoticed.
+template <class Write>
+void writeFile(const std::string& path, Write write) {
+  std::ofstream out(path);
+  write(out);
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+void writeJson(const std::string& path, const nlohmann::ordered_json& j) {
+  writeFile(path, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+}
+
+struct ForcesCommand {
   std::string file;
-  double from = 0.0;
-  std::string body;
-  double length = 0.0, velocity = 0.0;
-  std::size_t nseg = 0;
+  ForceOptions opt;
   std::string jsonOut, psdOut;
+
+  int run() const {
+    const ForceAnalysis a = analyseForcesFile(file, opt);
+    nlohmann::ordered_json j;
+    j["file"] = file;
+    if (opt.body) j["body"] = *opt.body;
+    j["from"] = opt.from;
+    j.update(statsJson(a.stats));
+    std::cout << j.dump(2) << "\n";
+    if (!jsonOut.empty()) writeJson(jsonOut, j);
+    if (!psdOut.empty()) {
+      const Psd psd = welchPsd(a.kept.time, a.kept.cl, opt.nseg);
+      writeFile(psdOut, [&](std::ostream& out) { writeNormalisedPsd(out, psd); });
+    }
+    return 0;
+  }
 };
 
-int runForces(const ForcesOptions& opt, bool haveBody, bool haveLength, bool haveVelocity) {
-  const std::optional<std::string> body = haveBody ? std::optional<std::string>(opt.body) : std::nullopt;
-  const ForceSeries all = readForcesFile(opt.file, body);
-  const ForceSeries kept = trimBefore(all, opt.from);
-  std::optional<double> length, velocity;
-  if (haveLength && haveVelocity) {
-    length = opt.length;
-    velocity = opt.velocity;
-  }
-  ForceStats st;
-  try {
-    st = computeStats(kept, length, velocity, opt.nseg);
-  } catch (const InputError& e) {
-    throw InputError(opt.file + ": " + e.what());
-  }
+struct CompareCommand {
+  std::vector<std::string> files;
+  std::vector<std::string> labels{"A", "B"};
+  ForceOptions opt;
+  std::string jsonOut, csvOut;
 
-  nlohmann::ordered_json j;
-  j["file"] = opt.file;
-  if (body) j["body"] = *body;
-  j["from"] = opt.from;
-  j["samples"] = st.samples;
-  j["t_start"] = st.tStart;
-  j["t_end"] = st.tEnd;
-  j["cd_mean"] = st.cdMean;
-  j["cd_rms"] = st.cdRms;
-  j["cl_mean"] = st.clMean;
-  j["cl_rms"] = st.clRms;
-  j["cl_amplitude"] = st.clAmplitude;
-  j["st_frequency"] = st.stFrequency;
-  if (st.st) j["st"] = *st.st;
-  j["psd"] = {{"dt", st.dt}, {"segment_length", st.segmentLength}, {"segments", st.segmentCount}};
-  const std::string text = j.dump(2);
-  std::cout << text << "\n";
-  if (!opt.jsonOut.empty()) {
-    std::ofstream out(opt.jsonOut);
-    out << text << "\n";
-    if (!out) throw std::runtime_error("cannot write " + opt.jsonOut);
-  }
-  if (!opt.psdOut.empty()) {
-    const Psd psd = welchPsd(kept.time, kept.cl, opt.nseg);
-    const double peak = *std::max_element(psd.power.begin(), psd.power.end());
-    std::ofstream out(opt.psdOut);
-    out << "frequency,psd\n" << std::setprecision(10);
-    for (std::size_t k = 0; k < psd.power.size(); ++k) {
-      out << psd.frequency[k] << "," << (peak > 0.0 ? psd.power[k] / peak : 0.0) << "\n";
+  int run() const {
+    const ForceAnalysis a = analyseForcesFile(files[0], opt);
+    const ForceAnalysis b = analyseForcesFile(files[1], opt);
+    const ForceComparison cmp({labels[0], labels[1]}, {files[0], files[1]}, {a.stats, b.stats});
+    std::cout << cmp.table();
+    if (!jsonOut.empty()) {
+      nlohmann::ordered_json j;
+      j["from"] = opt.from;
+      if (opt.body) j["body"] = *opt.body;
+      j.update(cmp.json());
+      writeJson(jsonOut, j);
     }
-    if (!out) throw std::runtime_error("cannot write " + opt.psdOut);
+    if (!csvOut.empty()) writeFile(csvOut, [&](std::ostream& out) { cmp.writeCsv(out); });
+    return 0;
   }
-  return 0;
-}
+};
+
+struct ProbesCommand {
+  std::string file;
+  double from = 0.0;
+  std::optional<std::string> probe;
+  std::string csvOut, jsonOut;
+
+  int run() const {
+    const std::vector<ProbePointStats> stats = computeProbeStats(readProbesFile(file, probe), from);
+    if (stats.empty()) throw InputError(file + ": no rows with time >= " + std::to_string(from));
+    std::cout << probeSummary(stats);
+    if (!csvOut.empty()) writeFile(csvOut, [&](std::ostream& out) { writeProbeStatsCsv(out, stats); });
+    if (!jsonOut.empty()) {
+      nlohmann::ordered_json j;
+      j["file"] = file;
+      j["from"] = from;
+      j.update(probeStatsJson(stats));
+      writeJson(jsonOut, j);
+    }
+    return 0;
+  }
+};
 
 }  // namespace
 }  // namespace vrsph::post
@@ -93,26 +122,37 @@ int main(int argc, char** argv) {
   CLI::App app{"vrsph-post: post-processing of VRSPH output files"};
   app.require_subcommand(1);
 
-  ForcesOptions opt;
-  CLI::App* forces = app.add_subcommand("forces", "Statistics and Strouhal frequency of a forces CSV");
-  forces->add_option("file", opt.file, "Forces CSV (header with time,fx,fy,fz,cd,cl)")->required();
-  forces->add_option("--from", opt.from, "Ignore rows with time < T0 (the transient)")->required();
-  CLI::Option* bodyOpt = forces->add_option("--body", opt.body, "Select rows whose body/mk column equals MK");
-  CLI::Option* lengthOpt = forces->add_option("--length", opt.length, "Reference length L for St = f L / U");
-  CLI::Option* velocityOpt =
-      forces->add_option("--velocity", opt.velocity, "Reference velocity U for St = f L / U");
-  forces->add_option("--nseg", opt.nseg,
-                     "Welch segment length (default: largest power of two <= n/4, >= 64)");
-  forces->add_option("--json", opt.jsonOut, "Also write the JSON to this file");
-  forces->add_option("--psd", opt.psdOut, "Write the Cl PSD (frequency, psd / max) as CSV");
-  lengthOpt->needs(velocityOpt);
-  velocityOpt->needs(lengthOpt);
+  ForcesCommand forces;
+  CLI::App* forcesCmd = app.add_subcommand("forces", "Statistics and Strouhal frequency of a forces CSV");
+  forcesCmd->add_option("file", forces.file, "Forces CSV (header with time,fx,fy,fz,cd,cl)")->required();
+  addForceOptions(*forcesCmd, forces.opt);
+  forcesCmd->add_option("--json", forces.jsonOut, "Also write the JSON to this file");
+  forcesCmd->add_option("--psd", forces.psdOut, "Write the Cl PSD (frequency, psd / max) as CSV");
+
+  CompareCommand compare;
+  CLI::App* compareCmd = app.add_subcommand("compare", "Force statistics of two runs side by side");
+  compareCmd->add_option("files", compare.files, "Forces CSVs A and B")->required()->expected(2);
+  addForceOptions(*compareCmd, compare.opt);
+  compareCmd->add_option("--labels", compare.labels, "Column names for A and B (default A,B)")
+      ->delimiter(',')
+      ->expected(2);
+  compareCmd->add_option("--json", compare.jsonOut, "Write the comparison as JSON");
+  compareCmd->add_option("--csv", compare.csvOut, "Write the comparison as CSV");
+
+  ProbesCommand probes;
+  CLI::App* probesCmd = app.add_subcommand("probes", "Time mean and rms of each probe point of probes.csv");
+  probesCmd->add_option("file", probes.file, "probes.csv (time,probe,index,x,y,z,vx,vy,vz,p,rho,shepard)")
+      ->required();
+  probesCmd->add_option("--from", probes.from, "Ignore rows with time < T0 (the transient)")->required();
+  probesCmd->add_option("--probe", probes.probe, "Only the probe named NAME");
+  probesCmd->add_option("--csv", probes.csvOut, "Write the per-point table as CSV");
+  probesCmd->add_option("--json", probes.jsonOut, "Write the per-point table as JSON");
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (forces->parsed()) {
-      return runForces(opt, bodyOpt->count() > 0, lengthOpt->count() > 0, velocityOpt->count() > 0);
-    }
+    if (forcesCmd->parsed()) return forces.run();
+    if (compareCmd->parsed()) return compare.run();
+    if (probesCmd->parsed()) return probes.run();
   } catch (const InputError& e) {
     std::cerr << "vrsph-post: " << e.what() << "\n";
     return 2;
