@@ -11,6 +11,7 @@
 #include "app/Checkpoint.h"
 #include "app/FrameOutput.h"
 #include "app/Log.h"
+#include "app/ForceOutput.h"
 #include "app/ProbeOutput.h"
 #include "app/RunSummary.h"
 #include "app/SolverSetup.h"
@@ -145,10 +146,16 @@ int loop(RunContext& rc) {
   Driver& drv = *rc.solver.driver;
   FrameOutput frames(rc.opt.outDir, rc.c.params.timeOut);
   ProbeOutput probes(rc.opt.outDir, rc.c, rc.sds);
+  ForceOutput forces(rc.opt.outDir, rc.c);
   if (!rc.opt.restartDir.empty()) {
     restore(rc, frames);
     probes.resume(drv.time());
+    forces.resume(drv.time());
   }
+  const auto flushSeries = [&] {
+    probes.flush();
+    forces.flush();
+  };
   const double timeMax = rc.c.params.timeMax;
   const std::size_t fluid0 = rc.g.particles.nFluid();
   auto lastProgress = Clock::now(), lastCheckpoint = Clock::now();
@@ -157,7 +164,7 @@ int loop(RunContext& rc) {
   auto output = [&]() {
     const auto t0 = Clock::now();
     frames.write(rc.sds, drv.time(), drv.globalSteps());
-    probes.flush();
+    flushSeries();
     rc.report.outputSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
   };
   try {
@@ -166,6 +173,7 @@ int loop(RunContext& rc) {
     while (drv.time() < timeMax) {
       const std::uint64_t excludedBefore = rc.report.excludedTotal;
       drv.advance();
+      forces.record(rc.sds);
       rc.collectExcluded();
       checkExclusions(rc, fluid0, rc.report.excludedTotal - excludedBefore, fluidNow(rc.sds));
       probes.sampleIfDue(rc.sds, drv.time(), drv.globalSteps());
@@ -185,13 +193,13 @@ int loop(RunContext& rc) {
         stepLast = drv.globalSteps();
       }
       if (std::chrono::duration<double>(now - lastCheckpoint).count() >= rc.opt.checkpointEvery) {
-        probes.flush();  // the rows up to the checkpoint are on disk before a restart may need them
+        flushSeries();  // the rows up to the checkpoint are on disk before a restart may need them
         rc.checkpoint(frames.nextIndex());
         lastCheckpoint = now;
       }
     }
   } catch (const InstabilityError& e) {
-    probes.flush();
+    flushSeries();
     rc.report.status = "unstable";
     rc.report.diagnosis = std::string(e.what()) + " at t=" + std::to_string(drv.time()) + ", global step " +
                           std::to_string(drv.globalSteps());
@@ -203,7 +211,7 @@ int loop(RunContext& rc) {
     rc.writeSummary();
     return 3;
   }
-  probes.flush();
+  flushSeries();
   rc.checkpoint(frames.nextIndex());
   rc.report.status = "done";
   rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();

@@ -30,6 +30,7 @@ struct InoutZoneDef {
   std::vector<double> velTimes, velValues;  // mode 0: one value; mode 1: the table
   int rhoMode = 2;                     // 0 fixed (from <imposerhop pressure=> or rho0), 2 extrapolated
   double pressure = 0;                 // mode 0
+  bool nonReflecting = false;          // VRSPH attribute nonreflecting: Riemann-invariant zone
   SourceLoc loc;
 };
 

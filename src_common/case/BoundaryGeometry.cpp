@@ -189,6 +189,7 @@ std::vector<OpenZoneSpec> buildOpenZones(const CaseDef& def, const ParticleSet& 
     g.rhoMode = d.rhoMode == 0 ? kOpenImposed : kOpenExtrapolated;
     if (1 + d.pressure / p.B <= 0) throw CaseError(d.loc, "imposed pressure below -B: raise the speed of sound");
     g.rhoImposed = p.rho0 * static_cast<real>(std::pow(1 + d.pressure / p.B, 1 / p.gamma));
+    g.nonReflecting = d.nonReflecting ? 1 : 0;
     zones.push_back(z);
   }
   // Zones must not overlap: a particle belongs to one buffer.

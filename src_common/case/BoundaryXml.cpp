@@ -81,9 +81,10 @@ void readBodiesXml(XmlElementReader& r, const XMLElement* e, std::vector<BodyDef
 
 void readInoutXml(XmlElementReader& r, const XMLElement* e, std::vector<InoutZoneDef>& out) {
   const auto zone = [&](const XMLElement* ze) {
-    r.checkAttributes(ze, {});
+    r.checkAttributes(ze, {"nonreflecting"});
     InoutZoneDef z;
     z.loc = r.loc(ze);
+    z.nonReflecting = r.flag(ze, "nonreflecting", false);
     bool haveParticles = false;
     r.forChildren(ze, {{"particles",
                         [&](const XMLElement* p) {
@@ -108,6 +109,9 @@ void readInoutXml(XmlElementReader& r, const XMLElement* e, std::vector<InoutZon
     r.require(ze, haveParticles, "missing <particles mkfluid= direction=>");
     for (const InoutZoneDef& o : out)
       if (o.mkFluid == z.mkFluid) r.fail(ze, "mkfluid " + std::to_string(z.mkFluid) + " already is a zone");
+    r.require(ze, !z.nonReflecting || (z.velocityMode != 2 && z.rhoMode == 0),
+              "a non-reflecting zone needs the far-field state: an imposed velocity (mode 0 or 1) and "
+              "<imposerhop mode=\"0\">");
     r.require(ze, z.velocityMode != 2 || z.rhoMode != 2,
               "a zone needs an imposed velocity or an imposed density (both are extrapolated)");
     out.push_back(z);

@@ -24,6 +24,10 @@ struct OpenZone {
   real velocity = 0;  // imposed normal velocity at the current time
   int rhoMode = kOpenExtrapolated;
   real rhoImposed = 0;
+  // Non-reflecting (Riemann) zone: the characteristic entering the fluid, u.n + c0 (rho/rho0 - 1),
+  // takes its value from the imposed state (velocity, rhoImposed); the one leaving it is
+  // extrapolated from the fluid. Acoustic waves then pass out instead of ringing between the ends.
+  int nonReflecting = 0;
 };
 
 /// Depth of x inside the buffer, measured from the interface (> 0 on the buffer side).
@@ -75,11 +79,24 @@ template <KernelType K>
 VRSPH_HD void openBufferState(const OpenZone& z, const GridView& g, const real* rho, const Real3* vel,
                               const std::uint8_t* zone, const SimParams& p, Real3 x, Real3& velOut,
                               real& rhoOut) {
-  const bool needSample = z.velocityMode == kOpenExtrapolated || z.rhoMode == kOpenExtrapolated;
+  const bool needSample =
+      z.nonReflecting || z.velocityMode == kOpenExtrapolated || z.rhoMode == kOpenExtrapolated;
   PointSample s;
   const Real3 toGhost = 2 * zoneDepth(z, x) * z.normal;
   if (needSample) s = samplePoint<K>(g, rho, vel, p, x + toGhost, zone);
   const bool have = s.order >= 0;
+  if (z.nonReflecting) {
+    if (!have) return;
+    const Real3 ve = s.velAt(-toGhost);
+    const real une = dot(ve, z.normal);
+    const real out = une - p.c0 * (s.rhoAt(-toGhost) / p.rho0 - 1);    // leaves the fluid
+    const real in = z.velocity + p.c0 * (z.rhoImposed / p.rho0 - 1);  // enters it
+    const real un = real(0.5) * (in + out);
+    const Real3 tangential = z.velocityMode == kOpenImposed ? Real3{} : ve - une * z.normal;
+    velOut = un * z.normal + tangential;
+    rhoOut = p.rho0 * (1 + (in - out) / (2 * p.c0));
+    return;
+  }
   if (z.velocityMode == kOpenImposed)
     velOut = z.velocity * z.normal;
   else if (have)
