@@ -23,6 +23,12 @@ struct MaxCriteria {
   }
 };
 
+struct SumBodyTerms {
+  __host__ __device__ BodyTerm operator()(const BodyTerm& a, const BodyTerm& b) const {
+    return BodyTerm{a.force + b.force, a.moment + b.moment};
+  }
+};
+
 /// The running maximum since the last reset: crit = max(crit, step).
 __global__ void mergeCriteriaKernel(StabilityCriteria* crit, const StabilityCriteria* step) {
   *crit = MaxCriteria{}(*crit, *step);
@@ -100,7 +106,11 @@ void GpuSubdomain::computePressure() {
 }
 
 void GpuSubdomain::interact(Phase phase) {
-  if (phase == Phase::IP) sortFluid();
+  phase_ = phase;
+  if (phase == Phase::IP) {
+    sortFluid();
+    if (!zone_.empty()) updateBuffers();
+  }
   computePressure();
   const int nf = static_cast<int>(pos_.size());
   InteractionArgs a;
@@ -115,7 +125,20 @@ void GpuSubdomain::interact(Phase phase) {
   a.crit = critParticle_.data();
   a.nFluid = nf;
   a.nBound = static_cast<int>(bPos_.size());
+  a.mdbcSlip = opt_.mdbcSlip;
+  a.ghost = bGhost_.data();
+  a.boundRho = bRho_.data();
+  a.boundPress = bPress_.data();
+  if (!zone_.empty()) a.zone = zone_.data();
+  const bool forcePhase = phase_ == (opt_.integrator == Integrator::Symplectic ? Phase::IC : Phase::IP);
+  if (forcePhase && !bodyTerms_.empty()) {
+    a.bodyIdx = bodyIdx_.data();
+    a.bodyCenter = bodyCenter_.data();
+    a.bodyTerms = bodyTerms_.data();
+    a.nBodyTerms = static_cast<int>(bodyTerms_.size());
+  }
   launch_(a);
+  if (forcePhase && !opt_.bodies.empty()) sumBodyLoads();
   if (nf > 0) {
     std::size_t bytes = 0;
     VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, critParticle_.data(), critStep_.data(), nf,
@@ -130,6 +153,25 @@ void GpuSubdomain::interact(Phase phase) {
     launchPairCount(a.view, nf, pairCounter_.data());
     pairsCounted_ = true;
   }
+}
+
+/// One CUB sum per body into bodySums_, then the one copy of all sums to the host.
+void GpuSubdomain::sumBodyLoads() {
+  const std::size_t nBody = opt_.bodies.size();
+  for (std::size_t k = 0; k < nBody; ++k) {
+    const int from = bodyStart_[k], n = bodyStart_[k + 1] - from;
+    if (n == 0) continue;  // cannot happen (buildBodies checks), but keeps CUB away from empty input
+    std::size_t bytes = 0;
+    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, bodyTerms_.data() + from, bodySums_.data() + k,
+                                               n, SumBodyTerms{}, BodyTerm{}));
+    if (bytes > temp_.size()) temp_.resize(bytes);
+    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(temp_.data(), bytes, bodyTerms_.data() + from,
+                                               bodySums_.data() + k, n, SumBodyTerms{}, BodyTerm{}));
+  }
+  std::vector<BodyTerm> sums(nBody);
+  copyDeviceToHost(sums.data(), bodySums_.data(), nBody * sizeof(BodyTerm));
+  loads_.resize(nBody);
+  for (std::size_t k = 0; k < nBody; ++k) loads_[k] = BodyLoad{opt_.bodies[k].mk, 0, sums[k].force, sums[k].moment};
 }
 
 StabilityCriteria GpuSubdomain::criteria() const {

@@ -4,6 +4,9 @@
 #pragma once
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuInteraction.h"
+#include "physics/BodyForce.h"
+#include "physics/Eos.h"
+#include "physics/Mdbc.h"
 
 #ifndef VRSPH_CUDA_MIN_BLOCKS
 #define VRSPH_CUDA_MIN_BLOCKS 1
@@ -33,15 +36,66 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
   crit[a] = c;
 }
 
+/// mDBC wall pass, then the wall's pressure from its new density (per particle, as the CPU's two
+/// loops: nothing else reads the wall pressure in between).
+template <KernelType K>
+__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
+    mdbcBoundKernel(InteractionView v, const Real3* __restrict__ ghost, int slip, real* __restrict__ rho,
+                    real* __restrict__ press, Real3* __restrict__ viscVel, int n) {
+  const int a = blockIdx.x * blockDim.x + threadIdx.x;
+  if (a >= n) return;
+  mdbcBoundParticle<K>(a, v, ghost, slip, rho, viscVel);
+  const SimParams& p = v.params;
+  press[a] = momentumPressure(rho[a], p.rho0, p.B, p.gamma, p.pBackground);
+}
+
+/// Buffer particles move with their imposed or extrapolated velocity only; their zero
+/// acceleration is what enters the stability maximum, as on the CPU.
+template <bool kShift>
+__global__ void zeroBufferKernel(const std::uint8_t* __restrict__ zone, FluidDerivatives out,
+                                 StabilityCriteria* __restrict__ crit, int n) {
+  const int a = blockIdx.x * blockDim.x + threadIdx.x;
+  if (a >= n || zone[a] == 0) return;
+  out.ace[a] = Real3{};
+  out.drho[a] = 0;
+  if constexpr (kShift) out.gradC[a] = Real3{};
+  crit[a].aceMax = norm(out.ace[a]);
+}
+
+template <class F>
+__global__ void bodyTermKernel(InteractionView v, const int* __restrict__ idx, const Real3* __restrict__ center,
+                               BodyTerm* __restrict__ out, int n) {
+  const int e = blockIdx.x * blockDim.x + threadIdx.x;
+  if (e >= n) return;
+  const int a = idx[e];
+  const Real3 f = boundParticleForce<F>(a, v);
+  out[e] = BodyTerm{f, bodyMoment(v.boundGrid.pos[a], center[e], f)};
+}
+
 template <class F>
 void launchInteraction(const InteractionArgs& a) {
-  if (a.nBound > 0) {  // first: the fluid pass reads the walls' no-slip velocity
-    boundInteractionKernel<F><<<blocksFor(a.nBound), kBlock>>>(a.view, a.boundDrho, a.boundViscVel, a.nBound);
-    VRSPH_CUDA_LAUNCHED(boundInteractionKernel);
+  if (a.nBound > 0) {  // first: the fluid pass reads the walls' density (mDBC) and viscous velocity
+    if (a.mdbcSlip > 0) {
+      mdbcBoundKernel<F::kernel><<<blocksFor(a.nBound), kBlock>>>(a.view, a.ghost, a.mdbcSlip, a.boundRho,
+                                                                  a.boundPress, a.boundViscVel, a.nBound);
+      VRSPH_CUDA_LAUNCHED(mdbcBoundKernel);
+    } else {
+      boundInteractionKernel<F><<<blocksFor(a.nBound), kBlock>>>(a.view, a.boundDrho, a.boundViscVel, a.nBound);
+      VRSPH_CUDA_LAUNCHED(boundInteractionKernel);
+    }
   }
   if (a.nFluid > 0) {
     fluidInteractionKernel<F><<<blocksFor(a.nFluid), kBlock>>>(a.view, a.out, a.crit, a.nFluid);
     VRSPH_CUDA_LAUNCHED(fluidInteractionKernel);
+    if (a.zone) {
+      zeroBufferKernel<F::shifting><<<blocksFor(a.nFluid), kBlock>>>(a.zone, a.out, a.crit, a.nFluid);
+      VRSPH_CUDA_LAUNCHED(zeroBufferKernel);
+    }
+  }
+  if (a.nBodyTerms > 0) {
+    bodyTermKernel<F><<<blocksFor(a.nBodyTerms), kBlock>>>(a.view, a.bodyIdx, a.bodyCenter, a.bodyTerms,
+                                                           a.nBodyTerms);
+    VRSPH_CUDA_LAUNCHED(bodyTermKernel);
   }
 }
 

@@ -3,11 +3,18 @@
 // templates in GpuInteraction.cuh, instantiated per kernel/viscosity pair in generated .cu files so
 // that a parallel build compiles them side by side.
 #pragma once
+#include <cstdint>
+
 #include "core/SolverOptions.h"
 #include "physics/ParticleInteraction.h"
 #include "physics/TimeStep.h"
 
 namespace vrsph::gpu {
+
+/// Force and moment of the fluid on one boundary particle of a body (summed per body with CUB).
+struct BodyTerm {
+  Real3 force, moment;
+};
 
 /// Device pointers and sizes of one interaction (IP or IC).
 struct InteractionArgs {
@@ -17,11 +24,23 @@ struct InteractionArgs {
   Real3* boundViscVel = nullptr;      // walls' no-slip velocity (device), read by the fluid pass
   StabilityCriteria* crit = nullptr;  // per fluid particle: |a|, viscDt, |v| (device)
   int nFluid = 0, nBound = 0;
+  // mDBC (mdbcSlip > 0): the wall pass takes density and viscous velocity from the ghost nodes.
+  int mdbcSlip = 0;
+  const Real3* ghost = nullptr;
+  real *boundRho = nullptr, *boundPress = nullptr;  // written by the mDBC pass
+  // Open boundaries: buffer particles (zone != 0) get no derivatives. Null without zones.
+  const std::uint8_t* zone = nullptr;
+  // Body loads (force phase only): the terms of the boundary particles bodyIdx[0..nBodyTerms).
+  const int* bodyIdx = nullptr;
+  const Real3* bodyCenter = nullptr;  // moment centre of each entry's body
+  BodyTerm* bodyTerms = nullptr;
+  int nBodyTerms = 0;
 };
 
 using InteractionLauncher = void (*)(const InteractionArgs&);
 
-/// Launches the wall pass then the fluid pass (asynchronously, default stream).
+/// Launches the wall pass (DBC or mDBC), the fluid pass, the zeroing of open-boundary buffers and
+/// the body terms (asynchronously, default stream), in the CPU's order.
 template <class F>
 void launchInteraction(const InteractionArgs& a);
 

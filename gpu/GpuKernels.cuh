@@ -1,4 +1,5 @@
-// Small generic kernels of the GPU backend: gather by a permutation and order-keeping compaction.
+// Small generic kernels of the GPU backend: gather by a permutation, order-keeping compaction and
+// appending.
 #pragma once
 #include "gpu/DeviceArray.h"
 #include "gpu/GpuCheck.cuh"
@@ -40,6 +41,14 @@ void compact(const int* keep, const int* dst, int n, int kept, DeviceArray<T>& a
     VRSPH_CUDA_LAUNCHED(compactKernel);
   }
   a.swap(scratch);
+}
+
+/// a <- a followed by tail.
+template <class T>
+void append(DeviceArray<T>& a, const DeviceArray<T>& tail) {
+  const std::size_t n0 = a.size();
+  a.resize(n0 + tail.size());
+  if (!tail.empty()) copyDeviceToDevice(a.data() + n0, tail.data(), tail.size() * sizeof(T));
 }
 
 }  // namespace vrsph::gpu

@@ -1,6 +1,8 @@
 // Construction, the per-step sort and the integrator phases (PRE, COR) of the GPU backend. The
 // per-particle updates call physics/Integrator.h, as the CPU backend does.
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "core/GridGeometry.h"
 #include "gpu/GpuCheck.cuh"
@@ -83,8 +85,8 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
   const DeviceInfo dev = queryDevice();
   if (!dev.usable) throw std::runtime_error("GPU backend: no usable CUDA device: " + dev.reason);
   VRSPH_CUDA_CHECK(cudaSetDevice(0));
-  if (opt_.mdbcSlip > 0 || !opt_.bodies.empty() || !opt_.zones.empty())
-    throw std::runtime_error("GPU backend: mDBC, body forces and open boundaries are not on the GPU yet");
+  if (opt_.zones.size() > kMaxZones)
+    throw std::runtime_error("GPU backend: at most " + std::to_string(kMaxZones) + " open-boundary zones");
   launch_ = selectInteraction(opt_);  // throws before any allocation if the combination is missing
   const std::size_t nb = particles.nBound;
   const std::size_t n = particles.size();
@@ -102,8 +104,22 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
   mk_.upload(slice(particles.mk, nb, n));
   id_.upload(slice(particles.id, nb, n));
   p_.shiftBoundFactor = opt_.shiftWithBound ? 1 : 0;
+  if (opt_.mdbcSlip > 0) {
+    if (particles.ghost.size() != nb) throw std::invalid_argument("mDBC needs a ghost offset per boundary particle");
+    bGhost_.upload(particles.ghost);
+  }
 
   sortBoundary(true);  // boundary particles do not move: sorted by cell once
+  buildBodyIndex();
+  for (const OpenZoneSpec& z : opt_.zones) zones_.push_back(z.zone);
+  if (!zones_.empty()) {
+    std::vector<std::uint8_t> zone(n - nb, 0);
+    for (std::size_t i = 0; i < zone.size(); ++i)
+      for (std::size_t k = 0; k < opt_.zones.size(); ++k)
+        if (particles.mk[nb + i] == opt_.zones[k].mk) zone[i] = static_cast<std::uint8_t>(k + 1);
+    zone_.upload(zone);
+  }
+  for (std::uint32_t id : particles.id) nextId_ = std::max(nextId_, id + 1);
   bPress_.resize(nb);
   bDrho_.resize(nb);
   bDrho_.zero();
@@ -130,8 +146,27 @@ void GpuSubdomain::sortBoundary(bool applyOrder) {
     gather(bsort.permutation(), nb, bRho_, scratchR_);
     gather(bsort.permutation(), nb, bMk_, scratchI_);
     gather(bsort.permutation(), nb, bId_, scratchU_);
+    if (!bGhost_.empty()) gather(bsort.permutation(), nb, bGhost_, scratch3_);
   }
   bCellStart_ = bsort.takeCellStart();
+}
+
+void GpuSubdomain::buildBodyIndex() {
+  if (opt_.bodies.empty()) return;
+  const std::vector<std::int32_t> mk = bMk_.download();  // cell order, as the CPU's lists
+  std::vector<int> idx;
+  std::vector<Real3> center;
+  bodyStart_.assign(1, 0);
+  for (const BodySpec& b : opt_.bodies) {
+    for (std::size_t i = 0; i < mk.size(); ++i)
+      if (mk[i] == b.mk) idx.push_back(static_cast<int>(i)), center.push_back(b.center);
+    bodyStart_.push_back(static_cast<int>(idx.size()));
+  }
+  bodyIdx_.upload(idx);
+  bodyCenter_.upload(center);
+  bodyTerms_.resize(idx.size());
+  bodySums_.resize(opt_.bodies.size());
+  bodySums_.zero();
 }
 
 void GpuSubdomain::sortFluid() {
@@ -143,6 +178,7 @@ void GpuSubdomain::sortFluid() {
   gather(perm, n, rho_, scratchR_);
   gather(perm, n, mk_, scratchI_);
   gather(perm, n, id_, scratchU_);
+  if (!zone_.empty()) gather(perm, n, zone_, scratchZ_);
   if (opt_.integrator == Integrator::Verlet) {
     gather(perm, n, velM1_, scratch3_);
     gather(perm, n, rhoM1_, scratchR_);
@@ -175,7 +211,7 @@ void GpuSubdomain::predict(real dt) {
                                                          ace_.data(), drho_.data());
       VRSPH_CUDA_LAUNCHED(predictSymplecticKernel);
     }
-    if (nb > 0) {
+    if (nb > 0 && opt_.mdbcSlip == 0) {  // mDBC walls take their density from the ghost nodes
       predictBoundSymplecticKernel<<<blocksFor(nb), kBlock>>>(nb, dt, rhoMinBound, bRho_.data(),
                                                               bRho0_.data(), bDrho_.data());
       VRSPH_CUDA_LAUNCHED(predictBoundSymplecticKernel);
@@ -189,7 +225,7 @@ void GpuSubdomain::predict(real dt) {
                                             velM1_.data(), rhoM1_.data(), ace_.data(), drho_.data());
     VRSPH_CUDA_LAUNCHED(verletKernel);
   }
-  if (nb > 0) {
+  if (nb > 0 && opt_.mdbcSlip == 0) {
     verletBoundKernel<<<blocksFor(nb), kBlock>>>(nb, dt, euler, rhoMinBound, bRho_.data(), bRhoM1_.data(),
                                                  bDrho_.data());
     VRSPH_CUDA_LAUNCHED(verletBoundKernel);
@@ -200,7 +236,9 @@ void GpuSubdomain::predict(real dt) {
 }
 
 void GpuSubdomain::correct(real dt, double tEnd) {
+  for (BodyLoad& l : loads_) l.time = opt_.integrator == Integrator::Verlet ? tEnd - dt : tEnd - dt / 2;
   if (opt_.integrator == Integrator::Verlet) {  // one-stage integrator: the step ended in PRE
+    if (!zones_.empty()) applyZoneTransitions(tEnd);
     excludeAndWrap(tEnd, "Verlet update");
     return;
   }
@@ -218,12 +256,13 @@ void GpuSubdomain::correct(real dt, double tEnd) {
     }
     VRSPH_CUDA_LAUNCHED(correctKernel);
   }
-  if (nb > 0) {
+  if (nb > 0 && opt_.mdbcSlip == 0) {
     correctBoundKernel<<<blocksFor(nb), kBlock>>>(nb, dt, p_.rho0, bRho_.data(), bRho0_.data(),
                                                   bDrho_.data());
     VRSPH_CUDA_LAUNCHED(correctBoundKernel);
   }
   ++stepCount_;
+  if (!zones_.empty()) applyZoneTransitions(tEnd);
   excludeAndWrap(tEnd, "symplectic corrector");
 }
 

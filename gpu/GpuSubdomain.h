@@ -1,7 +1,8 @@
 // The CUDA backend of one subdomain, the GPU twin of cpu/CpuSubdomain: the same phases calling
 // the same host-device physics, one thread per particle. Particle data stays on the device between
-// steps; within a step only a few scalars cross to the host (the exclusion count at COR and the
-// stability maxima when the driver asks for the time step). snapshot/saveState/loadState copy
+// steps; within a step only a few scalars cross to the host (the exclusion count at COR, the
+// stability maxima when the driver asks for the time step, the body loads at the force phase and
+// the open-boundary event counts). snapshot/saveState/loadState copy
 // to and from the host, so writers and checkpoints are those of the CPU backend.
 // Plain C++ header (no CUDA types): the app includes it without nvcc.
 #pragma once
@@ -16,6 +17,9 @@
 #include "gpu/GpuInteraction.h"
 
 namespace vrsph::gpu {
+
+/// Open-boundary zones the kernels take by value.
+constexpr std::size_t kMaxZones = 8;
 
 class GpuSubdomain : public Subdomain {
  public:
@@ -56,6 +60,12 @@ class GpuSubdomain : public Subdomain {
   void excludeAndWrap(double tEnd, const char* finiteCheck);
   [[noreturn]] void reportNonFinite(const char* where) const;
   void sortBoundary(bool applyOrder);
+  void buildBodyIndex();
+  void sumBodyLoads();
+  void updateBuffers();
+  void applyZoneTransitions(double tEnd);
+  void compactFluid(int nf, int kept);  // keeps the fluid particles with keep_[i] != 0, in order
+  void exclusiveSum(const int* in, int* out, int n);  // CUB, in temp_
   InteractionView view() const;
 
   int index_;
@@ -70,6 +80,13 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<std::int32_t> bMk_;
   DeviceArray<std::uint32_t> bId_;
   DeviceArray<int> bCellStart_;
+  DeviceArray<Real3> bGhost_;  // mDBC: offset to the ghost node
+  // Body loads: the boundary particles of every body (cell order, ascending within a body),
+  // concatenated; each entry's moment centre; the per-entry terms and the per-body sums.
+  std::vector<int> bodyStart_;  // body k holds entries [bodyStart_[k], bodyStart_[k + 1])
+  DeviceArray<int> bodyIdx_;
+  DeviceArray<Real3> bodyCenter_;
+  DeviceArray<BodyTerm> bodyTerms_, bodySums_;
 
   // Fluid particles, re-sorted by cell at every IP.
   DeviceArray<Real3> pos_, vel_, pos0_, vel0_, ace_, velM1_;
@@ -78,11 +95,24 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<real> divR_;    // shifting only
   DeviceArray<std::int32_t> mk_;
   DeviceArray<std::uint32_t> id_;
+  DeviceArray<std::uint8_t> zone_;  // open boundaries: 0 fluid, k buffer of zone k (empty without)
+  std::vector<OpenZone> zones_;
   GpuCellSort sort_;
   DeviceArray<Real3> scratch3_;
   DeviceArray<real> scratchR_;
   DeviceArray<std::int32_t> scratchI_;
   DeviceArray<std::uint32_t> scratchU_;
+  DeviceArray<std::uint8_t> scratchZ_;
+  // Zone transitions: the zone each particle's crossing leaves a new buffer particle of, the
+  // spawn flags and their exclusive sum (the new particle's rank), the counts {removed, spawned},
+  // and the new particles before they are appended.
+  DeviceArray<std::uint8_t> spawnZone_;
+  DeviceArray<int> spawn_, rank_;
+  DeviceArray<Real3> bornPos_, bornVel_;
+  DeviceArray<real> bornRho_;
+  DeviceArray<std::int32_t> bornMk_;
+  DeviceArray<std::uint32_t> bornId_;
+  DeviceArray<std::uint8_t> bornZone_;
 
   // Stability maxima: per particle, then reduced (CUB) into the running maximum crit_.
   DeviceArray<StabilityCriteria> critParticle_, critStep_, crit_;
@@ -93,6 +123,9 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<unsigned char> temp_;  // CUB temporary storage
 
   std::vector<BodyLoad> loads_;
+  Phase phase_ = Phase::IP;
+  std::uint32_t nextId_ = 0;
+  double time_ = 0;  // end of the last step (open boundaries)
   std::uint64_t created_ = 0, removed_ = 0;
   std::int64_t stepCount_ = 0;
   bool countPairs_ = false, pairsCounted_ = false;

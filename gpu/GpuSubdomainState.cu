@@ -90,21 +90,28 @@ void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck) {
         ExcludedParticle{id[i], mk[i], index_, tEnd, kReason[why[i]], pos[i], vel[i], rho[i]});
   }
   excludedCount_ += nOut;
+  compactFluid(nf, nf - nOut);
+}
 
-  std::size_t bytes = 0;
-  VRSPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, bytes, keep_.data(), dst_.data(), nf));
-  if (bytes > temp_.size()) temp_.resize(bytes);
-  VRSPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(temp_.data(), bytes, keep_.data(), dst_.data(), nf));
-  const int kept = nf - nOut;
+void GpuSubdomain::compactFluid(int nf, int kept) {
+  exclusiveSum(keep_.data(), dst_.data(), nf);
   compact(keep_.data(), dst_.data(), nf, kept, pos_, scratch3_);
   compact(keep_.data(), dst_.data(), nf, kept, vel_, scratch3_);
   compact(keep_.data(), dst_.data(), nf, kept, rho_, scratchR_);
   compact(keep_.data(), dst_.data(), nf, kept, mk_, scratchI_);
   compact(keep_.data(), dst_.data(), nf, kept, id_, scratchU_);
+  if (!zone_.empty()) compact(keep_.data(), dst_.data(), nf, kept, zone_, scratchZ_);
   if (opt_.integrator == Integrator::Verlet) {
     compact(keep_.data(), dst_.data(), nf, kept, velM1_, scratch3_);
     compact(keep_.data(), dst_.data(), nf, kept, rhoM1_, scratchR_);
   }
+}
+
+void GpuSubdomain::exclusiveSum(const int* in, int* out, int n) {
+  std::size_t bytes = 0;
+  VRSPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, bytes, in, out, n));
+  if (bytes > temp_.size()) temp_.resize(bytes);
+  VRSPH_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(temp_.data(), bytes, in, out, n));
 }
 
 void GpuSubdomain::reportNonFinite(const char* where) const {
@@ -166,6 +173,11 @@ SubdomainState GpuSubdomain::saveState() const {
   st.stepCount = stepCount_;
   st.criteria = criteria();
   st.excludedCount = excludedCount_;
+  st.zone = zone_.download();
+  st.nextId = nextId_;
+  st.time = time_;
+  st.created = created_;
+  st.removed = removed_;
   return st;
 }
 
@@ -193,6 +205,13 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   stepCount_ = st.stepCount;
   copyHostToDevice(crit_.data(), &st.criteria, sizeof st.criteria);
   excludedCount_ = st.excludedCount;
+  if (st.zone.size() != (zones_.empty() ? 0 : pos_.size()))
+    throw std::runtime_error("checkpoint: open-boundary zones do not match the case");
+  zone_.upload(st.zone);
+  nextId_ = st.nextId;
+  time_ = st.time;
+  created_ = st.created;
+  removed_ = st.removed;
   // The boundary cell table depends only on positions, which the checkpoint restores unchanged
   // (and in cell order): rebuild the table, keep the order.
   sortBoundary(false);

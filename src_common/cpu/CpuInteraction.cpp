@@ -87,9 +87,9 @@ void CpuSubdomain::sumBodyLoads(const InteractionView& v) {
     for (int i = 0; i < n; ++i) {
       const int a = idx[i];
       const Real3 f = boundParticleForce<F>(a, v);
-      const Real3 r = bPos_[a] - c;
+      const Real3 m = bodyMoment(bPos_[a], c, f);
       fx += f.x, fy += f.y, fz += f.z;
-      mx += r.y * f.z - r.z * f.y, my += r.z * f.x - r.x * f.z, mz += r.x * f.y - r.y * f.x;
+      mx += m.x, my += m.y, mz += m.z;
     }
     loads_[k] = BodyLoad{opt_.bodies[k].mk, 0, Real3{fx, fy, fz}, Real3{mx, my, mz}};
   }

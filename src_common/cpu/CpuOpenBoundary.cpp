@@ -55,7 +55,7 @@ void CpuSubdomain::applyZoneTransitions(double tEnd) {
   for (std::size_t k = 0; k < parents.size(); ++k) {
     const std::size_t i = parents[k];
     const OpenZone& z = zones_[spawn[i] - 1];
-    bornPos[k] = pos_[i] - z.length * z.normal;
+    bornPos[k] = zoneSpawnPosition(z, pos_[i]);
     bornVel[k] = vel_[i], bornRho[k] = rho_[i], bornMk[k] = mk_[i], bornZone[k] = spawn[i];
   }
   if (nRemove > 0) {

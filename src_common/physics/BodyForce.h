@@ -20,4 +20,10 @@ VRSPH_HD Real3 boundParticleForce(int a, const InteractionView& v) {
   return -p.massFluid * s.ace;
 }
 
+/// Moment about center of force f acting at x (r x f, r = x - center).
+VRSPH_HD Real3 bodyMoment(Real3 x, Real3 center, Real3 f) {
+  const Real3 r = x - center;
+  return make3(r.y * f.z - r.z * f.y, r.z * f.x - r.x * f.z, r.x * f.y - r.y * f.x);
+}
+
 }  // namespace vrsph

@@ -69,6 +69,10 @@ VRSPH_HD int zoneTransition(const OpenZone* zones, int n, int zone, Real3 x, int
   return d > z.length ? kZoneRemove : kZoneStay;
 }
 
+/// Where the new buffer particle appears when a particle at x leaves zone z into the fluid: one
+/// buffer length behind it, so the buffer's lattice is kept.
+VRSPH_HD Real3 zoneSpawnPosition(const OpenZone& z, Real3 x) { return x - z.length * z.normal; }
+
 /// Velocity and density of a buffer particle at x: imposed, or extrapolated linearly from the
 /// fluid (zone 0 only) at the mirror point x + 2 d n.
 template <KernelType K>
