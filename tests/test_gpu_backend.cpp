@@ -24,13 +24,16 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <ostream>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -68,6 +71,98 @@ void coarse(CaseDef& c, double dp) {
   c.dp = dp;
 }
 
+// A 2D channel, 10 dp high between three-layer walls, with an inlet (imposed velocity, density
+// extrapolated) and an outlet (velocity extrapolated, density imposed), each 4 dp deep; the fluid
+// starts at the inflow speed so that particles cross both interfaces within the test's steps. The
+// bottom wall is a <forces> body.
+constexpr const char* kChannelXml = R"(<?xml version="1.0" encoding="UTF-8" ?>
+<case>
+  <casedef>
+    <constantsdef>
+      <lattice bound="1" fluid="1" />
+      <gravity x="0" y="0" z="0" />
+      <rhop0 value="1000" />
+      <rhopgradient value="1" />
+      <hswl value="0" auto="true" />
+      <gamma value="7" />
+      <speedsystem value="0" auto="true" />
+      <coefsound value="20" />
+      <speedsound value="2" auto="false" />
+      <coefh value="1.2" />
+      <cflnumber value="0.2" />
+      <h value="0" auto="true" />
+      <b value="0" auto="true" />
+      <massbound value="0" auto="true" />
+      <massfluid value="0" auto="true" />
+    </constantsdef>
+    <mkconfig boundcount="240" fluidcount="9" />
+    <geometry>
+      <definition dp="0.01">
+        <pointmin x="-0.055" y="0" z="-0.035" />
+        <pointmax x="0.535" y="0" z="0.135" />
+      </definition>
+      <commands>
+        <mainlist>
+          <setmkfluid mk="1" />
+          <drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0" /><size x="0.04" y="0" z="0.1" /></drawbox>
+          <setmkfluid mk="0" />
+          <drawbox><boxfill>solid</boxfill><point x="0.04" y="0" z="0" /><size x="0.4" y="0" z="0.1" /></drawbox>
+          <setmkfluid mk="2" />
+          <drawbox><boxfill>solid</boxfill><point x="0.44" y="0" z="0" /><size x="0.04" y="0" z="0.1" /></drawbox>
+          <setmkbound mk="0" />
+          <drawbox><boxfill>solid</boxfill><point x="-0.05" y="0" z="-0.03" /><size x="0.58" y="0" z="0.03" /></drawbox>
+          <setmkbound mk="1" />
+          <drawbox><boxfill>solid</boxfill><point x="-0.05" y="0" z="0.1" /><size x="0.58" y="0" z="0.03" /></drawbox>
+        </mainlist>
+      </commands>
+    </geometry>
+    <initials>
+      <velocity mkfluid="0" x="0.1" />
+      <velocity mkfluid="1" x="0.1" />
+      <velocity mkfluid="2" x="0.1" />
+    </initials>
+  </casedef>
+  <execution>
+    <special>
+      <inout>
+        <zone2d>
+          <particles mkfluid="1" direction="right" />
+          <imposevelocity mode="0"><velocity v="0.1" /></imposevelocity>
+          <imposerhop mode="2" />
+        </zone2d>
+        <zone2d>
+          <particles mkfluid="2" direction="left" />
+          <imposevelocity mode="2" />
+          <imposerhop mode="0" />
+        </zone2d>
+      </inout>
+      <forces>
+        <body mkbound="0" refvelocity="0.1" refarea="0.4" />
+      </forces>
+    </special>
+    <parameters>
+      <parameter key="StepAlgorithm" value="2" />
+      <parameter key="Kernel" value="2" />
+      <parameter key="ViscoTreatment" value="1" />
+      <parameter key="Visco" value="0.05" />
+      <parameter key="ViscoBoundFactor" value="1" />
+      <parameter key="DensityDT" value="1" />
+      <parameter key="DensityDTvalue" value="0.1" />
+      <parameter key="TimeMax" value="1.0" />
+      <parameter key="TimeOut" value="0.05" />
+      <parameter key="RhopOutMin" value="700" />
+      <parameter key="RhopOutMax" value="1300" />
+      <simulationdomain>
+        <posmin x="-0.2" y="default" z="default" />
+        <posmax x="0.7" y="default" z="default" />
+      </simulationdomain>
+    </parameters>
+  </execution>
+</case>
+)";
+
+constexpr int kChannelSteps = 150;
+
 std::vector<CaseSpec> cases() {
   return {
       {"Hydrostatic", "examples/hydrostatic2d/hydrostatic2d.xml", [](CaseDef& c) { coarse(c, 0.01); }, 200},
@@ -94,7 +189,32 @@ std::vector<CaseSpec> cases() {
          c.params.shifting = ShiftingMode::Full;
        },
        100},
+      {"HydrostaticMdbc", "examples/hydrostatic2d/hydrostatic2d.xml",
+       [](CaseDef& c) {
+         coarse(c, 0.02);
+         c.params.boundary = BoundaryMethod::MDBC;
+         c.params.slipMode = 2;
+       },
+       100},
+      {"ChannelInout", kChannelXml, [](CaseDef&) {}, kChannelSteps},
   };
+}
+
+const CaseSpec& caseNamed(const std::string& name) {
+  static const std::vector<CaseSpec> all = cases();
+  for (const CaseSpec& c : all)
+    if (name == c.name) return c;
+  throw std::invalid_argument("no test case " + name);
+}
+
+/// The case file: a path under the source tree, or inline XML (starting with '<') written to a
+/// temporary file.
+std::string casePath(const CaseSpec& spec) {
+  if (spec.xml[0] != '<') return test::sourcePath(spec.xml);
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("vrsph_gpu_" + std::string(spec.name) + "_" + std::to_string(::getpid()) + ".xml");
+  std::ofstream(path) << spec.xml;
+  return path.string();
 }
 
 struct Prepared {
@@ -104,7 +224,9 @@ struct Prepared {
 
 Prepared prepare(const CaseSpec& spec) {
   Prepared p;
-  p.c = readCaseXml(test::sourcePath(spec.xml));
+  const std::string path = casePath(spec);
+  p.c = readCaseXml(path);
+  if (spec.xml[0] == '<') std::filesystem::remove(path);
   spec.adjust(p.c);
   p.g = generateCase(p.c);
   return p;
@@ -238,6 +360,89 @@ TEST_P(GpuVsCpu, ContinuesFromCpuState) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, GpuVsCpu, ::testing::ValuesIn(cases()), caseName);
+
+namespace {
+
+/// Largest relative difference of the body loads: force against |F|, moment against
+/// max(|M|, |F| * the domain size) (a moment about the centroid may be near zero).
+double loadDivergence(const std::vector<BodyLoad>& a, const std::vector<BodyLoad>& b, const SimParams& p) {
+  if (a.size() != b.size()) return 1e300;
+  const double size = norm(p.domainMax - p.domainMin);
+  double d = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k].mk != b[k].mk || a[k].time != b[k].time) return 1e300;
+    const double f = norm(a[k].force);
+    d = std::max(d, double(norm(a[k].force - b[k].force)) / std::max(f, 1e-300));
+    d = std::max(d, double(norm(a[k].moment - b[k].moment)) / std::max({double(norm(a[k].moment)), f * size, 1e-300}));
+  }
+  return d;
+}
+
+class GpuVsCpuFeature : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string w = why();
+    if (!w.empty()) GTEST_SKIP() << "no CUDA device: " << w;
+  }
+};
+
+}  // namespace
+
+// Body loads (the <forces> bottom wall of the channel, symplectic: summed at IC; the dam break's
+// walls with Verlet: summed at IP) agree at every step.
+TEST_F(GpuVsCpuFeature, SameBodyLoadsEveryStep) {
+  const CaseSpec verletDamBreak{"DamBreakVerletBody", "examples/dambreak2d/dambreak2d.xml",
+                          [](CaseDef& c) {
+                            coarse(c, 0.02);
+                            c.params.stepAlgorithm = StepAlgorithm::Verlet;
+                            BodyDef b;
+                            b.mkBound = 0;
+                            c.bodies.push_back(b);
+                          },
+                          100};
+  for (const CaseSpec* spec : {&caseNamed("ChannelInout"), &verletDamBreak}) {
+    Prepared p = prepare(*spec);
+    ASSERT_FALSE(p.g.bodies.empty()) << spec->name;
+    Solver cpu = makeCpuSolver(p.c, p.g);
+    Solver gpu = makeGpuSolver(p.c, p.g);
+    double worst = 0;
+    for (int k = 0; k < spec->steps; ++k) {
+      cpu.driver->advance();
+      gpu.driver->advance();
+      const std::vector<BodyLoad> lc = cpu.subdomains[0]->bodyLoads(), lg = gpu.subdomains[0]->bodyLoads();
+      ASSERT_EQ(lc.size(), p.g.bodies.size()) << spec->name << " step " << k;
+      worst = std::max(worst, loadDivergence(lc, lg, p.g.params));
+    }
+    const BodyLoad last = cpu.subdomains[0]->bodyLoads().front();
+    std::printf("%s: %d steps, body mk %d, F = (%.4e, %.4e, %.4e): GPU - CPU load %.2e relative\n", spec->name,
+                spec->steps, last.mk, last.force.x, last.force.y, last.force.z, worst);
+    EXPECT_GT(norm(last.force), 0) << spec->name;
+    EXPECT_LT(worst, 1e-9) << spec->name;
+  }
+}
+
+// The open boundaries create and remove the same particles (same ids) on both backends.
+TEST_F(GpuVsCpuFeature, SameOpenBoundaryCreationsAndRemovals) {
+  const CaseSpec& spec = caseNamed("ChannelInout");
+  Prepared p = prepare(spec);
+  Solver cpu = makeCpuSolver(p.c, p.g);
+  Solver gpu = makeGpuSolver(p.c, p.g);
+  const Outcome oc = advance(cpu, spec.steps), og = advance(gpu, spec.steps);
+  const Subdomain &sc = *cpu.subdomains[0], &sg = *gpu.subdomains[0];
+  std::printf("%s: %d steps: created %llu, removed %llu (CPU), %llu, %llu (GPU)\n", spec.name, spec.steps,
+              (unsigned long long)sc.openCreated(), (unsigned long long)sc.openRemoved(),
+              (unsigned long long)sg.openCreated(), (unsigned long long)sg.openRemoved());
+  EXPECT_GT(sc.openCreated(), 0u);
+  EXPECT_GT(sc.openRemoved(), 0u);
+  EXPECT_EQ(sc.openCreated(), sg.openCreated());
+  EXPECT_EQ(sc.openRemoved(), sg.openRemoved());
+  EXPECT_EQ(sc.fluidCount(), sg.fluidCount());
+  EXPECT_EQ(std::set<std::uint32_t>(oc.snap.id.begin(), oc.snap.id.end()),
+            std::set<std::uint32_t>(og.snap.id.begin(), og.snap.id.end()));
+  const Divergence d = compare(oc.snap, og.snap, p.g.params);
+  EXPECT_EQ(d.unmatched, 0u);
+  EXPECT_LT(d.worst(), kTol);
+}
 
 // End to end through `vrsph run --gpu`'s code path: frames, run.json and the checkpoint written.
 TEST(GpuRunCommand, WritesTheUsualOutput) {
