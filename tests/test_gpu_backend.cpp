@@ -421,6 +421,22 @@ TEST_F(GpuVsCpuFeature, SameBodyLoadsEveryStep) {
   }
 }
 
+// CPU only: the channel case does exercise what the GPU comparisons below rely on (particles
+// created and removed by the zones, a non-zero load on the body).
+TEST(ChannelCase, CreatesAndRemovesParticlesAndLoadsTheBody) {
+  const CaseSpec& spec = caseNamed("ChannelInout");
+  Prepared p = prepare(spec);
+  Solver cpu = makeCpuSolver(p.c, p.g);
+  advance(cpu, spec.steps);
+  const Subdomain& sd = *cpu.subdomains[0];
+  std::printf("%s: %d steps on the CPU: created %llu, removed %llu, fluid %zu\n", spec.name, spec.steps,
+              (unsigned long long)sd.openCreated(), (unsigned long long)sd.openRemoved(), sd.fluidCount());
+  EXPECT_GT(sd.openCreated(), 0u);
+  EXPECT_GT(sd.openRemoved(), 0u);
+  ASSERT_EQ(sd.bodyLoads().size(), 1u);
+  EXPECT_GT(norm(sd.bodyLoads()[0].force), 0);
+}
+
 // The open boundaries create and remove the same particles (same ids) on both backends.
 TEST_F(GpuVsCpuFeature, SameOpenBoundaryCreationsAndRemovals) {
   const CaseSpec& spec = caseNamed("ChannelInout");
