@@ -1,0 +1,47 @@
+// The reduced cylinder at Re = 100 (examples/cylinder2d/cylinder2d_ci.xml, D/dx = 10): it must
+// shed vortices at a Strouhal number within 15% of 0.165 at this resolution (the Welch PSD of Cl
+// over t in [30, 60], one segment, as vrsph-post computes it), keep a drag coefficient of the
+// right size, and let no fluid particle through the cylinder wall.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "ForceSeries.h"
+#include "SimHarness.h"
+
+using namespace vrsph;
+
+TEST(Cylinder, ReducedCaseShedsAndDoesNotLeak) {
+  test::Sim s = test::makeSim("examples/cylinder2d/cylinder2d_ci.xml");
+  const double R = 0.5, dp = s.c.dp;
+  const Real3 centre{0, 0, 0.03};
+  post::ForceSeries series;
+  std::size_t leaked = 0;
+  double nextCheck = 1;
+  s.runTo(s.c.params.timeMax, [&](test::Sim& sim) {
+    const BodyLoad l = sim.sd().bodyLoads().at(0);
+    if (l.time >= 30) {
+      series.time.push_back(l.time);
+      series.fx.push_back(l.force.x), series.fy.push_back(l.force.y), series.fz.push_back(l.force.z);
+      series.cd.push_back(2 * l.force.x), series.cl.push_back(2 * l.force.z);  // rho U^2 A / 2 = 1/2
+    }
+    if (sim.time() < nextCheck) return;
+    nextCheck += 1;
+    const SnapshotData p = sim.snap();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Real3 d = p.pos[i] - centre;
+      leaked += p.type[i] == 1 && std::hypot(d.x, d.z) < R - 0.5 * dp;
+    }
+  });
+  const post::ForceStats st = post::computeStats(series, 1.0, 1.0, series.size() - 1);
+  std::printf("reduced cylinder (D/dx = 10, lateral period 8 D): Cd %.3f, Cl rms %.3f, St %.4f (%+.1f%% of 0.165), "
+              "fluid inside the wall: %zu\n",
+              st.cdMean, st.clRms, *st.st, 100 * (*st.st - 0.165) / 0.165, leaked);
+  EXPECT_NEAR(*st.st, 0.165, 0.15 * 0.165);
+  EXPECT_GT(st.clRms, 0.1);                  // it sheds: Cl swings by a tenth and more
+  EXPECT_GT(st.cdMean, 1.2);                 // 1.33-1.37 at fine resolution; coarse and blocked: higher
+  EXPECT_LT(st.cdMean, 1.8);
+  EXPECT_EQ(leaked, 0u);
+  EXPECT_TRUE(s.sd().takeExcluded().empty());
+}
