@@ -34,7 +34,8 @@ TEST(Cylinder, ReducedCaseShedsAndDoesNotLeak) {
       leaked += p.type[i] == 1 && std::hypot(d.x, d.z) < R - 0.5 * dp;
     }
   });
-  const post::ForceStats st = post::computeStats(series, 1.0, 1.0, series.size() - 1);
+  // One PSD segment over the window (the uniform resampling may hold a few samples fewer).
+  const post::ForceStats st = post::computeStats(series, 1.0, 1.0, series.size() * 99 / 100);
   std::printf("reduced cylinder (D/dx = 10, lateral period 8 D): Cd %.3f, Cl rms %.3f, St %.4f (%+.1f%% of 0.165), "
               "fluid inside the wall: %zu\n",
               st.cdMean, st.clRms, *st.st, 100 * (*st.st - 0.165) / 0.165, leaked);

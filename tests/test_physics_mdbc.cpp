@@ -19,10 +19,28 @@ void useMdbc(CaseDef& c) {
   c.params.slipMode = 1;
 }
 
+/// Two more wall layers under and beside the example's two, so that the wall covers the kernel
+/// support (2h = 3.4 dp): mDBC needs that, as in DualSPHysics (with two layers the fluid's
+/// truncated support holds it about 1 dp above the wall).
+void fourLayerWalls(CaseDef& c) {
+  const real dp = c.dp;
+  c.pointMin = c.pointMin - Real3{2 * dp, 0, 2 * dp};
+  c.pointMax = c.pointMax + Real3{2 * dp, 0, 0};
+  for (int k = 2; k <= 3; ++k) {
+    GeoCommand box;
+    box.kind = GeoCommandKind::DrawBox;
+    box.faces = kFaceBottom | kFaceLeft | kFaceRight;
+    box.point = Real3{-k * dp, 0, -k * dp};
+    box.size = Real3{real(0.4) + 2 * k * dp, 0, real(0.4) + k * dp};
+    c.commands.push_back(box);
+  }
+}
+
 /// Distance of the lowest fluid layer (mean z of the particles below 1.5 dp, middle of the tank)
 /// above the bottom wall's surface z = dp / 2, after t = 1 s.
 double bottomGap(bool mdbc, double& wallPressureError, double& fluidPressureError) {
   test::Sim s = test::makeSim("examples/hydrostatic2d/hydrostatic2d.xml", [&](CaseDef& c) {
+    fourLayerWalls(c);
     if (mdbc) useMdbc(c);
   });
   const double dp = s.c.dp, rho0 = s.g.params.rho0;
@@ -54,22 +72,24 @@ double bottomGap(bool mdbc, double& wallPressureError, double& fluidPressureErro
 }  // namespace
 
 TEST(Mdbc, StillTankHasNoGapAndWallPressureContinuesTheFluid) {
-  double wallErrDbc = 0, fluidErrDbc = 0, wallErr = 0, fluidErr = 0;
+  double wallErrDbc = 0, fluidErrDbc = 0, wallErr = 0, fluidErr = 0;  // relative to rho0 g (H - z)
   const double gapDbc = bottomGap(false, wallErrDbc, fluidErrDbc);
   const double gap = bottomGap(true, wallErr, fluidErr);
-  // The lattice spacing puts the first fluid layer dp/2 above the surface; mDBC keeps it there
-  // (within a quarter dp) and closer than DBC's repulsive layer does.
+  // The lattice puts the first fluid layer dp/2 above the surface; mDBC keeps it within a
+  // quarter dp of that (no gap opens, none closes).
   EXPECT_GT(gap, 0.25);
   EXPECT_LT(gap, 0.75);
-  EXPECT_LT(gap, gapDbc);
+  EXPECT_GT(gapDbc, 0);
   EXPECT_LT(std::abs(fluidErr), 0.03);  // the hydrostatic test's tolerance
-  EXPECT_LT(std::abs(wallErr), 0.05);   // the wall extrapolates the fluid's hydrostatic pressure
+  EXPECT_LT(std::abs(wallErr), 0.03);   // the wall extrapolates the fluid's hydrostatic pressure
+  EXPECT_LT(std::abs(wallErr), std::abs(wallErrDbc));  // closer than DBC's integrated wall density
 }
 
 // Archimedes: a cylinder of radius R held in still water feels rho0 g pi R^2 upwards (per unit depth).
 TEST(Mdbc, SubmergedCylinderBuoyancy) {
   const double R = 0.05;
   test::Sim s = test::makeSim("examples/hydrostatic2d/hydrostatic2d.xml", [&](CaseDef& c) {
+    fourLayerWalls(c);
     useMdbc(c);
     GeoCommand mk;
     mk.kind = GeoCommandKind::SetMkBound;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The cylinder at Re = 100 on the GPU machine, from the repository root, one stage per command:
 #   run-gpu-validation.sh tests        build, the GPU-vs-CPU tests
+#   run-gpu-validation.sh CASE.xml FROM  build, run that case on the GPU, statistics from t = FROM
 #   run-gpu-validation.sh DDX [TMAX]    build, run D/dx = DDX to TMAX (default 80) on the GPU and
 #                                       its statistics; continues from $OUT/../cylDDX or from
 #                                       RESTART=DIR (a copy of an earlier run's folder) if given.
@@ -25,11 +26,18 @@ if [ "$stage" = tests ]; then
   exit 0
 fi
 cmake --build "$BUILD" -j16 --target vrsph vrsph-post >"$OUT/build.log" 2>&1 || { grep -E "error" -A3 "$OUT/build.log" | head -40; exit 1; }
-ddx=$stage
-tmax=${2:-80}
-run="$OUT/cyl$ddx"
-case_xml="$OUT/cylinder2d_ddx$ddx.xml"
-python3 examples/cylinder2d/make_case.py --ddx "$ddx" --tmax "$tmax" --timeout "$tmax" >"$case_xml"
+if [[ "$stage" == *.xml ]]; then
+  case_xml=$stage
+  run="$OUT/$(basename "$stage" .xml)"
+  from=${2:-30}
+else
+  ddx=$stage
+  tmax=${2:-80}
+  run="$OUT/cyl$ddx"
+  case_xml="$OUT/cylinder2d_ddx$ddx.xml"
+  python3 examples/cylinder2d/make_case.py --ddx "$ddx" --tmax "$tmax" --timeout "$tmax" >"$case_xml"
+  from=$(python3 -c "print($tmax / 2)")
+fi
 restart=()
 if [ -n "${RESTART:-}" ] && [ -f "$RESTART/checkpoint.vrc" ]; then
   mkdir -p "$run" && cp -r "$RESTART"/. "$run"/ && restart=(--restart "$run")
@@ -37,10 +45,11 @@ fi
 timeout -s INT "$WALL" "$BUILD/vrsph" run "$case_xml" --gpu --out "$run" -q --checkpoint-every 60 "${restart[@]}"
 rc=$?
 rm -rf "$run/particles"  # frames of a million particles do not travel back
-from=$(python3 -c "print($tmax / 2)")
-"$BUILD/postprocessing/vrsph-post" forces "$run/forces.csv" --from "$from" --length 1 --velocity 1 \
+# One PSD segment over the whole window (a few samples fewer than the rows: the uniform resampling).
+nseg=$(awk -F, -v t0="$from" 'NR > 1 && $1 >= t0 { n++ } END { print int(n * 0.99) }' "$run/forces.csv")
+"$BUILD/postprocessing/vrsph-post" forces "$run/forces.csv" --from "$from" --length 1 --velocity 1 --nseg "$nseg" \
   --json "$run/forces_stats.json" --psd "$run/cl_psd.csv" >"$run/forces_stats.txt" 2>&1
-echo "== D/dx = $ddx: run rc=$rc (124: stopped at WALL, continue with RESTART), stats from t = $from:"
+echo "== $stage: run rc=$rc (124: stopped at WALL, continue with RESTART), stats from t = $from:"
 grep -E '"(time|fluid|wall_seconds|status)"' "$run/run.json" | head -6
 tail -3 "$run/diagnostics.csv" | cut -d, -f1,4,6,7,8
 cat "$run/forces_stats.txt"
