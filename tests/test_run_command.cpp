@@ -82,3 +82,57 @@ TEST(RunCommand, UnstableRunStopsWithDiagnosisAndKeepsOutput) {
   EXPECT_GE(summary["frames_written"].get<int>(), 1);
   std::filesystem::remove_all(dir);
 }
+
+// A case with a <forces> body writes forces.csv: the documented header, one row per step, and
+// Cd/Cl as 2 F / (rho U^2 A) of the declared references; a restart continues the file.
+TEST(RunCommand, WritesForcesCsvAndResumesIt) {
+  const auto dir = scratch("forces");
+  RunOptions o;
+  o.caseFile = variant(dir, "<parameters>",
+                       "<special><forces><body mkbound=\"0\" refvelocity=\"2\" refarea=\"0.5\" refdensity=\"1000\" "
+                       "dragaxis=\"x\" liftaxis=\"z\" /></forces></special><parameters>");
+  o.outDir = (dir / "out").string();
+  o.quiet = true;
+  o.timeMax = 0.01;
+  ASSERT_EQ(runCommand(o), 0);
+  std::istringstream in(readFile((dir / "out" / "forces.csv").string()));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "time,body,fx,fy,fz,mx,my,mz,cd,cl");
+  int rows = 0;
+  double lastTime = -1;
+  while (std::getline(in, line)) {
+    double v[10];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4],
+                          &v[5], &v[6], &v[7], &v[8], &v[9]),
+              10)
+        << line;
+    EXPECT_GT(v[0], lastTime);
+    lastTime = v[0];
+    EXPECT_EQ(v[1], 0);
+    const double q = 0.5 * 1000 * 2 * 2 * 0.5;
+    EXPECT_NEAR(v[8], v[2] / q, 1e-6 * std::max(1.0, std::abs(v[2] / q)));
+    EXPECT_NEAR(v[9], v[4] / q, 1e-6 * std::max(1.0, std::abs(v[4] / q)));
+    ++rows;
+  }
+  const auto summary = nlohmann::json::parse(readFile((dir / "out" / "run.json").string()));
+  EXPECT_EQ(rows, summary["steps"]["global"].get<int>());
+  EXPECT_GT(rows, 5);
+  EXPECT_GT(lastTime, 0.0);
+
+  RunOptions r = o;
+  r.restartDir = o.outDir;
+  r.timeMax = 0.02;
+  ASSERT_EQ(runCommand(r), 0);
+  std::istringstream in2(readFile((dir / "out" / "forces.csv").string()));
+  std::getline(in2, line);
+  int rows2 = 0;
+  double t = -1;
+  while (std::getline(in2, line)) {
+    const double ti = std::stod(line.substr(0, line.find(',')));
+    EXPECT_GT(ti, t) << "times must increase across the restart";
+    t = ti;
+    ++rows2;
+  }
+  EXPECT_GT(rows2, rows);
+}

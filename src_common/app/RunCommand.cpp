@@ -56,6 +56,8 @@ struct RunContext {
     return n;
   }
   void writeSummary() {
+    report.openCreated = report.openRemoved = 0;
+    for (Subdomain* s : sds) report.openCreated += s->openCreated(), report.openRemoved += s->openRemoved();
     writeTextAtomically(opt.outDir + "/run.json",
                         runSummaryJson(c, g, solver.driver->state(), counts(), report).dump(2) + "\n");
   }

@@ -55,6 +55,7 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
                     {"rhop", e.rho}});
   ex["first"] = list;
   j["excluded"] = ex;
+  if (!c.inout.empty()) j["open_boundaries"] = {{"created", r.openCreated}, {"removed", r.openRemoved}};
   j["warnings"] = r.warnings;
   if (r.restartedFromStep >= 0) j["restarted_from_step"] = r.restartedFromStep;
   return j;
