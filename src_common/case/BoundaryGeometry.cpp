@@ -60,7 +60,8 @@ bool cylinderRadial(const GeoCommand& c, Real3 x, real tol, Real3& radial) {
 
 }  // namespace
 
-std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, std::vector<std::string>& warnings) {
+std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, real support,
+                                  std::vector<std::string>& warnings) {
   const real dp = def.dp, tol = real(0.01) * def.dp;
   std::vector<Shape> shapes;
   int pen = -1;  // boundary mk of the pen, -1 for fluid or void
@@ -90,7 +91,7 @@ std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, std
     }
   }
   // Surface of face-drawn walls per (mk, inward normal): dp/2 beyond the innermost layer.
-  std::map<std::pair<int, int>, real> surface;
+  std::map<std::pair<int, int>, real> surface, back;  // innermost and outermost layer
   for (std::size_t i = 0; i < nb; ++i) {
     if (owner[i] < 0) continue;
     const GeoCommand& c = *shapes[owner[i]].cmd;
@@ -100,7 +101,21 @@ std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, std
       const real v = sign * component(ps.pos[i], a);
       const auto it = surface.find(key);
       surface[key] = it == surface.end() ? v : std::max(it->second, v);
+      const auto jt = back.find(key);
+      back[key] = jt == back.end() ? v : std::min(jt->second, v);
     }
+  }
+  // A wall thinner than the kernel support leaves the fluid next to it with a truncated support:
+  // with mDBC that holds the fluid about a spacing off the wall.
+  static const char* const kFaceName[6] = {"left", "right", "front", "back", "bottom", "top"};
+  for (const auto& [key, inner] : surface) {
+    const int layers = static_cast<int>(std::lround((inner - back[key]) / dp)) + 1;
+    if (layers * dp < support - tol)
+      warnings.push_back("mDBC: the " + std::string(kFaceName[key.second]) + " wall of mkbound " +
+                         std::to_string(key.first) + " is " + std::to_string(layers) +
+                         " layers thick, less than the kernel support (" + std::to_string(support / dp).substr(0, 4) +
+                         " dp): the fluid will stand off it; draw " +
+                         std::to_string(static_cast<int>(std::ceil(support / dp - real(1e-6)))) + " layers");
   }
   std::vector<Real3> ghost(nb);
   std::size_t unexplained = 0;

@@ -17,8 +17,10 @@ namespace vrsph {
 /// (per mk and normal direction, so that several drawn layers share it) and of a solid box, and
 /// on the drawn radius of a cylinder or sphere. A particle on two or three faces (an edge or corner)
 /// is mirrored through the edge or corner. Particles no command explains (fillbox walls) get no
-/// ghost (they keep rho0); their number is reported in `warnings`.
-std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, std::vector<std::string>& warnings);
+/// ghost (they keep rho0); their number is reported in `warnings`, as is every face-drawn wall
+/// thinner than the kernel support.
+std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, real support,
+                                  std::vector<std::string>& warnings);
 
 /// The <inout> zones, from the fluid particles of each zone's mkfluid. Throws CaseError.
 std::vector<OpenZoneSpec> buildOpenZones(const CaseDef& def, const ParticleSet& ps, const SimParams& p);

@@ -494,7 +494,7 @@ std::uint64_t latticeNodeCount(const CaseDef& def) {
 GeneratedCase generateCase(const CaseDef& def) {
   if (!(def.dp > 0)) throw CaseError(def.definitionLoc, "dp must be > 0");
   GeneratedCase g = Generator(def).run();
-  if (def.params.boundary == BoundaryMethod::MDBC) g.particles.ghost = boundaryGhosts(def, g.particles, g.warnings);
+  if (def.params.boundary == BoundaryMethod::MDBC) g.particles.ghost = boundaryGhosts(def, g.particles, g.params.support, g.warnings);
   g.zones = buildOpenZones(def, g.particles, g.params);
   g.bodies = buildBodies(def, g.particles);
   return g;
