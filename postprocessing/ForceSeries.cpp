@@ -135,7 +135,6 @@ ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
   st.cdRms = rmsAboutMean(series.cd);
   st.clMean = mean(series.cl);
   st.clRms = rmsAboutMean(series.cl);
-  st.clAmplitude = halfPeakToPeak(series.time, series.cl);
   Psd psd;
   try {
     psd = welchPsd(series.time, series.cl, nseg);
@@ -143,6 +142,16 @@ ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
     throw InputError(std::string("PSD: ") + e.what());
   }
   st.stFrequency = peakFrequency(psd);
+  // Force noise of a particle method adds spurious extrema: take the peaks of Cl low-passed at
+  // three times its shedding frequency (the fundamental and its first harmonics kept).
+  if (st.stFrequency > 0.0) {
+    const UniformSeries u = lowPass(resampleUniform(series.time, series.cl), 3.0 * st.stFrequency);
+    std::vector<double> t(u.values.size());
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = u.t0 + static_cast<double>(i) * u.dt;
+    st.clAmplitude = halfPeakToPeak(t, u.values);
+  } else {
+    st.clAmplitude = halfPeakToPeak(series.time, series.cl);
+  }
   st.segmentLength = psd.segmentLength;
   st.segmentCount = psd.segmentCount;
   st.dt = psd.dt;

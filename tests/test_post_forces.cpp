@@ -68,6 +68,25 @@ TEST(PostForces, RecoversMeanAmplitudeAndStrouhal) {
   EXPECT_NEAR(st.clMean, 0.0, 1e-2);
 }
 
+// SPH forces carry high-frequency noise far larger than the step-to-step change of the shedding
+// signal: the amplitude must come from Cl's shedding content, not from every noisy extremum.
+TEST(PostForces, AmplitudeOfANoisySignal) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  ForceSeries s;
+  for (double t = 0; t < 60; t += 0.002) {
+    s.time.push_back(t);
+    s.cl.push_back(kClAmp * std::sin(2.0 * kPi * kF * t) + noise(rng));
+    s.cd.push_back(kCdMean);
+    s.fx.push_back(0), s.fy.push_back(0), s.fz.push_back(0);
+  }
+  const ForceStats st = computeStats(s, 1.0, 1.0, s.size() * 99 / 100);
+  std::printf("noisy Cl (noise rms %.2f of amplitude %.2f): cl_amplitude %.4f, raw half peak-to-peak %.4f, St %.4f\n",
+              0.05, kClAmp, st.clAmplitude, halfPeakToPeak(s.time, s.cl), *st.st);
+  EXPECT_NEAR(st.clAmplitude, kClAmp, 0.03 * kClAmp);  // 3%: the noise left below 3 f
+  EXPECT_NEAR(*st.st, kF, 0.01 * kF);
+}
+
 TEST(PostForces, TransientIsExcluded) {
   std::istringstream in(syntheticCsv());
   const ForceSeries all = readForcesCsv(in, "synthetic.csv", std::string("1"));
