@@ -4,6 +4,7 @@
 // the outer edge are removed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -74,4 +75,36 @@ TEST(OpenBoundary, RampedInflowReachesInletVelocity) {
   EXPECT_NEAR(double(s.sd().fluidCount()), double(n0), 0.03 * double(n0));
   EXPECT_GT(s.sd().openCreated(), 1000u);
   EXPECT_TRUE(s.sd().takeExcluded().empty());
+}
+
+// The same in 3D (tests/cases/channel3d.xml, periodic in y and z): zone3d buffers keep a uniform
+// stream uniform and replace, column for column, what leaves.
+TEST(OpenBoundary, UniformFlowStaysUniformIn3D) {
+  test::Sim s = test::makeSim("tests/cases/channel3d.xml", [](CaseDef& c) {
+    c.inout[0].velocityMode = 0;
+    c.inout[0].velTimes = {0};
+    c.inout[0].velValues = {1};
+    for (int mk = 0; mk < 3; ++mk) c.initials.velocities.push_back(VelocityInit{mk, Real3{1, 0, 0}, {}});
+  });
+  const std::size_t n0 = s.sd().fluidCount();
+  s.runTo(0.5);
+  double uMin = 1e9, uMax = -1e9, vMax = 0, rhoErr = 0;
+  const SnapshotData p = s.snap();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    uMin = std::min(uMin, double(p.vel[i].x)), uMax = std::max(uMax, double(p.vel[i].x));
+    vMax = std::max(vMax, std::hypot(double(p.vel[i].y), double(p.vel[i].z)));
+    rhoErr = std::max(rhoErr, std::abs(double(p.rho[i]) - 1));
+  }
+  std::printf("uniform 3D channel at t=0.5: u in [%.6f, %.6f], |v_yz| <= %.1e, |rho - 1| <= %.1e, created %llu "
+              "removed %llu\n",
+              uMin, uMax, vMax, rhoErr, static_cast<unsigned long long>(s.sd().openCreated()),
+              static_cast<unsigned long long>(s.sd().openRemoved()));
+  EXPECT_NEAR(uMin, 1.0, 1e-3);
+  EXPECT_NEAR(uMax, 1.0, 1e-3);
+  EXPECT_LT(vMax, 1e-3);
+  EXPECT_LT(rhoErr, 1e-3);
+  // Half a time unit moves the flow 10 dp: 10 layers of 12 x 12 particles in and out.
+  EXPECT_NEAR(double(s.sd().openCreated()), 1440.0, 144.0);
+  EXPECT_NEAR(double(s.sd().openRemoved()), 1440.0, 144.0);
+  EXPECT_LE(std::abs(double(s.sd().fluidCount()) - double(n0)), 144.0);  // within one layer
 }
