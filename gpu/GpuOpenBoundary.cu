@@ -4,6 +4,7 @@
 // the kept particles: the CPU's order and ids.
 #include <algorithm>
 
+#include "core/FeatureDispatch.h"
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuKernels.cuh"
 #include "gpu/GpuSubdomain.h"
@@ -87,11 +88,10 @@ void GpuSubdomain::updateBuffers() {
   g.cellStart = sort_.cellStart();
   g.pos = pos_.data();
   const ZoneTable t = tableOf(zones_);
-  if (opt_.kernel == KernelType::Wendland)
-    bufferStateKernel<KernelType::Wendland>
+  dispatchKernel(opt_.kernel, [&](auto kernelTag) {
+    bufferStateKernel<decltype(kernelTag)::value>
         <<<blocksFor(nf), kBlock>>>(t, g, p_, nf, rho_.data(), vel_.data(), zone_.data());
-  else
-    bufferStateKernel<KernelType::Cubic><<<blocksFor(nf), kBlock>>>(t, g, p_, nf, rho_.data(), vel_.data(), zone_.data());
+  });
   VRSPH_CUDA_LAUNCHED(bufferStateKernel);
 }
 

@@ -18,10 +18,18 @@ void dispatchValue(E v, ValueList<Vs...>, F&& f) {
   if (!found) throw std::logic_error("dispatchValue: option value not compiled in");
 }
 
+using KernelList = ValueList<KernelType::Wendland, KernelType::Cubic>;
+
+/// Calls f(std::integral_constant<KernelType, K>{}) for passes that depend on the kernel only.
+template <class F>
+void dispatchKernel(KernelType k, F&& f) {
+  dispatchValue(k, KernelList{}, f);
+}
+
 /// Calls f(Features<...>{}) for the given runtime options.
 template <class F>
 void dispatchFeatures(KernelType k, ViscoType v, DensityDiffusionType d, bool shift, F&& f) {
-  using KL = ValueList<KernelType::Wendland, KernelType::Cubic>;
+  using KL = KernelList;
   using VL = ValueList<ViscoType::None, ViscoType::Artificial, ViscoType::Laminar>;
   using DL = ValueList<DensityDiffusionType::None, DensityDiffusionType::Molteni,
                        DensityDiffusionType::Fourtakas, DensityDiffusionType::FourtakasFull>;

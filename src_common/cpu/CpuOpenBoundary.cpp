@@ -13,7 +13,7 @@ void CpuSubdomain::updateBuffers() {
   g.cellStart = sort_.cellStart().data();
   g.pos = pos_.data();
   const int nf = static_cast<int>(pos_.size());
-  const auto run = [&](auto kernelTag) {
+  dispatchKernel(opt_.kernel, [&](auto kernelTag) {
     constexpr KernelType K = decltype(kernelTag)::value;
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinLight)
     for (int i = 0; i < nf; ++i) {
@@ -21,11 +21,7 @@ void CpuSubdomain::updateBuffers() {
       openBufferState<K>(zones_[zone_[i] - 1], g, rho_.data(), vel_.data(), zone_.data(), p_, pos_[i], vel_[i],
                          rho_[i]);
     }
-  };
-  if (opt_.kernel == KernelType::Wendland)
-    run(std::integral_constant<KernelType, KernelType::Wendland>{});
-  else
-    run(std::integral_constant<KernelType, KernelType::Cubic>{});
+  });
 }
 
 void CpuSubdomain::applyZoneTransitions(double tEnd) {
