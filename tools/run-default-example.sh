@@ -1,11 +1,23 @@
 #!/usr/bin/env bash
-# Fresh machine to a result: dependencies, build, the 2D dam break run (particles generated
-# inside the run), VTK output for ParaView, and the surge front against Martin & Moyce as a
-# table and a plot. Output in out/dambreak2d/.
+# Fresh machine to a result: dependencies, build, and the default example, the reduced cylinder
+# at Re = 100 (examples/cylinder2d/cylinder2d_ci.xml; particles generated inside the run): VTK
+# output for ParaView, the drag and lift coefficients with the Strouhal number (vrsph-post),
+# their plots, and the wake centreline profile. Output in out/cylinder2d/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
-out=out/dambreak2d
-./build/vrsph run examples/dambreak2d/dambreak2d.xml -o "$out" --timemax 0.6
-/usr/bin/python3 postprocessing/dambreak_front.py "$out/diagnostics.csv" --width 0.2 --length 1.0 --out "$out"
-echo "ParaView: open $out/parts.pvd; summary: $out/run.json; front plot: $out/dambreak_front.png"
+out=out/cylinder2d
+post=build/postprocessing
+./build/vrsph run examples/cylinder2d/cylinder2d_ci.xml -o "$out"
+from=30  # the wake sheds from about t = 25; the run ends at t = 60
+# One PSD segment over the window (0.99 of the rows: the uniform resampling holds a few fewer).
+nseg=$(awk -F, -v t0="$from" 'NR > 1 && $1 >= t0 { n++ } END { print int(n * 0.99) }' "$out/forces.csv")
+"$post/vrsph-post" forces "$out/forces.csv" --from "$from" --length 1 --velocity 1 --nseg "$nseg" \
+  --json "$out/forces_stats.json" --psd "$out/cl_psd.csv"
+/usr/bin/python3 "$post/plot_forces.py" "$out/forces.csv" --labels "D/dx = 10" --from "$from" \
+  --psd "$out/cl_psd.csv" --length 1 --velocity 1 --fmax 0.6 --out "$out" --prefix cylinder
+"$post/vrsph-post" probes "$out/probes.csv" --from "$from" --csv "$out/wake.csv" >/dev/null
+/usr/bin/python3 "$post/plot_probes.py" "$out/wake.csv" --field vx vz --axis x --out "$out/wake.png"
+echo "ParaView: open $out/parts.pvd; coefficients: $out/forces_stats.json (St about 0.187, Cd about 1.57 at this"
+echo "resolution; reference St 0.165, Cd 1.35); plots: $out/cylinder_coefficients.png, $out/cylinder_cl_psd.png,"
+echo "$out/wake.png; summary: $out/run.json"
