@@ -81,7 +81,7 @@ __global__ void correctBoundKernel(int n, real dt, real rhoMin, real* __restrict
 
 GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptions& options,
                            const ParticleSet& particles)
-    : index_(index), p_(params), opt_(options), grid_(makeGridGeometry(params)) {
+    : index_(index), p_(withReciprocals(params)), opt_(options), grid_(makeGridGeometry(params)) {
   const DeviceInfo dev = queryDevice();
   if (!dev.usable) throw std::runtime_error("GPU backend: no usable CUDA device: " + dev.reason);
   VRSPH_CUDA_CHECK(cudaSetDevice(0));

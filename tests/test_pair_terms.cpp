@@ -37,7 +37,7 @@ SimParams makeParams() {
   p.nu = 1e-6;
   p.eta2 = 0.01 * p.h * p.h;
   p.ddtCoef = 2 * 0.1 * p.h * p.c0;
-  return p;
+  return withReciprocals(p);
 }
 
 PairSide side(const SimParams& p, Real3 vel, real rho) {
@@ -95,6 +95,7 @@ TEST(PairTerms, PressureMagnitude) {
   // The cubic kernel goes through the same code with its own gradient.
   SimParams pc = p;
   pc.kernelNorm = Kernel<KernelType::Cubic>::norm(3, p.h);
+  pc = withReciprocals(pc);
   FluidSums sc;
   fluidPair<FCubic, false>(pc, rab, norm2(rab), a, b, sc);
   const double facC = Kernel<KernelType::Cubic>::gradFactor(q, p.h, pc.kernelNorm);

@@ -373,6 +373,7 @@ void Generator::derive() {
                          : Kernel<KernelType::Cubic>::w(dp_ / h, p.kernelNorm);
   }
   p.eta2 = real(0.01) * h * h;
+  p = withReciprocals(p);
   p.ddtCoef = pr.densityDT == DensityDiffusionType::None ? 0 : 2 * pr.densityDTValue * h * p.c0;
   p.shiftA = pr.shifting == ShiftingMode::None ? 0 : std::abs(pr.shiftCoef);
   p.shiftTFS = pr.shiftTFS > 0 ? pr.shiftTFS : (dim == 2 ? real(1.5) : real(2.75));

@@ -14,7 +14,7 @@ namespace vrsph {
 
 CpuSubdomain::CpuSubdomain(int index, const SimParams& params, const SolverOptions& options,
                            const ParticleSet& particles)
-    : index_(index), p_(params), opt_(options), grid_(makeGridGeometry(params)) {
+    : index_(index), p_(withReciprocals(params)), opt_(options), grid_(makeGridGeometry(params)) {
   const std::size_t nb = particles.nBound;
   const std::size_t n = particles.size();
   bPos_.assign(particles.pos.begin(), particles.pos.begin() + nb);

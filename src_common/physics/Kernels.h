@@ -23,12 +23,13 @@ struct Kernel<KernelType::Wendland> {
     const real t2 = t * t;
     return aD * t2 * t2 * (2 * q + 1);
   }
-  /// dW/dr / r = -5 aD / h^2 (1 - q/2)^3
-  VRSPH_HD static real gradFactor(real q, real h, real aD) {
+  /// dW/dr / r = -5 aD / h^2 (1 - q/2)^3, with aDh2 = aD / h^2
+  VRSPH_HD static real gradFactor(real q, real aDh2) {
     if (q >= 2) return 0;
     const real t = 1 - real(0.5) * q;
-    return real(-5) * aD / (h * h) * t * t * t;
+    return real(-5) * aDh2 * t * t * t;
   }
+  VRSPH_HD static real gradFactor(real q, real h, real aD) { return gradFactor(q, aD / (h * h)); }
 };
 
 /// Cubic B-spline (Monaghan & Lattanzio).
@@ -44,12 +45,13 @@ struct Kernel<KernelType::Cubic> {
     const real t = 2 - q;
     return aD * real(0.25) * t * t * t;
   }
-  VRSPH_HD static real gradFactor(real q, real h, real aD) {
+  VRSPH_HD static real gradFactor(real q, real aDh2) {
     if (q >= 2) return 0;
-    if (q < 1) return aD / (h * h) * (real(-3) + real(2.25) * q);
+    if (q < 1) return aDh2 * (real(-3) + real(2.25) * q);
     const real t = 2 - q;
-    return real(-0.75) * aD * t * t / (h * h * q);
+    return real(-0.75) * aDh2 * t * t / q;
   }
+  VRSPH_HD static real gradFactor(real q, real h, real aD) { return gradFactor(q, aD / (h * h)); }
 };
 
 }  // namespace vrsph

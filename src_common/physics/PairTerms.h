@@ -37,25 +37,31 @@ template <class F, bool kBound>
 VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& a, const PairSide& b,
                         FluidSums& s) {
   const real r = std::sqrt(r2);
-  const real fac = Kernel<F::kernel>::gradFactor(r / p.h, p.h, p.kernelNorm);
+  const real fac = Kernel<F::kernel>::gradFactor(r * p.invH, p.gradNorm);
   const Real3 vab = a.vel - b.vel;
   const real vr = dot(vab, rab);
-  const real volB = b.mass / b.rho;
+  // Two divisions per pair, each worth ten FP64 instructions on a GPU: the other quotients
+  // (1 / rho_b, 1 / (r^2 + eta^2), 1 / (rho_a + rho_b)) are products of these.
+  const real rhoSum = a.rho + b.rho;
+  const real invRhoAB = 1 / (a.rho * b.rho);
+  const real invE = 1 / ((r2 + p.eta2) * rhoSum);  // 1 / ((r^2 + eta^2)(rho_a + rho_b))
+  const real volB = b.mass * (a.rho * invRhoAB);   // m_b / rho_b
+  const real invR2Eta = rhoSum * invE;             // 1 / (r^2 + eta^2)
 
   // Momentum: symmetric pressure gradient.
-  real acc = -b.mass * (a.press + b.press) / (a.rho * b.rho) * fac;
+  real acc = -b.mass * (a.press + b.press) * invRhoAB * fac;
 
-  s.viscDt = fmax(s.viscDt, fabs(p.h * vr / (r2 + p.eta2)));
+  s.viscDt = fmax(s.viscDt, fabs(p.h * vr * invR2Eta));
   const real viscFactor = kBound ? p.viscoBoundFactor : real(1);
   const Real3 vabVisc = kBound ? a.vel - b.viscVel : vab;
   if constexpr (F::visco == ViscoType::Artificial) {
+    // Monaghan: m_b alpha c0 mu / rho_ab grad W, mu = h v.r / (r^2 + eta^2), rho_ab = (rho_a + rho_b) / 2.
     const real vrVisc = dot(vabVisc, rab);
-    const real mu = p.h * vrVisc / (r2 + p.eta2);
-    if (vrVisc < 0) acc += b.mass * viscFactor * p.alpha * p.c0 * mu / (real(0.5) * (a.rho + b.rho)) * fac;
+    if (vrVisc < 0) acc += b.mass * viscFactor * p.alpha * p.c0 * (2 * p.h * vrVisc * invE) * fac;
   }
   s.ace += acc * rab;
-  if constexpr (F::visco == ViscoType::Laminar) {
-    const real lam = b.mass * viscFactor * 4 * p.nu * fac * r2 / ((a.rho + b.rho) * (r2 + p.eta2));
+  if constexpr (F::visco == ViscoType::Laminar) {  // Morris: 4 nu m_b r.grad W / ((rho_a + rho_b)(r^2 + eta^2))
+    const real lam = b.mass * viscFactor * 4 * p.nu * fac * r2 * invE;
     s.ace += lam * vabVisc;
   }
 
@@ -66,14 +72,14 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
   if constexpr (ddtHere) {
     real jump = a.rho - b.rho;
     if constexpr (F::ddt != DensityDiffusionType::Molteni) jump += hydrostaticDensityJump(p, rab);
-    drho += p.ddtCoef * jump * fac * r2 / (r2 + p.eta2) * volB;
+    drho += p.ddtCoef * jump * fac * r2 * invR2Eta * volB;
   }
   s.drho += drho;
 
   if constexpr (F::shifting) {
     real weight = kBound ? p.shiftBoundFactor : real(1);
     if (p.shiftR > 0) {  // PST: pairs closer than dp repel harder (anti-clumping); uniform per launch
-      const real x = Kernel<F::kernel>::w(r / p.h, p.kernelNorm) / p.shiftW0;
+      const real x = Kernel<F::kernel>::w(r * p.invH, p.kernelNorm) / p.shiftW0;
       weight *= 1 + p.shiftR * x * x * x * x;
     }
     s.gradC += (weight * volB * fac) * rab;
@@ -84,7 +90,7 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
 /// Continuity of a boundary particle a (DBC) from a fluid neighbour b.
 template <class F>
 VRSPH_HD real boundPairDrho(const SimParams& p, Real3 rab, real r2, const PairSide& a, const PairSide& b) {
-  const real fac = Kernel<F::kernel>::gradFactor(std::sqrt(r2) / p.h, p.h, p.kernelNorm);
+  const real fac = Kernel<F::kernel>::gradFactor(std::sqrt(r2) * p.invH, p.gradNorm);
   real drho = a.rho * (b.mass / b.rho) * dot(a.vel - b.vel, rab) * fac;
   if constexpr (F::ddt == DensityDiffusionType::FourtakasFull) {
     const real jump = a.rho - b.rho + hydrostaticDensityJump(p, rab);

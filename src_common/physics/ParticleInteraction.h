@@ -73,7 +73,7 @@ VRSPH_HD void interactBoundParticle(int a, const InteractionView& v, real* drhoO
     const PairSide sb{v.fluid.vel[b], v.fluid.rho[b], v.fluid.press[b], p.massFluid, v.fluid.vel[b]};
     drho += boundPairDrho<F>(p, rab, r2, sa, sb);
     if (noSlip) {
-      const real w = Kernel<F::kernel>::w(std::sqrt(r2) / p.h, p.kernelNorm) * p.massFluid / sb.rho;
+      const real w = Kernel<F::kernel>::w(std::sqrt(r2) * p.invH, p.kernelNorm) * p.massFluid / sb.rho;
       wsum += w;
       vsum += w * sb.vel;
     }

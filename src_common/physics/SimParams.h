@@ -11,6 +11,10 @@ struct SimParams {
   real h = 0;
   real support = 0;     // kernel support radius (2h)
   real kernelNorm = 0;  // aD of the kernel (dimension dependent)
+  // Set by withReciprocals: the pair loop multiplies by these where it would divide (a double
+  // division costs about ten FP64 instructions on a GPU).
+  real invH = 0;      // 1 / h
+  real gradNorm = 0;  // aD / h^2
   real rho0 = 1000;
   real gamma = 7;
   real B = 0;            // Tait coefficient rho0 c0^2 / gamma
@@ -37,5 +41,12 @@ struct SimParams {
   Real3 domainMin, domainMax;  // outside: excluded (periodic axes wrap instead)
   real rhopOutMin = 0, rhopOutMax = 0;
 };
+
+/// p with the reciprocals derived from h and kernelNorm (the solvers apply it to what they get).
+inline SimParams withReciprocals(SimParams p) {
+  p.invH = 1 / p.h;
+  p.gradNorm = p.kernelNorm / (p.h * p.h);
+  return p;
+}
 
 }  // namespace vrsph
