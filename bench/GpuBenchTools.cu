@@ -204,7 +204,7 @@ double timeInteraction(const Subdomain& sd, const SolverOptions& opt, int calls,
     DeviceArray<Real3> ace(static_cast<std::size_t>(nf)), gradC(opt.shifting ? nf : 0);
     DeviceArray<real> drho(static_cast<std::size_t>(nf)), viscDt(static_cast<std::size_t>(nf)),
         divR(opt.shifting ? nf : 0), bDrho(nb);
-    DeviceArray<StabilityCriteria> crit(static_cast<std::size_t>(nf));
+    DeviceArray<StabilityCriteria> crit(static_cast<std::size_t>(vrsph::gpu::blocksFor(nf)));
 
     vrsph::gpu::InteractionArgs a;
     InteractionView& v = a.view;

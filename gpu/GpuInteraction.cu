@@ -12,17 +12,6 @@ namespace vrsph::gpu {
 
 namespace {
 
-struct MaxCriteria {
-  __host__ __device__ StabilityCriteria operator()(const StabilityCriteria& a,
-                                                   const StabilityCriteria& b) const {
-    StabilityCriteria c;
-    c.aceMax = a.aceMax < b.aceMax ? b.aceMax : a.aceMax;  // std::max's choice, as the CPU reduction
-    c.viscDtMax = a.viscDtMax < b.viscDtMax ? b.viscDtMax : a.viscDtMax;
-    c.velMax = a.velMax < b.velMax ? b.velMax : a.velMax;
-    return c;
-  }
-};
-
 struct SumBodyTerms {
   __host__ __device__ BodyTerm operator()(const BodyTerm& a, const BodyTerm& b) const {
     return BodyTerm{a.force + b.force, a.moment + b.moment};
@@ -122,7 +111,7 @@ void GpuSubdomain::interact(Phase phase) {
   }
   a.boundDrho = bDrho_.data();
   a.boundViscVel = bViscVel_.data();
-  a.crit = critParticle_.data();
+  a.crit = critBlock_.data();
   a.nFluid = nf;
   a.nBound = static_cast<int>(bPos_.size());
   a.mdbcSlip = opt_.mdbcSlip;
@@ -139,13 +128,14 @@ void GpuSubdomain::interact(Phase phase) {
   }
   launch_(a);
   if (forcePhase && !opt_.bodies.empty()) sumBodyLoads();
-  if (nf > 0) {
+  if (nf > 0) {  // the fluid pass's per-block maxima, then the running maximum
+    const int nBlocks = blocksFor(nf);
     std::size_t bytes = 0;
-    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, critParticle_.data(), critStep_.data(), nf,
+    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, critBlock_.data(), critStep_.data(), nBlocks,
                                                MaxCriteria{}, StabilityCriteria{}));
     if (bytes > temp_.size()) temp_.resize(bytes);
-    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(temp_.data(), bytes, critParticle_.data(), critStep_.data(),
-                                               nf, MaxCriteria{}, StabilityCriteria{}));
+    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(temp_.data(), bytes, critBlock_.data(), critStep_.data(),
+                                               nBlocks, MaxCriteria{}, StabilityCriteria{}));
     mergeCriteriaKernel<<<1, 1>>>(crit_.data(), critStep_.data());
     VRSPH_CUDA_LAUNCHED(mergeCriteriaKernel);
   }

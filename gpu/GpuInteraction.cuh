@@ -2,6 +2,8 @@
 // (physics/ParticleInteraction.h) that the CPU's OpenMP loop calls. Included by the generated
 // GpuInteraction<Kernel><Visco>.cu files, which instantiate launchInteraction<F>.
 #pragma once
+#include <cub/block/block_reduce.cuh>
+
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuInteraction.h"
 #include "physics/BodyForce.h"
@@ -21,19 +23,30 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
   if (a < n) interactBoundParticle<F>(a, v, drho, viscVel);
 }
 
+/// Writes the block's maxima of the CPU's per-particle criteria to crit[blockIdx.x] (reduced over
+/// the blocks with CUB): one value per block instead of per particle. Every thread reaches the
+/// block reduction; those past n bring the identity (zeros: the criteria are >= 0).
 template <class F>
 __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
-    fluidInteractionKernel(InteractionView v, FluidDerivatives out, StabilityCriteria* __restrict__ crit,
-                           int n) {
+    fluidInteractionKernel(InteractionView v, FluidDerivatives out, const std::uint8_t* zone,
+                           StabilityCriteria* __restrict__ crit, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
-  if (a >= n) return;
-  interactFluidParticle<F>(a, v, out);
-  // The per-particle terms of the CPU's max-reduction, reduced afterwards with CUB.
+  // Read before the pair loop: the flag kept across it costs no spills, a read after it does (and
+  // so would __restrict__ on zone, which lets the compiler sink the read).
+  const bool buffer = a < n && zone && zone[a] != 0;
   StabilityCriteria c;
-  c.aceMax = norm(out.ace[a]);
-  c.viscDtMax = out.viscDt[a];
-  c.velMax = norm(v.fluid.vel[a]);
-  crit[a] = c;
+  if (a < n) {
+    interactFluidParticle<F>(a, v, out);
+    // A buffer particle's acceleration is zeroed afterwards (zeroBufferKernel): 0 enters the max.
+    c.aceMax = norm(out.ace[a]);
+    if (buffer) c.aceMax = 0;
+    c.viscDtMax = out.viscDt[a];
+    c.velMax = norm(v.fluid.vel[a]);
+  }
+  using BlockMax = cub::BlockReduce<StabilityCriteria, kBlock>;
+  __shared__ typename BlockMax::TempStorage temp;
+  const StabilityCriteria m = BlockMax(temp).Reduce(c, MaxCriteria{});
+  if (threadIdx.x == 0) crit[blockIdx.x] = m;
 }
 
 /// mDBC wall pass, then the wall's pressure from its new density (per particle, as the CPU's two
@@ -49,17 +62,15 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
   press[a] = momentumPressure(rho[a], p.rho0, p.B, p.gamma, p.pBackground);
 }
 
-/// Buffer particles move with their imposed or extrapolated velocity only; their zero
-/// acceleration is what enters the stability maximum, as on the CPU.
+/// Buffer particles move with their imposed or extrapolated velocity only (the fluid pass already
+/// took their zero acceleration into the stability maximum, as on the CPU).
 template <bool kShift>
-__global__ void zeroBufferKernel(const std::uint8_t* __restrict__ zone, FluidDerivatives out,
-                                 StabilityCriteria* __restrict__ crit, int n) {
+__global__ void zeroBufferKernel(const std::uint8_t* __restrict__ zone, FluidDerivatives out, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n || zone[a] == 0) return;
   out.ace[a] = Real3{};
   out.drho[a] = 0;
   if constexpr (kShift) out.gradC[a] = Real3{};
-  crit[a].aceMax = norm(out.ace[a]);
 }
 
 template <class F>
@@ -85,10 +96,10 @@ void launchInteraction(const InteractionArgs& a) {
     }
   }
   if (a.nFluid > 0) {
-    fluidInteractionKernel<F><<<blocksFor(a.nFluid), kBlock>>>(a.view, a.out, a.crit, a.nFluid);
+    fluidInteractionKernel<F><<<blocksFor(a.nFluid), kBlock>>>(a.view, a.out, a.zone, a.crit, a.nFluid);
     VRSPH_CUDA_LAUNCHED(fluidInteractionKernel);
     if (a.zone) {
-      zeroBufferKernel<F::shifting><<<blocksFor(a.nFluid), kBlock>>>(a.zone, a.out, a.crit, a.nFluid);
+      zeroBufferKernel<F::shifting><<<blocksFor(a.nFluid), kBlock>>>(a.zone, a.out, a.nFluid);
       VRSPH_CUDA_LAUNCHED(zeroBufferKernel);
     }
   }

@@ -16,19 +16,32 @@ struct BodyTerm {
   Real3 force, moment;
 };
 
+/// Componentwise max of two criteria with std::max's choice (the CPU's reduction): the block
+/// reduction of the fluid pass and the device reduction over its blocks.
+struct MaxCriteria {
+  VRSPH_HD StabilityCriteria operator()(const StabilityCriteria& a, const StabilityCriteria& b) const {
+    StabilityCriteria c;
+    c.aceMax = a.aceMax < b.aceMax ? b.aceMax : a.aceMax;
+    c.viscDtMax = a.viscDtMax < b.viscDtMax ? b.viscDtMax : a.viscDtMax;
+    c.velMax = a.velMax < b.velMax ? b.velMax : a.velMax;
+    return c;
+  }
+};
+
 /// Device pointers and sizes of one interaction (IP or IC).
 struct InteractionArgs {
   InteractionView view;               // device pointers, cell order
   FluidDerivatives out;               // fluid derivatives (device)
   real* boundDrho = nullptr;          // walls' d rho / dt (device)
   Real3* boundViscVel = nullptr;      // walls' no-slip velocity (device), read by the fluid pass
-  StabilityCriteria* crit = nullptr;  // per fluid particle: |a|, viscDt, |v| (device)
+  StabilityCriteria* crit = nullptr;  // per fluid block (blocksFor(nFluid)): max |a|, viscDt, |v| (device)
   int nFluid = 0, nBound = 0;
   // mDBC (mdbcSlip > 0): the wall pass takes density and viscous velocity from the ghost nodes.
   int mdbcSlip = 0;
   const Real3* ghost = nullptr;
   real *boundRho = nullptr, *boundPress = nullptr;  // written by the mDBC pass
-  // Open boundaries: buffer particles (zone != 0) get no derivatives. Null without zones.
+  // Open boundaries: buffer particles (zone != 0) get no derivatives and enter the criteria with
+  // |a| = 0. Null without zones.
   const std::uint8_t* zone = nullptr;
   // Body loads (force phase only): the terms of the boundary particles bodyIdx[0..nBodyTerms).
   const int* bodyIdx = nullptr;

@@ -188,7 +188,7 @@ void GpuSubdomain::sortFluid() {
   drho_.resize(n);
   viscDt_.resize(n);
   press_.resize(n);
-  critParticle_.resize(n);
+  critBlock_.resize(blocksFor(n));  // the fluid pass's per-block maxima
   if (opt_.integrator == Integrator::Symplectic) {
     pos0_.resize(n);
     vel0_.resize(n);
