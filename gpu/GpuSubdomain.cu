@@ -20,24 +20,23 @@ std::vector<T> slice(const std::vector<T>& a, std::size_t from, std::size_t to) 
   return std::vector<T>(a.begin() + from, a.begin() + to);
 }
 
-__global__ void predictSymplecticKernel(int n, real dt, Real3* __restrict__ pos, Real3* __restrict__ vel,
-                                        real* __restrict__ rho, Real3* __restrict__ pos0,
-                                        Real3* __restrict__ vel0, real* __restrict__ rho0,
-                                        const Real3* __restrict__ ace, const real* __restrict__ drho) {
+/// The predicted state goes to posP/velP/rhoP (the x^n buffers of the last step), which the caller
+/// then swaps in: x^n stays where it was read, no copy of the old state.
+__global__ void predictSymplecticKernel(int n, real dt, const Real3* __restrict__ pos,
+                                        const Real3* __restrict__ vel, const real* __restrict__ rho,
+                                        Real3* __restrict__ posP, Real3* __restrict__ velP,
+                                        real* __restrict__ rhoP, const Real3* __restrict__ ace,
+                                        const real* __restrict__ drho) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  pos0[i] = pos[i];
-  vel0[i] = vel[i];
-  rho0[i] = rho[i];
-  symplecticPredict(dt, pos0[i], vel0[i], rho0[i], ace[i], drho[i], pos[i], vel[i], rho[i]);
+  symplecticPredict(dt, pos[i], vel[i], rho[i], ace[i], drho[i], posP[i], velP[i], rhoP[i]);
 }
 
-__global__ void predictBoundSymplecticKernel(int n, real dt, real rhoMin, real* __restrict__ rho,
-                                             real* __restrict__ rho0, const real* __restrict__ drho) {
+/// As predictSymplecticKernel: the prediction goes to rhoP, swapped in by the caller.
+__global__ void predictBoundSymplecticKernel(int n, real dt, real rhoMin, const real* __restrict__ rho,
+                                             real* __restrict__ rhoP, const real* __restrict__ drho) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  rho0[i] = rho[i];
-  rho[i] = wallDensityPredict(dt, rho0[i], drho[i], rhoMin);
+  if (i < n) rhoP[i] = wallDensityPredict(dt, rho[i], drho[i], rhoMin);
 }
 
 __global__ void verletKernel(int n, real dt, bool euler, Real3* __restrict__ pos, Real3* __restrict__ vel,
@@ -205,16 +204,22 @@ void GpuSubdomain::predict(real dt) {
   const int nb = static_cast<int>(bPos_.size());
   const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
   if (opt_.integrator == Integrator::Symplectic) {
+    // Predict into the x^n arrays (sized at IP), then swap: pos0_ etc. hold x^n for COR and pos_
+    // etc. the prediction, with 144 B per fluid particle moved instead of 200 for a copy.
     if (nf > 0) {
       predictSymplecticKernel<<<blocksFor(nf), kBlock>>>(nf, dt, pos_.data(), vel_.data(), rho_.data(),
                                                          pos0_.data(), vel0_.data(), rho0_.data(),
                                                          ace_.data(), drho_.data());
       VRSPH_CUDA_LAUNCHED(predictSymplecticKernel);
+      pos_.swap(pos0_);
+      vel_.swap(vel0_);
+      rho_.swap(rho0_);
     }
     if (nb > 0 && opt_.mdbcSlip == 0) {  // mDBC walls take their density from the ghost nodes
       predictBoundSymplecticKernel<<<blocksFor(nb), kBlock>>>(nb, dt, rhoMinBound, bRho_.data(),
                                                               bRho0_.data(), bDrho_.data());
       VRSPH_CUDA_LAUNCHED(predictBoundSymplecticKernel);
+      bRho_.swap(bRho0_);
     }
     return;
   }

@@ -88,7 +88,9 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<Real3> bodyCenter_;
   DeviceArray<BodyTerm> bodyTerms_, bodySums_;
 
-  // Fluid particles, re-sorted by cell at every IP.
+  // Fluid particles, re-sorted by cell at every IP. Symplectic: PRE writes the prediction into
+  // pos0_/vel0_/rho0_ and swaps them with pos_/vel_/rho_, so from PRE to COR they hold x^n (the
+  // walls' bRho0_ likewise); no pointer to either outlives a phase.
   DeviceArray<Real3> pos_, vel_, pos0_, vel0_, ace_, velM1_;
   DeviceArray<real> rho_, rho0_, press_, drho_, viscDt_, rhoM1_;
   DeviceArray<Real3> gradC_;  // shifting only
