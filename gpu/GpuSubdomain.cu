@@ -7,6 +7,7 @@
 #include "core/GridGeometry.h"
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuDevice.h"
+#include "gpu/GpuExclusion.cuh"
 #include "gpu/GpuKernels.cuh"
 #include "gpu/GpuSubdomain.h"
 #include "physics/Integrator.h"
@@ -52,14 +53,16 @@ __global__ void verletBoundKernel(int n, real dt, bool euler, real rhoMin, real*
   if (i < n) wallDensityVerlet(dt, euler, drho[i], rhoMin, rho[i], rhoM1[i]);
 }
 
-/// crit is the device's running maximum (velMax scales the PST shifting coefficient).
+/// crit is the device's running maximum (velMax scales the PST shifting coefficient). With f.why
+/// set, the new state is flagged and wrapped here (the CPU's checks at the end of the step), so
+/// excludeAndWrap need not read it again.
 template <bool kShift>
 __global__ void correctKernel(int n, real dt, SimParams p, const StabilityCriteria* __restrict__ crit,
                               Real3* __restrict__ pos, Real3* __restrict__ vel, real* __restrict__ rho,
                               const Real3* __restrict__ pos0, const Real3* __restrict__ vel0,
                               const real* __restrict__ rho0, const Real3* __restrict__ ace,
                               const real* __restrict__ drho, const Real3* __restrict__ gradC,
-                              const real* __restrict__ divR) {
+                              const real* __restrict__ divR, FlagOut f) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   Real3 d;
@@ -67,7 +70,13 @@ __global__ void correctKernel(int n, real dt, SimParams p, const StabilityCriter
     const real D = shiftingCoefficient(p.shiftModel, p.shiftA, p.h, dt, vel[i], p.cfl, crit->velMax, p.c0);
     d = shiftingDisplacement(D, p.shiftCap, p.shiftTFS, gradC[i], divR[i]);
   }
-  symplecticCorrect(dt, pos0[i], vel0[i], rho0[i], ace[i], drho[i], d, pos[i], vel[i], rho[i]);
+  Real3 x, u;
+  real r = rho[i];
+  symplecticCorrect(dt, pos0[i], vel0[i], rho0[i], ace[i], drho[i], d, x, u, r);
+  if (f.why) flagParticle(i, p, true, x, u, r, f);
+  pos[i] = x;
+  vel[i] = u;
+  rho[i] = r;
 }
 
 __global__ void correctBoundKernel(int n, real dt, real rhoMin, real* __restrict__ rho,
@@ -249,15 +258,23 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   }
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
+  // Without open boundaries nothing changes the particles between the corrector and the flags:
+  // the corrector flags what it writes (zone transitions would move them, and use keep_/counts_).
+  const bool flagHere = zones_.empty() && nf > 0;
+  FlagOut f{};
+  if (flagHere) {
+    prepareFlags(nf);
+    f = FlagOut{why_.data(), keep_.data(), counts_.data()};
+  }
   if (nf > 0) {
     if (opt_.shifting) {
-      correctKernel<true><<<blocksFor(nf), kBlock>>>(nf, dt, p_, crit_.data(), pos_.data(), vel_.data(),
-                                                     rho_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
-                                                     ace_.data(), drho_.data(), gradC_.data(), divR_.data());
+      correctKernel<true><<<blocksFor(nf), kBlock>>>(
+          nf, dt, p_, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
+          rho0_.data(), ace_.data(), drho_.data(), gradC_.data(), divR_.data(), f);
     } else {
       correctKernel<false><<<blocksFor(nf), kBlock>>>(nf, dt, p_, crit_.data(), pos_.data(), vel_.data(),
                                                       rho_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
-                                                      ace_.data(), drho_.data(), nullptr, nullptr);
+                                                      ace_.data(), drho_.data(), nullptr, nullptr, f);
     }
     VRSPH_CUDA_LAUNCHED(correctKernel);
   }
@@ -268,7 +285,7 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   }
   ++stepCount_;
   if (!zones_.empty()) applyZoneTransitions(tEnd);
-  excludeAndWrap(tEnd, "symplectic corrector");
+  excludeAndWrap(tEnd, "symplectic corrector", flagHere);
 }
 
 }  // namespace vrsph::gpu

@@ -57,7 +57,10 @@ class GpuSubdomain : public Subdomain {
  private:
   void sortFluid();
   void computePressure();
-  void excludeAndWrap(double tEnd, const char* finiteCheck);
+  // Flags every fluid particle (exclusion, wrap, finiteness) unless flagged (done by the corrector
+  // after prepareFlags), then reports and removes the excluded ones.
+  void excludeAndWrap(double tEnd, const char* finiteCheck, bool flagged = false);
+  void prepareFlags(int nf);  // sizes why_/keep_/dst_, zeroes counts_
   [[noreturn]] void reportNonFinite(const char* where) const;
   void sortBoundary(bool applyOrder);
   void buildBodyIndex();

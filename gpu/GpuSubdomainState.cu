@@ -1,6 +1,7 @@
 // Exclusion, periodic wrap, the finiteness check, snapshots and checkpoint state of the GPU
-// backend. One pass flags every particle; only two counts come back to the host, and particle
-// data only when a particle leaves (rare) or the state is not finite.
+// backend. One pass flags every particle (the symplectic corrector itself without open
+// boundaries); only two counts come back to the host, and particle data only when a particle
+// leaves (rare) or the state is not finite.
 #include <cmath>
 #include <cub/device/device_scan.cuh>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "core/InstabilityError.h"
 #include "core/SnapshotAssembly.h"
 #include "gpu/GpuCheck.cuh"
+#include "gpu/GpuExclusion.cuh"
 #include "gpu/GpuKernels.cuh"
 #include "gpu/GpuSubdomain.h"
 #include "physics/Eos.h"
@@ -18,60 +20,33 @@ namespace vrsph::gpu {
 
 namespace {
 
-/// why[i]: -1 not finite, 0 kept, 1 position, 2 rhopmin, 3 rhopmax (the CPU's rules and order);
-/// counts[0] += non-finite, counts[1] += excluded. keep[i] = why[i] == 0.
+/// The flag pass (GpuExclusion.cuh); only wrapped positions are written back.
 __global__ void flagKernel(int n, SimParams p, bool checkFinite, Real3* __restrict__ pos,
-                           const Real3* __restrict__ vel, const real* __restrict__ rho, int* __restrict__ why,
-                           int* __restrict__ keep, int* __restrict__ counts) {
+                           const Real3* __restrict__ vel, const real* __restrict__ rho, FlagOut f) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   Real3 x = pos[i];
-  if (checkFinite) {
-    const Real3 v = vel[i];
-    const bool ok = isfinite(x.x) && isfinite(x.y) && isfinite(x.z) && isfinite(v.x) && isfinite(v.y) &&
-                    isfinite(v.z) && isfinite(rho[i]);
-    if (!ok) {
-      why[i] = -1;
-      keep[i] = 0;
-      atomicAdd(&counts[0], 1);
-      return;
-    }
-  }
-  int w = 0;
-  bool moved = false;
-  for (int d = 0; d < 3; ++d) {
-    const real lo = component(p.domainMin, d), hi = component(p.domainMax, d);
-    const real c = component(x, d);
-    if (p.periodic[d]) {
-      const real len = hi - lo;
-      if (c < lo || c >= hi) {
-        setComponent(x, d, c - len * floor((c - lo) / len));
-        moved = true;
-      }
-    } else if (c < lo || c > hi) {
-      w = 1;
-    }
-  }
-  if (moved) pos[i] = x;
-  if (!w && rho[i] < p.rhopOutMin) w = 2;
-  if (!w && rho[i] > p.rhopOutMax) w = 3;
-  why[i] = w;
-  keep[i] = w == 0;
-  if (w) atomicAdd(&counts[1], 1);
+  if (flagParticle(i, p, checkFinite, x, vel[i], rho[i], f)) pos[i] = x;
 }
 
 }  // namespace
 
-void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck) {
-  const int nf = static_cast<int>(pos_.size());
-  if (nf == 0) return;
+void GpuSubdomain::prepareFlags(int nf) {
   why_.resize(nf);
   keep_.resize(nf);
   dst_.resize(nf);
   counts_.zero();
-  flagKernel<<<blocksFor(nf), kBlock>>>(nf, p_, finiteCheck != nullptr, pos_.data(), vel_.data(), rho_.data(),
-                                        why_.data(), keep_.data(), counts_.data());
-  VRSPH_CUDA_LAUNCHED(flagKernel);
+}
+
+void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck, bool flagged) {
+  const int nf = static_cast<int>(pos_.size());
+  if (nf == 0) return;
+  if (!flagged) {
+    prepareFlags(nf);
+    flagKernel<<<blocksFor(nf), kBlock>>>(nf, p_, finiteCheck != nullptr, pos_.data(), vel_.data(),
+                                          rho_.data(), FlagOut{why_.data(), keep_.data(), counts_.data()});
+    VRSPH_CUDA_LAUNCHED(flagKernel);
+  }
   int counts[2] = {0, 0};
   copyDeviceToHost(counts, counts_.data(), sizeof counts);  // the one host round trip of COR
   if (counts[0] > 0) reportNonFinite(finiteCheck);

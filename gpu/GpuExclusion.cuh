@@ -1,0 +1,54 @@
+// The GPU backend's exclusion rule for one fluid particle: the CPU's finiteness check, then its
+// excludeAndWrap rules in its order. Called by the flag pass at COR and, without open boundaries,
+// by the symplectic corrector on the state it has just computed (saving a second read of it).
+#pragma once
+#include "physics/SimParams.h"
+
+namespace vrsph::gpu {
+
+/// Where the flags go: why[i] -1 not finite, 0 kept, 1 position, 2 rhopmin, 3 rhopmax;
+/// keep[i] = why[i] == 0; counts[0] += non-finite, counts[1] += excluded.
+struct FlagOut {
+  int* why;
+  int* keep;
+  int* counts;
+};
+
+/// Flags particle i of state (x, v, rho) and wraps x into the periodic directions (not when the
+/// state is not finite). Returns whether x changed.
+__device__ inline bool flagParticle(int i, const SimParams& p, bool checkFinite, Real3& x, const Real3& v,
+                                    real rho, const FlagOut& f) {
+  if (checkFinite) {
+    const bool ok = isfinite(x.x) && isfinite(x.y) && isfinite(x.z) && isfinite(v.x) && isfinite(v.y) &&
+                    isfinite(v.z) && isfinite(rho);
+    if (!ok) {
+      f.why[i] = -1;
+      f.keep[i] = 0;
+      atomicAdd(&f.counts[0], 1);
+      return false;
+    }
+  }
+  int w = 0;
+  bool moved = false;
+  for (int d = 0; d < 3; ++d) {
+    const real lo = component(p.domainMin, d), hi = component(p.domainMax, d);
+    const real c = component(x, d);
+    if (p.periodic[d]) {
+      const real len = hi - lo;
+      if (c < lo || c >= hi) {
+        setComponent(x, d, c - len * floor((c - lo) / len));
+        moved = true;
+      }
+    } else if (c < lo || c > hi) {
+      w = 1;
+    }
+  }
+  if (!w && rho < p.rhopOutMin) w = 2;
+  if (!w && rho > p.rhopOutMax) w = 3;
+  f.why[i] = w;
+  f.keep[i] = w == 0;
+  if (w) atomicAdd(&f.counts[1], 1);
+  return moved;
+}
+
+}  // namespace vrsph::gpu
