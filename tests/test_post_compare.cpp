@@ -49,8 +49,10 @@ double relDiff(double a, double b) {
 class PostCompare : public ::testing::Test {
  protected:
   void SetUp() override {
-    pathA_ = writeRun(kA, "vrsph_test_compare_a.csv");
-    pathB_ = writeRun(kB, "vrsph_test_compare_b.csv");
+    // Named after the test: ctest -j runs the tests of this fixture at the same time.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    pathA_ = writeRun(kA, "vrsph_test_compare_a_" + test + ".csv");
+    pathB_ = writeRun(kB, "vrsph_test_compare_b_" + test + ".csv");
   }
   void TearDown() override {
     std::filesystem::remove(pathA_);
