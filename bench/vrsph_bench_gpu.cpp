@@ -47,8 +47,8 @@ namespace g = bench::gpu;
 /// fluid-fluid pair in PairTerms.h fluidPair, per feature set: Wendland + laminar viscosity
 /// (taylorgreen2d, periodicbox3d) and Wendland + artificial viscosity + Fourtakas diffusion
 /// (dam breaks).
-constexpr double kBodyFlopsLaminar = 50;
-constexpr double kBodyFlopsDamBreak = 64;
+constexpr double kBodyFlopsLaminar = 52;  // 50 before the divisions became products (2026-12-15)
+constexpr double kBodyFlopsDamBreak = 68;  // 64 before
 /// FP64 operations per candidate of the neighbour loop (rab: 3, r2: 5) and candidates per pair
 /// inside the support: cells of half the support, rows and row ends beyond the support trimmed
 /// (GridView.h); a Monte Carlo over the position in the cell gives 21.6 of the 5x5 cells in 2D
