@@ -119,19 +119,18 @@ void CpuSubdomain::predict(real dt) {
   const int nb = static_cast<int>(bPos_.size());
   const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
   if (opt_.integrator == Integrator::Symplectic) {
+    // Predict into the x^n arrays of the last step, then swap (as the GPU backend): pos0_ etc.
+    // hold x^n for COR and pos_ etc. the prediction, without copying x^n first.
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
-    for (int i = 0; i < nf; ++i) {
-      pos0_[i] = pos_[i];
-      vel0_[i] = vel_[i];
-      rho0_[i] = rho_[i];
-      symplecticPredict(dt, pos0_[i], vel0_[i], rho0_[i], ace_[i], drho_[i], pos_[i], vel_[i], rho_[i]);
-    }
+    for (int i = 0; i < nf; ++i)
+      symplecticPredict(dt, pos_[i], vel_[i], rho_[i], ace_[i], drho_[i], pos0_[i], vel0_[i], rho0_[i]);
+    pos_.swap(pos0_);
+    vel_.swap(vel0_);
+    rho_.swap(rho0_);
     if (opt_.mdbcSlip > 0) return;  // mDBC walls take their density from the ghost nodes
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
-    for (int i = 0; i < nb; ++i) {
-      bRho0_[i] = bRho_[i];
-      bRho_[i] = wallDensityPredict(dt, bRho0_[i], bDrho_[i], rhoMinBound);
-    }
+    for (int i = 0; i < nb; ++i) bRho0_[i] = wallDensityPredict(dt, bRho_[i], bDrho_[i], rhoMinBound);
+    bRho_.swap(bRho0_);
     return;
   }
   // Euler on the first step (no t^{n-1} yet: a leapfrog from v^0 would be first order) and every VerletSteps.
