@@ -18,6 +18,6 @@ nseg=$(awk -F, -v t0="$from" 'NR > 1 && $1 >= t0 { n++ } END { print int(n * 0.9
   --psd "$out/cl_psd.csv" --length 1 --velocity 1 --fmax 0.6 --out "$out" --prefix cylinder
 "$post/vrsph-post" probes "$out/probes.csv" --from "$from" --csv "$out/wake.csv" >/dev/null
 /usr/bin/python3 "$post/plot_probes.py" "$out/wake.csv" --field vx vz --axis x --out "$out/wake.png"
-echo "ParaView: open $out/parts.pvd; coefficients: $out/forces_stats.json (St about 0.187, Cd about 1.57 at this"
+echo "ParaView: open $out/parts.pvd; coefficients: $out/forces_stats.json (St about 0.187, Cd about 1.56 at this"
 echo "resolution; reference St 0.165, Cd 1.35); plots: $out/cylinder_coefficients.png, $out/cylinder_cl_psd.png,"
 echo "$out/wake.png; summary: $out/run.json"
