@@ -1,4 +1,5 @@
 #include <cub/device/device_radix_sort.cuh>
+#include <stdexcept>
 
 #include "gpu/GpuCellSort.h"
 #include "gpu/GpuCheck.cuh"
@@ -7,12 +8,14 @@ namespace vrsph::gpu {
 
 namespace {
 
-__global__ void cellKeysKernel(GridView grid, const Real3* __restrict__ pos, int n, int* __restrict__ cell,
-                               int* __restrict__ index) {
+__global__ void cellKeysKernel(GridView grid, const Real3* __restrict__ pos, int n, int* __restrict__ cell) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  cell[i] = grid.cellOf(pos[i]);
-  index[i] = i;
+  if (i < n) cell[i] = grid.cellOf(pos[i]);
+}
+
+__global__ void iotaKernel(int n, int* __restrict__ index) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) index[i] = i;
 }
 
 /// cellStart[c] = first sorted position whose cell is >= c (lower bound), c = 0..ncell.
@@ -40,16 +43,34 @@ int keyBits(int ncell) {
 
 }  // namespace
 
-void GpuCellSort::build(const GridView& grid, const Real3* pos, int n) {
-  const int ncell = grid.cellCount();
+int* GpuCellSort::keysFor(int n) {
   cell_.resize(n);
+  return cell_.data();
+}
+
+void GpuCellSort::build(const GridView& grid, const Real3* pos, int n) {
+  keysFor(n);
+  if (n > 0) {
+    cellKeysKernel<<<blocksFor(n), kBlock>>>(grid, pos, n, cell_.data());
+    VRSPH_CUDA_LAUNCHED(cellKeysKernel);
+  }
+  buildFromKeys(grid, n);
+}
+
+void GpuCellSort::buildFromKeys(const GridView& grid, int n) {
+  const int ncell = grid.cellCount();
+  if (static_cast<int>(cell_.size()) != n) throw std::logic_error("GpuCellSort: keys of another size");
   cellSorted_.resize(n);
-  index_.resize(n);
   perm_.resize(n);
   cellStart_.resize(ncell + 1);
+  if (static_cast<int>(index_.size()) != n) {  // the sort's input values 0..n-1: the sort leaves them
+    index_.resize(n);
+    if (n > 0) {
+      iotaKernel<<<blocksFor(n), kBlock>>>(n, index_.data());
+      VRSPH_CUDA_LAUNCHED(iotaKernel);
+    }
+  }
   if (n > 0) {
-    cellKeysKernel<<<blocksFor(n), kBlock>>>(grid, pos, n, cell_.data(), index_.data());
-    VRSPH_CUDA_LAUNCHED(cellKeysKernel);
     std::size_t bytes = 0;
     const int bits = keyBits(ncell);
     VRSPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, bytes, cell_.data(), cellSorted_.data(),

@@ -14,6 +14,10 @@ class GpuCellSort {
   /// Computes the cell of each of the n device positions, the stable permutation and cellStart
   /// (ncell + 1 entries, on the device).
   void build(const GridView& grid, const Real3* pos, int n);
+  /// Sizes the key array for n particles and returns it (device), for a kernel that already has
+  /// the positions in registers to write grid.cellOf(x) there; buildFromKeys then sorts them.
+  int* keysFor(int n);
+  void buildFromKeys(const GridView& grid, int n);
 
   const int* cellStart() const { return cellStart_.data(); }
   const int* permutation() const { return perm_.data(); }

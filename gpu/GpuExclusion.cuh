@@ -7,7 +7,8 @@
 namespace vrsph::gpu {
 
 /// Where the flags go: why[i] -1 not finite, 0 kept, 1 position, 2 rhopmin, 3 rhopmax;
-/// keep[i] = why[i] == 0; counts[0] += non-finite, counts[1] += excluded.
+/// keep[i] = why[i] == 0; counts[0] += non-finite, counts[1] += excluded. why and keep null:
+/// counts only (the corrector's pass, which saves writing 8 B per particle on every step).
 struct FlagOut {
   int* why;
   int* keep;
@@ -22,8 +23,7 @@ __device__ inline bool flagParticle(int i, const SimParams& p, bool checkFinite,
     const bool ok = isfinite(x.x) && isfinite(x.y) && isfinite(x.z) && isfinite(v.x) && isfinite(v.y) &&
                     isfinite(v.z) && isfinite(rho);
     if (!ok) {
-      f.why[i] = -1;
-      f.keep[i] = 0;
+      if (f.why) f.why[i] = -1, f.keep[i] = 0;
       atomicAdd(&f.counts[0], 1);
       return false;
     }
@@ -45,8 +45,7 @@ __device__ inline bool flagParticle(int i, const SimParams& p, bool checkFinite,
   }
   if (!w && rho < p.rhopOutMin) w = 2;
   if (!w && rho > p.rhopOutMax) w = 3;
-  f.why[i] = w;
-  f.keep[i] = w == 0;
+  if (f.why) f.why[i] = w, f.keep[i] = w == 0;
   if (w) atomicAdd(&f.counts[1], 1);
   return moved;
 }

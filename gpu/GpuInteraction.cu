@@ -5,8 +5,8 @@
 
 #include "core/FeatureDispatch.h"
 #include "gpu/GpuCheck.cuh"
+#include "gpu/GpuKernels.cuh"
 #include "gpu/GpuSubdomain.h"
-#include "physics/Eos.h"
 
 namespace vrsph::gpu {
 
@@ -23,10 +23,9 @@ __global__ void mergeCriteriaKernel(StabilityCriteria* crit, const StabilityCrit
   *crit = MaxCriteria{}(*crit, *step);
 }
 
-__global__ void pressureKernel(int n, const real* __restrict__ rho, real* __restrict__ press, real rho0,
-                               real B, real gamma, real pBackground) {
+__global__ void pressureKernel(int n, const real* __restrict__ rho, PressureOut out) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < n) press[i] = momentumPressure(rho[i], rho0, B, gamma, pBackground);
+  if (i < n) out.write(i, rho[i]);
 }
 
 __global__ void pairCountKernel(InteractionView v, int n, unsigned long long* counter) {
@@ -82,14 +81,13 @@ InteractionView GpuSubdomain::view() const {
 void GpuSubdomain::computePressure() {
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
-  if (nf > 0) {
-    pressureKernel<<<blocksFor(nf), kBlock>>>(nf, rho_.data(), press_.data(), p_.rho0, p_.B, p_.gamma,
-                                              p_.pBackground);
+  if (nf > 0 && !fluidPressFresh_) {
+    pressureKernel<<<blocksFor(nf), kBlock>>>(nf, rho_.data(), pressureOut(p_, press_.data()));
     VRSPH_CUDA_LAUNCHED(pressureKernel);
   }
+  fluidPressFresh_ = false;  // the next interaction's density is not this one's
   if (nb > 0) {
-    pressureKernel<<<blocksFor(nb), kBlock>>>(nb, bRho_.data(), bPress_.data(), p_.rho0, p_.B, p_.gamma,
-                                              p_.pBackground);
+    pressureKernel<<<blocksFor(nb), kBlock>>>(nb, bRho_.data(), pressureOut(p_, bPress_.data()));
     VRSPH_CUDA_LAUNCHED(pressureKernel);
   }
 }
@@ -161,7 +159,8 @@ void GpuSubdomain::sumBodyLoads() {
   std::vector<BodyTerm> sums(nBody);
   copyDeviceToHost(sums.data(), bodySums_.data(), nBody * sizeof(BodyTerm));
   loads_.resize(nBody);
-  for (std::size_t k = 0; k < nBody; ++k) loads_[k] = BodyLoad{opt_.bodies[k].mk, 0, sums[k].force, sums[k].moment};
+  for (std::size_t k = 0; k < nBody; ++k)
+    loads_[k] = BodyLoad{opt_.bodies[k].mk, 0, sums[k].force, sums[k].moment};
 }
 
 StabilityCriteria GpuSubdomain::criteria() const {

@@ -1,10 +1,27 @@
 // Small generic kernels of the GPU backend: gather by a permutation, order-keeping compaction and
-// appending.
+// appending; the pressure write that kernels which compute a density can fuse in.
 #pragma once
 #include "gpu/DeviceArray.h"
 #include "gpu/GpuCheck.cuh"
+#include "physics/Eos.h"
+#include "physics/SimParams.h"
 
 namespace vrsph::gpu {
+
+/// Where a kernel that has just computed a density writes its momentum pressure (saves a pass
+/// that reads the density again). press null: the pressure is left to a later pass.
+struct PressureOut {
+  real* press = nullptr;
+  real rho0 = 0, B = 0, gamma = 0, pBackground = 0;
+
+  __device__ void write(int i, real rho) const {
+    if (press) press[i] = momentumPressure(rho, rho0, B, gamma, pBackground);
+  }
+};
+
+inline PressureOut pressureOut(const SimParams& p, real* press) {
+  return PressureOut{press, p.rho0, p.B, p.gamma, p.pBackground};
+}
 
 template <class T>
 __global__ void gatherKernel(int n, const int* __restrict__ perm, const T* __restrict__ in,

@@ -1,6 +1,7 @@
 // Construction, the per-step sort and the integrator phases (PRE, COR) of the GPU backend. The
 // per-particle updates call physics/Integrator.h, as the CPU backend does.
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -27,10 +28,47 @@ __global__ void predictSymplecticKernel(int n, real dt, const Real3* __restrict_
                                         const Real3* __restrict__ vel, const real* __restrict__ rho,
                                         Real3* __restrict__ posP, Real3* __restrict__ velP,
                                         real* __restrict__ rhoP, const Real3* __restrict__ ace,
-                                        const real* __restrict__ drho) {
+                                        const real* __restrict__ drho, PressureOut press) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  symplecticPredict(dt, pos[i], vel[i], rho[i], ace[i], drho[i], posP[i], velP[i], rhoP[i]);
+  Real3 x, u;
+  real r;
+  symplecticPredict(dt, pos[i], vel[i], rho[i], ace[i], drho[i], x, u, r);
+  posP[i] = x;
+  velP[i] = u;
+  rhoP[i] = r;
+  press.write(i, r);  // the pressure IC needs, without reading rhoP again
+}
+
+/// The fluid state reordered by perm in one pass (perm read once); the pressure of the reordered
+/// density too when press is set (without open boundaries: their buffers change rho after this).
+struct FluidGather {
+  const int* perm;
+  const Real3 *pos, *vel;
+  const real* rho;
+  const std::int32_t* mk;  // null when every fluid particle has the same mk (nothing to reorder)
+  const std::uint32_t* id;
+  const std::uint8_t* zone;  // null without open boundaries
+  Real3 *posOut, *velOut;
+  real* rhoOut;
+  std::int32_t* mkOut;
+  std::uint32_t* idOut;
+  std::uint8_t* zoneOut;
+  PressureOut press;
+};
+
+__global__ void gatherFluidKernel(int n, FluidGather g) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const int j = g.perm[i];
+  g.posOut[i] = g.pos[j];
+  g.velOut[i] = g.vel[j];
+  const real r = g.rho[j];
+  g.rhoOut[i] = r;
+  if (g.mk) g.mkOut[i] = g.mk[j];
+  g.idOut[i] = g.id[j];
+  if (g.zone) g.zoneOut[i] = g.zone[j];
+  g.press.write(i, r);
 }
 
 /// As predictSymplecticKernel: the prediction goes to rhoP, swapped in by the caller.
@@ -53,16 +91,18 @@ __global__ void verletBoundKernel(int n, real dt, bool euler, real rhoMin, real*
   if (i < n) wallDensityVerlet(dt, euler, drho[i], rhoMin, rho[i], rhoM1[i]);
 }
 
-/// crit is the device's running maximum (velMax scales the PST shifting coefficient). With f.why
-/// set, the new state is flagged and wrapped here (the CPU's checks at the end of the step), so
-/// excludeAndWrap need not read it again.
+/// crit is the device's running maximum (velMax scales the PST shifting coefficient).
+/// With f.counts set, the new state is flagged and wrapped here (the CPU's checks at the end of
+/// the step), so excludeAndWrap need not read it again; with cell set, the cell of the wrapped
+/// position goes there too, so the next sort need not read the positions.
 template <bool kShift>
 __global__ void correctKernel(int n, real dt, SimParams p, const StabilityCriteria* __restrict__ crit,
                               Real3* __restrict__ pos, Real3* __restrict__ vel, real* __restrict__ rho,
                               const Real3* __restrict__ pos0, const Real3* __restrict__ vel0,
                               const real* __restrict__ rho0, const Real3* __restrict__ ace,
                               const real* __restrict__ drho, const Real3* __restrict__ gradC,
-                              const real* __restrict__ divR, FlagOut f) {
+                              const real* __restrict__ divR, FlagOut f, GridView grid,
+                              int* __restrict__ cell) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   Real3 d;
@@ -73,7 +113,8 @@ __global__ void correctKernel(int n, real dt, SimParams p, const StabilityCriter
   Real3 x, u;
   real r = rho[i];
   symplecticCorrect(dt, pos0[i], vel0[i], rho0[i], ace[i], drho[i], d, x, u, r);
-  if (f.why) flagParticle(i, p, true, x, u, r, f);
+  if (f.counts) flagParticle(i, p, true, x, u, r, f);
+  if (cell) cell[i] = grid.cellOf(x);  // unused when a particle is excluded (the sort reads pos then)
   pos[i] = x;
   vel[i] = u;
   rho[i] = r;
@@ -113,7 +154,8 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
   id_.upload(slice(particles.id, nb, n));
   p_.shiftBoundFactor = opt_.shiftWithBound ? 1 : 0;
   if (opt_.mdbcSlip > 0) {
-    if (particles.ghost.size() != nb) throw std::invalid_argument("mDBC needs a ghost offset per boundary particle");
+    if (particles.ghost.size() != nb)
+      throw std::invalid_argument("mDBC needs a ghost offset per boundary particle");
     bGhost_.upload(particles.ghost);
   }
 
@@ -128,6 +170,7 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
     zone_.upload(zone);
   }
   for (std::uint32_t id : particles.id) nextId_ = std::max(nextId_, id + 1);
+  mkUniform_ = uniformFluidMk(particles.mk.begin() + nb, particles.mk.end());
   bPress_.resize(nb);
   bDrho_.resize(nb);
   bDrho_.zero();
@@ -179,14 +222,45 @@ void GpuSubdomain::buildBodyIndex() {
 
 void GpuSubdomain::sortFluid() {
   const int n = static_cast<int>(pos_.size());
-  sort_.build(grid_, pos_.data(), n);
+  if (keysReady_)
+    sort_.buildFromKeys(grid_, n);
+  else
+    sort_.build(grid_, pos_.data(), n);
+  keysReady_ = false;
   const int* perm = sort_.permutation();
-  gather(perm, n, pos_, scratch3_);
-  gather(perm, n, vel_, scratch3_);
-  gather(perm, n, rho_, scratchR_);
-  gather(perm, n, mk_, scratchI_);
-  gather(perm, n, id_, scratchU_);
-  if (!zone_.empty()) gather(perm, n, zone_, scratchZ_);
+  press_.resize(n);
+  scratch3_.resize(n);
+  scratchV_.resize(n);
+  scratchR_.resize(n);
+  scratchI_.resize(mkUniform_ ? 0 : n);
+  scratchU_.resize(n);
+  scratchZ_.resize(zone_.size());
+  if (n > 0) {
+    const bool zones = !zone_.empty();
+    const FluidGather g{perm,
+                        pos_.data(),
+                        vel_.data(),
+                        rho_.data(),
+                        mkUniform_ ? nullptr : mk_.data(),
+                        id_.data(),
+                        zones ? zone_.data() : nullptr,
+                        scratch3_.data(),
+                        scratchV_.data(),
+                        scratchR_.data(),
+                        scratchI_.data(),
+                        scratchU_.data(),
+                        scratchZ_.data(),
+                        pressureOut(p_, zones ? nullptr : press_.data())};
+    gatherFluidKernel<<<blocksFor(n), kBlock>>>(n, g);
+    VRSPH_CUDA_LAUNCHED(gatherFluidKernel);
+    fluidPressFresh_ = !zones;
+  }
+  pos_.swap(scratch3_);
+  vel_.swap(scratchV_);
+  rho_.swap(scratchR_);
+  if (!mkUniform_) mk_.swap(scratchI_);
+  id_.swap(scratchU_);
+  zone_.swap(scratchZ_);
   if (opt_.integrator == Integrator::Verlet) {
     gather(perm, n, velM1_, scratch3_);
     gather(perm, n, rhoM1_, scratchR_);
@@ -195,7 +269,6 @@ void GpuSubdomain::sortFluid() {
   ace_.resize(n);
   drho_.resize(n);
   viscDt_.resize(n);
-  press_.resize(n);
   critBlock_.resize(blocksFor(n));  // the fluid pass's per-block maxima
   if (opt_.integrator == Integrator::Symplectic) {
     pos0_.resize(n);
@@ -216,10 +289,11 @@ void GpuSubdomain::predict(real dt) {
     // Predict into the x^n arrays (sized at IP), then swap: pos0_ etc. hold x^n for COR and pos_
     // etc. the prediction, with 144 B per fluid particle moved instead of 200 for a copy.
     if (nf > 0) {
-      predictSymplecticKernel<<<blocksFor(nf), kBlock>>>(nf, dt, pos_.data(), vel_.data(), rho_.data(),
-                                                         pos0_.data(), vel0_.data(), rho0_.data(),
-                                                         ace_.data(), drho_.data());
+      predictSymplecticKernel<<<blocksFor(nf), kBlock>>>(
+          nf, dt, pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
+          ace_.data(), drho_.data(), pressureOut(p_, press_.data()));
       VRSPH_CUDA_LAUNCHED(predictSymplecticKernel);
+      fluidPressFresh_ = true;
       pos_.swap(pos0_);
       vel_.swap(vel0_);
       rho_.swap(rho0_);
@@ -260,21 +334,25 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   const int nb = static_cast<int>(bPos_.size());
   // Without open boundaries nothing changes the particles between the corrector and the flags:
   // the corrector flags what it writes (zone transitions would move them, and use keep_/counts_).
+  // It only counts (the flags are written when there is something to report) and writes the next
+  // sort's cell keys.
   const bool flagHere = zones_.empty() && nf > 0;
   FlagOut f{};
+  int* keys = nullptr;
   if (flagHere) {
     prepareFlags(nf);
-    f = FlagOut{why_.data(), keep_.data(), counts_.data()};
+    f = FlagOut{nullptr, nullptr, counts_.data()};
+    keys = sort_.keysFor(nf);
   }
   if (nf > 0) {
     if (opt_.shifting) {
       correctKernel<true><<<blocksFor(nf), kBlock>>>(
           nf, dt, p_, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
-          rho0_.data(), ace_.data(), drho_.data(), gradC_.data(), divR_.data(), f);
+          rho0_.data(), ace_.data(), drho_.data(), gradC_.data(), divR_.data(), f, grid_, keys);
     } else {
-      correctKernel<false><<<blocksFor(nf), kBlock>>>(nf, dt, p_, crit_.data(), pos_.data(), vel_.data(),
-                                                      rho_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
-                                                      ace_.data(), drho_.data(), nullptr, nullptr, f);
+      correctKernel<false><<<blocksFor(nf), kBlock>>>(
+          nf, dt, p_, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
+          rho0_.data(), ace_.data(), drho_.data(), nullptr, nullptr, f, grid_, keys);
     }
     VRSPH_CUDA_LAUNCHED(correctKernel);
   }
@@ -285,6 +363,7 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   }
   ++stepCount_;
   if (!zones_.empty()) applyZoneTransitions(tEnd);
+  keysReady_ = flagHere;  // excludeAndWrap clears it when it removes particles
   excludeAndWrap(tEnd, "symplectic corrector", flagHere);
 }
 

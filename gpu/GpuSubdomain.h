@@ -6,7 +6,9 @@
 // to and from the host, so writers and checkpoints are those of the CPU backend.
 // Plain C++ header (no CUDA types): the app includes it without nvcc.
 #pragma once
+#include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "case/ParticleSet.h"
@@ -56,7 +58,7 @@ class GpuSubdomain : public Subdomain {
 
  private:
   void sortFluid();
-  void computePressure();
+  void computePressure();  // the fluid's unless fluidPressFresh_, the walls'; clears the flag
   // Flags every fluid particle (exclusion, wrap, finiteness) unless flagged (done by the corrector
   // after prepareFlags), then reports and removes the excluded ones.
   void excludeAndWrap(double tEnd, const char* finiteCheck, bool flagged = false);
@@ -103,7 +105,7 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<std::uint8_t> zone_;  // open boundaries: 0 fluid, k buffer of zone k (empty without)
   std::vector<OpenZone> zones_;
   GpuCellSort sort_;
-  DeviceArray<Real3> scratch3_;
+  DeviceArray<Real3> scratch3_, scratchV_;
   DeviceArray<real> scratchR_;
   DeviceArray<std::int32_t> scratchI_;
   DeviceArray<std::uint32_t> scratchU_;
@@ -135,6 +137,17 @@ class GpuSubdomain : public Subdomain {
   std::uint64_t created_ = 0, removed_ = 0;
   std::int64_t stepCount_ = 0;
   bool countPairs_ = false, pairsCounted_ = false;
+  // press_ already holds the pressure of rho_ (written by the IP gather or the predictor);
+  // sort_'s keys already hold the cells of pos_ (written by the corrector; cleared when the
+  // fluid set changes after it).
+  bool fluidPressFresh_ = false, keysReady_ = false;
+  // Every fluid particle has the same mk and none is created (no open boundaries): the sort
+  // leaves mk_ as it is.
+  bool mkUniform_ = false;
+  template <class It>
+  bool uniformFluidMk(It from, It to) const {
+    return zones_.empty() && opt_.zones.empty() && std::adjacent_find(from, to, std::not_equal_to<>()) == to;
+  }
   std::uint64_t excludedCount_ = 0;
   std::vector<ExcludedParticle> excluded_;
 };

@@ -41,14 +41,17 @@ void GpuSubdomain::prepareFlags(int nf) {
 void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck, bool flagged) {
   const int nf = static_cast<int>(pos_.size());
   if (nf == 0) return;
-  if (!flagged) {
-    prepareFlags(nf);
-    flagKernel<<<blocksFor(nf), kBlock>>>(nf, p_, finiteCheck != nullptr, pos_.data(), vel_.data(),
-                                          rho_.data(), FlagOut{why_.data(), keep_.data(), counts_.data()});
-    VRSPH_CUDA_LAUNCHED(flagKernel);
-  }
   int counts[2] = {0, 0};
-  copyDeviceToHost(counts, counts_.data(), sizeof counts);  // the one host round trip of COR
+  if (flagged) {  // the corrector counted, and wrapped; the flags only when there is something to report
+    copyDeviceToHost(counts, counts_.data(), sizeof counts);  // the one host round trip of COR
+    if (counts[0] == 0 && counts[1] == 0) return;
+  }
+  // Flags of the wrapped state are those of the state before the wrap, so this pass may follow it.
+  prepareFlags(nf);
+  flagKernel<<<blocksFor(nf), kBlock>>>(nf, p_, finiteCheck != nullptr, pos_.data(), vel_.data(), rho_.data(),
+                                        FlagOut{why_.data(), keep_.data(), counts_.data()});
+  VRSPH_CUDA_LAUNCHED(flagKernel);
+  copyDeviceToHost(counts, counts_.data(), sizeof counts);
   if (counts[0] > 0) reportNonFinite(finiteCheck);
   const int nOut = counts[1];
   if (nOut == 0) return;
@@ -70,6 +73,7 @@ void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck, bool fla
 }
 
 void GpuSubdomain::compactFluid(int nf, int kept) {
+  keysReady_ = false;  // the corrector's keys are those of the particles before
   exclusiveSum(keep_.data(), dst_.data(), nf);
   compact(keep_.data(), dst_.data(), nf, kept, pos_, scratch3_);
   compact(keep_.data(), dst_.data(), nf, kept, vel_, scratch3_);
@@ -158,12 +162,14 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   bViscVel_.copyFrom(bVel_);
   split(s.rho, bRho_, rho_);
   split(s.mk, bMk_, mk_);
+  mkUniform_ = uniformFluidMk(s.mk.begin() + nb, s.mk.end());
   split(s.id, bId_, id_);
   if (opt_.integrator == Integrator::Verlet) {
     velM1_.upload(st.velM1);
     split(st.rhoM1, bRhoM1_, rhoM1_);
   }
   stepCount_ = st.stepCount;
+  fluidPressFresh_ = keysReady_ = false;
   copyHostToDevice(crit_.data(), &st.criteria, sizeof st.criteria);
   excludedCount_ = st.excludedCount;
   if (st.zone.size() != (zones_.empty() ? 0 : pos_.size()))

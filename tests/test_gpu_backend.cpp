@@ -197,6 +197,15 @@ std::vector<CaseSpec> cases() {
        },
        100},
       {"ChannelInout", kChannelXml, [](CaseDef&) {}, kChannelSteps},
+      // RhopOutMax just above the hydrostatic density at the bottom: particles are excluded as
+      // the column presses down, so the GPU's rare path (flags written, compaction, cell keys
+      // recomputed) runs; ExclusionCase checks that it does.
+      {"DamBreakExcluded", "examples/dambreak2d/dambreak2d.xml",
+       [](CaseDef& c) {
+         coarse(c, 0.02);
+         c.params.rhopOutMax = real(1.002) * c.constants.rho0;
+       },
+       100},
   };
 }
 
@@ -283,6 +292,19 @@ std::string caseName(const ::testing::TestParamInfo<CaseSpec>& i) {
 }
 
 }  // namespace
+
+// CPU only: the exclusion case does exclude particles, and leaves most of them.
+TEST(ExclusionCase, ExcludesSomeParticlesOnTheCpu) {
+  const CaseSpec& spec = caseNamed("DamBreakExcluded");
+  Prepared p = prepare(spec);
+  Solver cpu = makeCpuSolver(p.c, p.g);
+  const std::size_t n0 = cpu.subdomains[0]->fluidCount();
+  const Outcome o = advance(cpu, spec.steps);
+  std::printf("DamBreakExcluded: %zu of %zu fluid particles excluded in %d steps\n", o.excluded.size(), n0,
+              spec.steps);
+  EXPECT_GE(o.excluded.size(), 3u);
+  EXPECT_GT(cpu.subdomains[0]->fluidCount(), n0 / 2);
+}
 
 // CPU only: how far a one-ulp change of the start grows in N steps (the scale kTol must clear).
 TEST(RoundingGrowth, OneUlpStartStaysFarBelowTheGpuTolerance) {
@@ -373,7 +395,8 @@ double loadDivergence(const std::vector<BodyLoad>& a, const std::vector<BodyLoad
     if (a[k].mk != b[k].mk || a[k].time != b[k].time) return 1e300;
     const double f = norm(a[k].force);
     d = std::max(d, double(norm(a[k].force - b[k].force)) / std::max(f, 1e-300));
-    d = std::max(d, double(norm(a[k].moment - b[k].moment)) / std::max({double(norm(a[k].moment)), f * size, 1e-300}));
+    d = std::max(
+        d, double(norm(a[k].moment - b[k].moment)) / std::max({double(norm(a[k].moment)), f * size, 1e-300}));
   }
   return d;
 }
@@ -392,14 +415,14 @@ class GpuVsCpuFeature : public ::testing::Test {
 // walls with Verlet: summed at IP) agree at every step.
 TEST_F(GpuVsCpuFeature, SameBodyLoadsEveryStep) {
   const CaseSpec verletDamBreak{"DamBreakVerletBody", "examples/dambreak2d/dambreak2d.xml",
-                          [](CaseDef& c) {
-                            coarse(c, 0.02);
-                            c.params.stepAlgorithm = StepAlgorithm::Verlet;
-                            BodyDef b;
-                            b.mkBound = 0;
-                            c.bodies.push_back(b);
-                          },
-                          100};
+                                [](CaseDef& c) {
+                                  coarse(c, 0.02);
+                                  c.params.stepAlgorithm = StepAlgorithm::Verlet;
+                                  BodyDef b;
+                                  b.mkBound = 0;
+                                  c.bodies.push_back(b);
+                                },
+                                100};
   for (const CaseSpec* spec : {&caseNamed("ChannelInout"), &verletDamBreak}) {
     Prepared p = prepare(*spec);
     ASSERT_FALSE(p.g.bodies.empty()) << spec->name;
@@ -414,8 +437,8 @@ TEST_F(GpuVsCpuFeature, SameBodyLoadsEveryStep) {
       worst = std::max(worst, loadDivergence(lc, lg, p.g.params));
     }
     const BodyLoad last = cpu.subdomains[0]->bodyLoads().front();
-    std::printf("%s: %d steps, body mk %d, F = (%.4e, %.4e, %.4e): GPU - CPU load %.2e relative\n", spec->name,
-                spec->steps, last.mk, last.force.x, last.force.y, last.force.z, worst);
+    std::printf("%s: %d steps, body mk %d, F = (%.4e, %.4e, %.4e): GPU - CPU load %.2e relative\n",
+                spec->name, spec->steps, last.mk, last.force.x, last.force.y, last.force.z, worst);
     EXPECT_GT(norm(last.force), 0) << spec->name;
     EXPECT_LT(worst, 1e-9) << spec->name;
   }
