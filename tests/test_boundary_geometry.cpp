@@ -1,5 +1,6 @@
 // mDBC ghost nodes from the drawing commands (case/BoundaryGeometry.cpp): mirror images across the
-// wall surface, dp/2 beyond the innermost layer of face-drawn walls, on the radius of a cylinder;
+// wall surface, dp/2 beyond the innermost layer of face-drawn walls and beyond the outermost layer
+// of a solid box's wetted sides, on the radius of a cylinder;
 // the warning for walls thinner than the kernel support; and the same ghosts from a geometry file
 // of that surface (<normals><geometryfile>, case/GeometryFileNormals.cpp) in 2D and 3D.
 #include <gtest/gtest.h>
@@ -271,4 +272,26 @@ TEST(BoundaryGeometry, AnotherWallOfTheSameMkFacingTheSameWayStaysOut) {
   EXPECT_NEAR(ghostAt(g, 0.2, 0).z, 0.01, e);
   EXPECT_NEAR(ghostAt(g, 1.2, 0).x, 0.0, e);  // bottom of the second box
   EXPECT_NEAR(ghostAt(g, 1.2, 0).z, 0.01, e);
+}
+
+// Solid boxes: the surface is dp/2 beyond the outermost particle layer, whether the lattice puts
+// the particles on the drawn faces (DualSPHysics' habit) or half a spacing inside them (the
+// Poiseuille example: walls below z = 0 and above z = L, particles at -dp/2, -3dp/2, ...).
+TEST(BoundaryGeometry, SolidBoxesMirrorHalfASpacingBeyondTheirOutermostLayer) {
+  CaseDef c = readCaseXml(std::string(VRSPH_SOURCE_DIR) + "/examples/poiseuille2d/poiseuille2d.xml");
+  c.params.boundary = BoundaryMethod::MDBC;
+  const real dp = c.dp, L = real(1e-3), e = real(1e-12);
+  const GeneratedCase offset = generateCase(c);
+  const real x = 0;  // the lattice column on the box's left end: periodic in x, so no wall there
+  EXPECT_NEAR(ghostAt(offset, x, -dp / 2).z, dp, e);          // mirrored across z = 0
+  EXPECT_NEAR(ghostAt(offset, x, -3 * dp / 2).z, 3 * dp, e);  // the same surface
+  EXPECT_NEAR(ghostAt(offset, x, L + dp / 2).z, -dp, e);      // top wall, across z = L
+  EXPECT_NEAR(ghostAt(offset, x, -dp / 2).x, 0, e);
+  EXPECT_NEAR(ghostAt(offset, 10 * dp, -dp / 2).z, dp, e);
+
+  // The lattice moved by dp/2: the bottom wall's top layer now lies on its drawn face z = 0.
+  c.pointMin.z += dp / 2;
+  const GeneratedCase onFace = generateCase(c);
+  EXPECT_NEAR(ghostAt(onFace, x, 0).z, dp, e);  // surface at z = dp/2
+  EXPECT_NEAR(ghostAt(onFace, x, -dp).z, 3 * dp, e);
 }

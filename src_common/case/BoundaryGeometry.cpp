@@ -1,6 +1,7 @@
 #include "case/BoundaryGeometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -60,6 +61,51 @@ bool cylinderRadial(const GeoCommand& c, Real3 x, real tol, Real3& radial) {
   const real t = dot(d, u);
   radial = d - t * u;
   return t >= -tol && t <= len + tol && norm(radial) <= c.radius + tol;
+}
+
+/// A solid box's outermost particle layers (low and high side of each axis; its surface is dp/2
+/// beyond them, wherever the lattice puts the particles relative to the drawn faces: on them, as in
+/// DualSPHysics, or half a spacing inside) and which of its sides the fluid wets. A side with no
+/// fluid within the support beyond it (a wall's back, the end of a box across a periodic axis) is
+/// no surface: mirroring through it would put the ghost where there is no fluid.
+struct SolidBlock {
+  std::array<real, 6> extent;
+  std::array<bool, 6> wet{};
+};
+
+std::map<int, SolidBlock> solidBlocks(const CaseDef& def, const ParticleSet& ps,
+                                      const std::vector<Shape>& shapes, const std::vector<int>& owner,
+                                      real support) {
+  constexpr real kBig = std::numeric_limits<real>::max();
+  std::map<int, SolidBlock> out;
+  for (std::size_t i = 0; i < ps.nBound; ++i) {
+    if (owner[i] < 0) continue;
+    const GeoCommand& c = *shapes[owner[i]].cmd;
+    if (c.kind != GeoCommandKind::DrawBox || !(c.faces & kFaceSolid)) continue;
+    auto [it, fresh] = out.try_emplace(owner[i], SolidBlock{{kBig, -kBig, kBig, -kBig, kBig, -kBig}});
+    for (int a = 0; a < 3; ++a) {
+      it->second.extent[2 * a] = std::min(it->second.extent[2 * a], component(ps.pos[i], a));
+      it->second.extent[2 * a + 1] = std::max(it->second.extent[2 * a + 1], component(ps.pos[i], a));
+    }
+  }
+  const real half = def.dp / 2;
+  for (auto& [s, b] : out) {
+    for (std::size_t j = ps.nBound; j < ps.size(); ++j) {
+      const Real3 x = ps.pos[j];
+      int outside = -1, count = 0;  // the one side of the block the particle is beyond
+      for (int a = 0; a < 3; ++a) {
+        if (def.dim == 2 && a == 1) continue;
+        const real v = component(x, a);
+        if (v < b.extent[2 * a] - half) outside = 2 * a, ++count;
+        if (v > b.extent[2 * a + 1] + half) outside = 2 * a + 1, ++count;
+      }
+      if (count != 1 || def.params.periodic[outside / 2]) continue;
+      const real gap = outside % 2 ? component(x, outside / 2) - b.extent[outside]
+                                   : b.extent[outside] - component(x, outside / 2);
+      if (gap <= support + half) b.wet[outside] = true;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -123,6 +169,7 @@ std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, rea
                          " dp): the fluid will stand off it; draw " +
                          std::to_string(static_cast<int>(std::ceil(support / dp - real(1e-6)))) + " layers");
   }
+  const std::map<int, SolidBlock> solids = solidBlocks(def, ps, shapes, owner, support);
   std::vector<Real3> ghost(nb);
   std::vector<char> explained(nb, 0);
   for (std::size_t i = 0; i < nb; ++i) {
@@ -151,15 +198,15 @@ std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, rea
         }
       }
     } else if (c.kind == GeoCommandKind::DrawBox) {  // solid block: outward, through the nearest faces
-      const Real3 hi = c.point + c.size;
+      const SolidBlock& b = solids.at(owner[i]);
       real dmin = std::numeric_limits<real>::max();
-      real d[6];
-      for (int a = 0; a < 3; ++a) {
-        d[2 * a] = component(x, a) - component(c.point, a);
-        d[2 * a + 1] = component(hi, a) - component(x, a);
-        if (def.dim == 2 && a == 1) d[2 * a] = d[2 * a + 1] = std::numeric_limits<real>::max();
-        dmin = std::min({dmin, d[2 * a], d[2 * a + 1]});
+      real d[6];  // to the outermost layer on each wetted side
+      for (int f = 0; f < 6; ++f) {
+        d[f] = f % 2 ? b.extent[f] - component(x, f / 2) : component(x, f / 2) - b.extent[f];
+        if (!b.wet[f]) d[f] = std::numeric_limits<real>::max();
+        dmin = std::min(dmin, d[f]);
       }
+      if (dmin == std::numeric_limits<real>::max()) continue;  // no fluid at any side: unexplained
       for (int f = 0; f < 6; ++f)
         if (d[f] <= dmin + tol) off += 2 * (d[f] + dp / 2) * axisUnit(f / 2, f % 2 ? real(1) : real(-1));
     } else {  // cylinder or sphere: radially, across the drawn radius

@@ -14,7 +14,8 @@ namespace vrsph {
 
 /// Offset from each boundary particle to its ghost node, the mirror of the particle across the
 /// wall surface. The surface lies dp/2 beyond the innermost particle layer of a face-drawn box
-/// (per mk and normal direction, so that several drawn layers share it) and of a solid box, and
+/// (per mk and normal direction, so that several drawn layers share it), dp/2 beyond a solid box's
+/// outermost particle layer on each side the fluid wets (through the nearest such side), and
 /// on the drawn radius of a cylinder or sphere. A face-drawn wall's particle behind the surfaces of
 /// two or three drawn faces (near an edge or corner) is mirrored through that edge or corner, its
 /// closest surface point. With <normals><geometryfile>, the file's surface decides instead wherever
