@@ -3,4 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
-ctest --test-dir build --output-on-failure -j1 --timeout 900
+# Per-test limit: the reduced cylinder takes about 6 minutes on a usual 2-core runner, and took 20
+# on a 2-core machine 3.6x slower (2026-12-16); a hang still ends.
+ctest --test-dir build --output-on-failure -j1 --timeout 1800
