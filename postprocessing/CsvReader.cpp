@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -88,7 +89,10 @@ double CsvReader::number(std::size_t column, bool allowNan) const {
   errno = 0;
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  const bool whole = end == text.c_str() + text.size() && errno != ERANGE;
+  // ERANGE also flags an underflow to a subnormal or zero (a solver may print -1.9e-309): that is
+  // a number; an overflow is not.
+  const bool overflow = errno == ERANGE && std::fabs(value) > DBL_MIN;
+  const bool whole = end == text.c_str() + text.size() && !overflow;
   if (whole && (std::isfinite(value) || (allowNan && std::isnan(value)))) return value;
   malformed(column);
 }

@@ -165,6 +165,17 @@ TEST(PostProbes, MalformedValuesNameTheLine) {
   }
 }
 
+TEST(PostProbes, SubnormalValuesAreNumbersAndOverflowIsNot) {
+  const std::string header = "time,probe,index,x,y,z,vx,vy,vz,p,rho,shepard\n";
+  std::istringstream in(header + "0,a,0,0,0,0,1,1,-1.89378801e-309,1,1,1\n1,a,0,0,0,0,3,1,1e-320,1,1,1\n");
+  const ProbeSeries series = readProbesCsv(in, "probes.csv");
+  const std::vector<ProbePointStats> stats = computeProbeStats(series, 0);
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_EQ(stats[0].samples, 2u);
+  std::istringstream big(header + "0,a,0,0,0,0,1,1,1e999,1,1,1\n");
+  EXPECT_THROW(readProbesCsv(big, "probes.csv"), InputError);
+}
+
 TEST(PostProbes, ReadsFileAndReportsMissingFile) {
   const auto path = std::filesystem::temp_directory_path() / "vrsph_test_post_probes.csv";
   {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Flow past a circular cylinder in 2D (x-z plane) at Re = U D / nu = 100: D/dx = 40, 8 D upstream, 20 D downstream, lateral period 16 D (periodic in z).
+<!-- Flow past a circular cylinder in 2D (x-z plane) at Re = U D / nu = 100: D/dx = 40, 16 D upstream, 20 D downstream, lateral period 20 D (periodic in z).
      Written by make_case.py from cylinder2d_ci.xml. D = 1, U = 1, rho0 = 1, nu = 0.01. -->
 <case>
   <casedef>
@@ -23,8 +23,8 @@
     <mkconfig boundcount="240" fluidcount="9" />
     <geometry>
       <definition dp="0.025">
-        <pointmin x="-8.1" y="0" z="-8" />
-        <pointmax x="20.1" y="0" z="8" comment="z: the period is pointmax - pointmin" />
+        <pointmin x="-16.1" y="0" z="-10" />
+        <pointmax x="20.1" y="0" z="10" comment="z: the period is pointmax - pointmin" />
       </definition>
       <commands>
         <mainlist>
@@ -32,20 +32,20 @@
           <setmkfluid mk="0" />
           <drawbox>
             <boxfill>solid</boxfill>
-            <point x="-8" y="0" z="-8" />
-            <size x="27.9875" y="0" z="15.9875" />
+            <point x="-16" y="0" z="-10" />
+            <size x="35.9875" y="0" z="19.9875" />
           </drawbox>
-          <setmkfluid mk="1" comment="inlet buffer: 4 layers left of x = -8" />
+          <setmkfluid mk="1" comment="inlet buffer: 4 layers left of x = -16" />
           <drawbox>
             <boxfill>solid</boxfill>
-            <point x="-8.1" y="0" z="-8" />
-            <size x="0.0875" y="0" z="15.9875" />
+            <point x="-16.1" y="0" z="-10" />
+            <size x="0.0875" y="0" z="19.9875" />
           </drawbox>
           <setmkfluid mk="2" comment="outlet buffer: 4 layers right of x = 20" />
           <drawbox>
             <boxfill>solid</boxfill>
-            <point x="20" y="0" z="-8" />
-            <size x="0.0875" y="0" z="15.9875" />
+            <point x="20" y="0" z="-10" />
+            <size x="0.0875" y="0" z="19.9875" />
           </drawbox>
           <setmkbound mk="10" comment="the cylinder, D = 1, a little off the lattice's symmetry line" />
           <drawcylinder radius="0.5">
@@ -70,15 +70,10 @@
           </imposevelocity>
           <imposerhop mode="0" pressure="0" />
         </zone2d>
-        <zone2d nonreflecting="true" comment="outlet: far field u = U, p = 0 through the incoming characteristic">
+        <zone2d comment="outlet: velocity extrapolated from the fluid, p = 0 imposed">
           <particles mkfluid="2" direction="left" />
           <layers value="4" />
-          <imposevelocity mode="1" comment="velocity along the zone's direction (into the fluid): -U">
-            <velocitytimes>
-              <timevalue time="0" v="0" />
-              <timevalue time="3" v="-1" />
-            </velocitytimes>
-          </imposevelocity>
+          <imposevelocity mode="2" />
           <imposerhop mode="0" pressure="0" />
         </zone2d>
       </inout>

@@ -2,7 +2,11 @@
 """Writes a 2D cylinder case at Re = 100 from cylinder2d_ci.xml with another resolution and
 domain: D/dx, upstream and downstream lengths and the lateral period, in diameters (D = 1).
 
-    make_case.py --ddx 40 --upstream 8 --downstream 20 --lateral 16 --tmax 100 > cyl40.xml
+    make_case.py --ddx 40 --upstream 16 --downstream 20 --lateral 20 --tmax 100 > cyl40.xml
+
+The defaults (16 D upstream, 20 D downstream, a 20 D lateral period, the pressure outlet) are
+those of cylinder2d_re100.xml. With 8 D upstream and the far-field outlet of the reduced case, St
+was about 1.7% higher at D/dx = 20 and 30 (docs/results/cylinder-re100.md).
 """
 import argparse
 import os
@@ -10,17 +14,26 @@ import re
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("--ddx", type=int, required=True, help="particles per diameter D/dx")
-ap.add_argument("--upstream", type=float, default=8.0)
+ap.add_argument("--upstream", type=float, default=16.0)
 ap.add_argument("--downstream", type=float, default=20.0)
-ap.add_argument("--lateral", type=float, default=16.0, help="lateral period (blockage 1/lateral)")
+ap.add_argument("--lateral", type=float, default=20.0, help="lateral period (blockage 1/lateral)")
 ap.add_argument("--tmax", type=float, default=100.0)
 ap.add_argument("--timeout", type=float, default=1.0)
 ap.add_argument("--probe-interval", type=float, default=0.1,
                 help="interval of the wake probe line (each sample copies every particle to the host on the GPU)")
+ap.add_argument("--outlet", choices=["farfield", "pressure"], default="pressure",
+                help="pressure: velocity extrapolated, p = 0 imposed (default); farfield: the reduced case's "
+                     "non-reflecting u = U, p = 0")
+ap.add_argument("--coefh", type=float, default=None, help="h = coefh sqrt(2) dp (default that of cylinder2d_ci.xml)")
+ap.add_argument("--c0", type=float, default=None, help="speed of sound (default that of cylinder2d_ci.xml)")
+ap.add_argument("--flow-probes", action="store_true",
+                help="two more probe lines: across the inflow at x = -up/2, and beside the cylinder at x = 0")
 a = ap.parse_args()
 
 dp = 1.0 / a.ddx
-layers = 4
+import math
+# Buffer layers: at least the kernel support 2 h = 2 coefh sqrt(2) dp (4 for the default 1.2).
+layers = max(4, math.ceil(2 * (a.coefh or 1.2) * math.sqrt(2) - 1e-9))
 up, down, half = a.upstream, a.downstream, a.lateral / 2
 src = open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "cylinder2d_ci.xml")).read()
 head = (f"<!-- Flow past a circular cylinder in 2D (x-z plane) at Re = U D / nu = 100: D/dx = {a.ddx}, "
@@ -38,12 +51,33 @@ s = s.replace('<point x="-4.4" y="0" z="-4" />\n            <size x="0.35" y="0"
               f'<point x="{f(-up - layers * dp)}" y="0" z="{f(-half)}" />\n            <size x="{f((layers - 0.5) * dp)}" y="0" z="{zsize}" />')
 s = s.replace('<point x="10" y="0" z="-4" />\n            <size x="0.35" y="0" z="7.95" />',
               f'<point x="{f(down)}" y="0" z="{f(-half)}" />\n            <size x="{f((layers - 0.5) * dp)}" y="0" z="{zsize}" />')
-s = s.replace("4 layers left of x = -4", f"4 layers left of x = {f(-up)}").replace("4 layers right of x = 10", f"4 layers right of x = {f(down)}")
+s = s.replace("4 layers left of x = -4", f"{layers} layers left of x = {f(-up)}").replace("4 layers right of x = 10", f"{layers} layers right of x = {f(down)}")
+s = s.replace('<layers value="4" />', f'<layers value="{layers}" />')
 off = 0.3 * dp
 s = s.replace('z="0.03"', f'z="{f(off)}"').replace('z1="0.03"', f'z1="{f(off)}"').replace('z2="0.03"', f'z2="{f(off)}"')
 s = s.replace('x2="9.6"', f'x2="{f(down - 0.5)}"').replace('points="91"', f'points="{int(round((down - 1.1) * 10)) + 1}"')
 s = s.replace('<parameter key="TimeMax" value="60" />', f'<parameter key="TimeMax" value="{a.tmax:g}" />')
 s = s.replace('<parameter key="TimeOut" value="1" />', f'<parameter key="TimeOut" value="{a.timeout:g}" />')
 s = s.replace('<probes interval="0.1">', f'<probes interval="{a.probe_interval:g}">')
+if a.outlet == "pressure":
+    old = s[s.index('<zone2d nonreflecting="true" comment="outlet'):]
+    old = old[:old.index("</zone2d>") + len("</zone2d>")]
+    s = s.replace(old, f"""<zone2d comment="outlet: velocity extrapolated from the fluid, p = 0 imposed">
+          <particles mkfluid="2" direction="left" />
+          <layers value="{layers}" />
+          <imposevelocity mode="2" />
+          <imposerhop mode="0" pressure="0" />
+        </zone2d>""")
+if a.coefh is not None:
+    s = s.replace('<coefh value="1.2" />', f'<coefh value="{a.coefh:g}" />')
+if a.c0 is not None:
+    s = s.replace('<speedsound value="15" auto="false"', f'<speedsound value="{a.c0:g}" auto="false"')
+if a.flow_probes:
+    wake = s[s.index('<line name="wake"'):]
+    wake = wake[:wake.index("/>") + 2]
+    xi = -up / 2
+    s = s.replace(wake, wake + f"""
+        <line name="inflow" x1="{f(xi)}" y1="0" z1="{f(-half + dp)}" x2="{f(xi)}" y2="0" z2="{f(half - dp)}" points="{int(round(a.lateral * 5))}" />
+        <line name="side" x1="0" y1="0" z1="{f(0.75)}" x2="0" y2="0" z2="{f(half - dp)}" points="{int(round((half - 0.75) * 10))}" />""")
 assert s.count(f'dp="{f(dp)}"') == 1
 print(s, end="")

@@ -4,12 +4,14 @@
 #   run-gpu-validation.sh CASE.xml FROM  build, run that case on the GPU, statistics from t = FROM
 #   run-gpu-validation.sh DDX [TMAX [FROM]]  build, run D/dx = DDX to TMAX (default 80) on the GPU,
 #                                       statistics from FROM (default TMAX / 2); LATERAL=L sets the
-#                                       lateral period in D (default 16).
+#                                       lateral period in D (default 20), UPSTREAM=U the inlet's
+#                                       distance (default 16) and OUTLET=farfield|pressure the outlet.
 # Each run stops itself before WALL seconds (default 500) with a checkpoint (vrsph run
 # --wall-limit), so that a later command can continue it: the run folder is RUNROOT/NAME (default
 # RUNROOT=$OUT), and a run whose folder already holds a checkpoint continues from it. Keep RUNROOT
 # in an ignored folder of the repository (e.g. out/device) and the folder survives between the
-# commands of one warm machine; RESTART=DIR continues from a copy of an earlier run's folder.
+# commands of one warm machine, as long as those commands do not carry that folder (a carried
+# folder replaces the machine's copy); RESTART=DIR continues from a copy of an earlier run's folder.
 # Across machines: CKPT_BACK=1 sends the stopped run's checkpoint back as $OUT/NAME/ckpt.tgz.NN
 # (gzip, pieces of 15 MiB); put those pieces in an ignored folder here, carry it, and set
 # RESTART_PARTS=that/folder. Results (statistics, run.json and the forces decimated to every 10th
@@ -43,12 +45,14 @@ if [[ "$stage" == *.xml ]]; then
 else
   ddx=$stage
   tmax=${2:-80}
-  lateral=${LATERAL:-16}
-  name="cyl${ddx}_w${lateral}"
+  lateral=${LATERAL:-20}
+  upstream=${UPSTREAM:-16}
+  outlet=${OUTLET:-pressure}
+  name="cyl${ddx}_w${lateral}_u${upstream}_${outlet}"
   mkdir -p "${RUNROOT:-$OUT}"
   case_xml="${RUNROOT:-$OUT}/$name.xml"
   python3 examples/cylinder2d/make_case.py --ddx "$ddx" --tmax "$tmax" --timeout "$tmax" --lateral "$lateral" \
-    --probe-interval "${PROBE_INTERVAL:-1}" >"$case_xml"  # sparse wake samples: each copies all particles to the host
+    --upstream "$upstream" --outlet "$outlet" --flow-probes --probe-interval "${PROBE_INTERVAL:-1}" >"$case_xml"  # sparse wake samples: each copies all particles to the host
   from=${3:-$(python3 -c "print($tmax / 2)")}
 fi
 run="${RUNROOT:-$OUT}/$name"
