@@ -18,11 +18,32 @@ __global__ void iotaKernel(int n, int* __restrict__ index) {
   if (i < n) index[i] = i;
 }
 
-/// cellStart[c] = first sorted position whose cell is >= c (lower bound), c = 0..ncell.
-__global__ void cellStartKernel(const int* __restrict__ sortedCell, int n, int ncell,
-                                int* __restrict__ cellStart) {
+// cellStart[c] = the first sorted position whose cell is >= c (a lower bound), c = 0..ncell.
+// Most cells are found from the particles: the first particle of each occupied cell writes its
+// cell's entry and those of the empty cells just before it (and the last particle those after
+// it), when that run is short. The few cells of longer empty runs keep the sentinel -1 and take a
+// binary search. This reads the sorted keys once instead of searching them for every cell.
+constexpr int kShortRun = 32;
+constexpr int kUnset = -1;  // cudaMemset byte 0xFF
+
+__global__ void cellStartFromParticlesKernel(const int* __restrict__ sortedCell, int n, int ncell,
+                                             int* __restrict__ cellStart) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const int c = sortedCell[i];
+  const int before = i > 0 ? sortedCell[i - 1] : -1;
+  if (c != before && c - before <= kShortRun)
+    for (int k = before + 1; k <= c; ++k) cellStart[k] = i;
+  else if (c != before)
+    cellStart[c] = i;
+  if (i == n - 1 && ncell - c <= kShortRun)
+    for (int k = c + 1; k <= ncell; ++k) cellStart[k] = n;
+}
+
+__global__ void cellStartSearchKernel(const int* __restrict__ sortedCell, int n, int ncell,
+                                      int* __restrict__ cellStart) {
   const int c = blockIdx.x * blockDim.x + threadIdx.x;
-  if (c > ncell) return;
+  if (c > ncell || cellStart[c] != kUnset) return;
   int lo = 0, hi = n;
   while (lo < hi) {
     const int mid = lo + (hi - lo) / 2;
@@ -79,8 +100,13 @@ void GpuCellSort::buildFromKeys(const GridView& grid, int n) {
     VRSPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(temp_.data(), bytes, cell_.data(), cellSorted_.data(),
                                                      index_.data(), perm_.data(), n, 0, bits));
   }
-  cellStartKernel<<<blocksFor(ncell + 1), kBlock>>>(cellSorted_.data(), n, ncell, cellStart_.data());
-  VRSPH_CUDA_LAUNCHED(cellStartKernel);
+  VRSPH_CUDA_CHECK(cudaMemsetAsync(cellStart_.data(), 0xFF, (ncell + 1) * sizeof(int)));
+  if (n > 0) {
+    cellStartFromParticlesKernel<<<blocksFor(n), kBlock>>>(cellSorted_.data(), n, ncell, cellStart_.data());
+    VRSPH_CUDA_LAUNCHED(cellStartFromParticlesKernel);
+  }
+  cellStartSearchKernel<<<blocksFor(ncell + 1), kBlock>>>(cellSorted_.data(), n, ncell, cellStart_.data());
+  VRSPH_CUDA_LAUNCHED(cellStartSearchKernel);
 }
 
 }  // namespace vrsph::gpu

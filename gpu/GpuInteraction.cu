@@ -1,5 +1,6 @@
 // The interaction phases (IP, IC) of the GPU backend: sort at IP, pressure, the instantiated
-// interaction launch chosen once at construction, and the stability maxima reduced on the device.
+// interaction launch chosen once at construction (it also folds the stability maxima in on the
+// device), and the bodies' loads.
 #include <cub/device/device_reduce.cuh>
 #include <string>
 
@@ -17,11 +18,6 @@ struct SumBodyTerms {
     return BodyTerm{a.force + b.force, a.moment + b.moment};
   }
 };
-
-/// The running maximum since the last reset: crit = max(crit, step).
-__global__ void mergeCriteriaKernel(StabilityCriteria* crit, const StabilityCriteria* step) {
-  *crit = MaxCriteria{}(*crit, *step);
-}
 
 __global__ void pressureKernel(int n, const real* __restrict__ rho, PressureOut out) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -109,7 +105,7 @@ void GpuSubdomain::interact(Phase phase) {
   }
   a.boundDrho = bDrho_.data();
   a.boundViscVel = bViscVel_.data();
-  a.crit = critBlock_.data();
+  a.crit = crit_.data();  // the running maximum: the kernel folds its blocks' maxima in
   a.nFluid = nf;
   a.nBound = static_cast<int>(bPos_.size());
   a.mdbcSlip = opt_.mdbcSlip;
@@ -126,17 +122,6 @@ void GpuSubdomain::interact(Phase phase) {
   }
   launch_(a);
   if (forcePhase && !opt_.bodies.empty()) sumBodyLoads();
-  if (nf > 0) {  // the fluid pass's per-block maxima, then the running maximum
-    const int nBlocks = blocksFor(nf);
-    std::size_t bytes = 0;
-    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, critBlock_.data(), critStep_.data(), nBlocks,
-                                               MaxCriteria{}, StabilityCriteria{}));
-    if (bytes > temp_.size()) temp_.resize(bytes);
-    VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(temp_.data(), bytes, critBlock_.data(), critStep_.data(),
-                                               nBlocks, MaxCriteria{}, StabilityCriteria{}));
-    mergeCriteriaKernel<<<1, 1>>>(crit_.data(), critStep_.data());
-    VRSPH_CUDA_LAUNCHED(mergeCriteriaKernel);
-  }
   if (countPairs_) {
     launchPairCount(a.view, nf, pairCounter_.data());
     pairsCounted_ = true;

@@ -23,9 +23,19 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
   if (a < n) interactBoundParticle<F>(a, v, drho, viscVel);
 }
 
-/// Writes the block's maxima of the CPU's per-particle criteria to crit[blockIdx.x] (reduced over
-/// the blocks with CUB): one value per block instead of per particle. Every thread reaches the
-/// block reduction; those past n bring the identity (zeros: the criteria are >= 0).
+/// max(*a, v) for v >= 0 (and *a >= 0), exact: non-negative floats order as their bit patterns.
+__device__ inline void atomicMaxNonNegative(double* a, double v) {
+  atomicMax(reinterpret_cast<unsigned long long*>(a),
+            static_cast<unsigned long long>(__double_as_longlong(v + 0.0)));
+}
+__device__ inline void atomicMaxNonNegative(float* a, float v) {
+  atomicMax(reinterpret_cast<unsigned int*>(a), __float_as_uint(v + 0.0f));
+}
+
+/// Folds the block's maxima of the CPU's per-particle criteria into the running maximum *crit
+/// with one atomic per criterion and block, so no reduction pass follows the kernel. The criteria
+/// are >= 0, where the order of doubles is that of their bits as unsigned integers (+ 0 turns a
+/// -0 into +0). Every thread reaches the block reduction; those past n bring the identity (zeros).
 template <class F>
 __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
     fluidInteractionKernel(InteractionView v, FluidDerivatives out, const std::uint8_t* zone,
@@ -46,7 +56,11 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
   using BlockMax = cub::BlockReduce<StabilityCriteria, kBlock>;
   __shared__ typename BlockMax::TempStorage temp;
   const StabilityCriteria m = BlockMax(temp).Reduce(c, MaxCriteria{});
-  if (threadIdx.x == 0) crit[blockIdx.x] = m;
+  if (threadIdx.x == 0) {
+    atomicMaxNonNegative(&crit->aceMax, m.aceMax);
+    atomicMaxNonNegative(&crit->viscDtMax, m.viscDtMax);
+    atomicMaxNonNegative(&crit->velMax, m.velMax);
+  }
 }
 
 /// mDBC wall pass, then the wall's pressure from its new density (per particle, as the CPU's two

@@ -180,7 +180,6 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
     rhoM1_.copyFrom(rho_);
     bRhoM1_.copyFrom(bRho_);
   }
-  critStep_.resize(1);
   crit_.resize(1);
   crit_.zero();
   counts_.resize(2);
@@ -269,7 +268,6 @@ void GpuSubdomain::sortFluid() {
   ace_.resize(n);
   drho_.resize(n);
   viscDt_.resize(n);
-  critBlock_.resize(blocksFor(n));  // the fluid pass's per-block maxima
   if (opt_.integrator == Integrator::Symplectic) {
     pos0_.resize(n);
     vel0_.resize(n);

@@ -121,9 +121,8 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<std::uint32_t> bornId_;
   DeviceArray<std::uint8_t> bornZone_;
 
-  // Stability maxima: per block of the fluid pass, then reduced (CUB) into this interaction's
-  // critStep_ and the running maximum crit_.
-  DeviceArray<StabilityCriteria> critBlock_, critStep_, crit_;
+  // Stability maxima since the last reset: the fluid pass's blocks fold theirs in atomically.
+  DeviceArray<StabilityCriteria> crit_;
   // Exclusion: per-particle reason, keep flags and their exclusive sum, and the counts
   // {non-finite, excluded} read back at COR.
   DeviceArray<int> why_, keep_, dst_, counts_;

@@ -32,6 +32,7 @@
 #include <fstream>
 #include <functional>
 #include <ostream>
+#include <random>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -41,6 +42,11 @@
 #include "SimHarness.h"
 #include "app/RunCommand.h"
 #include "app/SolverSetup.h"
+#include "core/GridGeometry.h"
+#include "cpu/CellSort.h"
+#ifdef VRSPH_HAVE_CUDA
+#include "gpu/GpuCellSort.h"
+#endif
 
 using namespace vrsph;
 
@@ -499,4 +505,52 @@ TEST(GpuRunCommand, WritesTheUsualOutput) {
   EXPECT_TRUE(std::filesystem::exists(out / "run.json"));
   EXPECT_TRUE(std::filesystem::exists(out / "checkpoint.vrc"));
   std::filesystem::remove_all(out);
+}
+
+// The GPU cell table against the CPU's, for clumps with runs of empty cells both short and long
+// (cellStart comes from the particles for short runs and from a search for long ones), particles
+// only in the first or only in the last cell, and no particle at all.
+TEST(GpuCellSortTable, EqualsTheCpuTableForShortAndLongEmptyRuns) {
+#ifdef VRSPH_HAVE_CUDA
+  const std::string w = why();
+  if (!w.empty()) GTEST_SKIP() << "no CUDA device: " << w;
+  SimParams p;
+  p.dim = 3;
+  p.support = 0.04;
+  p.h = p.support / 2;
+  p.domainMin = make3(0, 0, 0);
+  p.domainMax = make3(1, 1, 1);
+  const GridView grid = makeGridGeometry(p);
+  std::mt19937_64 rng(4242u);
+  const auto inBox = [&](Real3 lo, Real3 hi, int n, std::vector<Real3>& out) {
+    for (int i = 0; i < n; ++i) {
+      Real3 x;
+      for (int d = 0; d < 3; ++d)
+        setComponent(x, d, std::uniform_real_distribution<real>(component(lo, d), component(hi, d))(rng));
+      out.push_back(x);
+    }
+  };
+  std::vector<std::vector<Real3>> sets(5);
+  inBox(make3(0, 0, 0), make3(0.1, 0.1, 0.1), 800, sets[0]);
+  inBox(make3(0.6, 0, 0.45), make3(0.9, 1, 0.5), 1500, sets[0]);
+  inBox(make3(0, 0, 0), make3(1, 1, 1), 20000, sets[1]);   // dense: mostly short runs
+  sets[2] = {make3(0, 0, 0), make3(0.001, 0, 0)};          // the first cell only: a long tail
+  sets[3] = {make3(1, 1, 1), make3(0.999, 0.999, 0.999)};  // the last cell only: a long head
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const std::vector<Real3>& pos = sets[k];
+    const int n = static_cast<int>(pos.size());
+    CellSort cpu;
+    cpu.build(grid, pos.data(), n);
+    gpu::DeviceArray<Real3> dpos(pos);
+    gpu::GpuCellSort g;
+    g.build(grid, dpos.data(), n);
+    std::vector<int> start(grid.cellCount() + 1), perm(n);
+    gpu::copyDeviceToHost(start.data(), g.cellStart(), start.size() * sizeof(int));
+    if (n > 0) gpu::copyDeviceToHost(perm.data(), g.permutation(), perm.size() * sizeof(int));
+    EXPECT_EQ(start, cpu.cellStart()) << "set " << k;
+    EXPECT_EQ(perm, cpu.permutation()) << "set " << k;
+  }
+#else
+  GTEST_SKIP() << "no CUDA device: built without the CUDA backend";
+#endif
 }
