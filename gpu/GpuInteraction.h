@@ -34,7 +34,7 @@ struct InteractionArgs {
   FluidDerivatives out;               // fluid derivatives (device)
   real* boundDrho = nullptr;          // walls' d rho / dt (device)
   Real3* boundViscVel = nullptr;      // walls' no-slip velocity (device), read by the fluid pass
-  StabilityCriteria* crit = nullptr;  // per fluid block (blocksFor(nFluid)): max |a|, viscDt, |v| (device)
+  StabilityCriteria* crit = nullptr;  // running max |a|, viscDt, |v| (device): each block folds its own in
   int nFluid = 0, nBound = 0;
   // mDBC (mdbcSlip > 0): the wall pass takes density and viscous velocity from the ghost nodes.
   int mdbcSlip = 0;
