@@ -1,7 +1,9 @@
 // The reduced cylinder at Re = 100 (examples/cylinder2d/cylinder2d_ci.xml, D/dx = 10): it must
 // shed vortices at a Strouhal number within 15% of 0.165 at this resolution (the Welch PSD of Cl
-// over t in [30, 60], one segment, as vrsph-post computes it), keep a drag coefficient of the
-// right size, and let no fluid particle through the cylinder wall.
+// over t in [20, 40], one segment, as vrsph-post computes it), keep a drag coefficient of the
+// right size, and let no fluid particle through the cylinder wall. The test stops at t = 40, not
+// at the example's 60: shedding is established from t = 20 (St over [20, 40] is 0.1855, over
+// [30, 60] 0.1871), and CI's time goes mostly to this test.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,9 +21,11 @@ TEST(Cylinder, ReducedCaseShedsAndDoesNotLeak) {
   post::ForceSeries series;
   std::size_t leaked = 0;
   double nextCheck = 1;
-  s.runTo(s.c.params.timeMax, [&](test::Sim& sim) {
+  const double from = 20, to = 40;
+  ASSERT_GE(s.c.params.timeMax, to);
+  s.runTo(to, [&](test::Sim& sim) {
     const BodyLoad l = sim.sd().bodyLoads().at(0);
-    if (l.time >= 30) {
+    if (l.time >= from) {
       series.time.push_back(l.time);
       series.fx.push_back(l.force.x), series.fy.push_back(l.force.y), series.fz.push_back(l.force.z);
       series.cd.push_back(2 * l.force.x), series.cl.push_back(2 * l.force.z);  // rho U^2 A / 2 = 1/2
