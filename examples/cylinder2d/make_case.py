@@ -6,9 +6,10 @@ domain: D/dx, upstream and downstream lengths and the lateral period, in diamete
 
 The defaults (16 D upstream, 20 D downstream, a 20 D lateral period, the pressure outlet) are
 those of cylinder2d_re100.xml. With 8 D upstream and the far-field outlet of the reduced case, St
-was about 1.7% higher at D/dx = 20 and 30 (docs/results/cylinder-re100.md).
+was about 1.4% higher at D/dx = 20 and 30 (docs/results/cylinder-re100.md).
 """
 import argparse
+import math
 import os
 import re
 
@@ -31,7 +32,6 @@ ap.add_argument("--flow-probes", action="store_true",
 a = ap.parse_args()
 
 dp = 1.0 / a.ddx
-import math
 # Buffer layers: at least the kernel support 2 h = 2 coefh sqrt(2) dp (4 for the default 1.2).
 layers = max(4, math.ceil(2 * (a.coefh or 1.2) * math.sqrt(2) - 1e-9))
 up, down, half = a.upstream, a.downstream, a.lateral / 2
