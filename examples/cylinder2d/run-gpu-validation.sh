@@ -21,9 +21,15 @@ set -uo pipefail
 OUT=${OUT:-/tmp/cyl-gpu}
 BUILD=${BUILD:-build-device}
 WALL=${WALL:-500}
+[ -d "$BUILD/lib" ] && export LD_LIBRARY_PATH="${LD_LIBRARY_PATH:-}:$(realpath "$BUILD/lib")"  # tools/pack-device-binaries.sh
 mkdir -p "$OUT"
 BACKEND=${BACKEND---gpu}  # BACKEND= (empty) with SKIP_BUILD=1 BUILD=build: the same steps on the CPU, to try the script
-build() { [ "${SKIP_BUILD:-0}" = 1 ] || cmake --build "$BUILD" -j16 "$@"; }
+# The log of a good build is removed: at most 8 files come back from the machine.
+build() {
+  [ "${SKIP_BUILD:-0}" = 1 ] && return 0
+  cmake --build "$BUILD" -j16 "$@" >"$OUT/build.log" 2>&1 || { grep -E "error" -A3 "$OUT/build.log" | head -40; return 1; }
+  rm -f "$OUT/build.log" "$OUT/configure.log"
+}
 cuda_args=()
 command -v nvcc >/dev/null 2>&1 || cuda_args+=(-DCMAKE_CUDA_COMPILER=/usr/local/cuda/bin/nvcc)
 [ "${SKIP_BUILD:-0}" = 1 ] || cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_WITH_VTK=OFF \
@@ -31,13 +37,13 @@ command -v nvcc >/dev/null 2>&1 || cuda_args+=(-DCMAKE_CUDA_COMPILER=/usr/local/
   { tail -20 "$OUT/configure.log"; exit 1; }
 stage=${1:-tests}
 if [ "$stage" = tests ]; then
-  build --target test_gpu_backend >"$OUT/build.log" 2>&1 || { grep -E "error" -A3 "$OUT/build.log" | head -40; exit 1; }
+  build --target test_gpu_backend || exit 1
   "$BUILD/tests/test_gpu_backend" >"$OUT/test_gpu_backend.log" 2>&1
   echo "== GPU-vs-CPU tests (rc=$?):"
   grep -E "FAILED|PASSED|SKIPPED" "$OUT/test_gpu_backend.log" | head -20
   exit 0
 fi
-build --target vrsph vrsph-post >"$OUT/build.log" 2>&1 || { grep -E "error" -A3 "$OUT/build.log" | head -40; exit 1; }
+build --target vrsph vrsph-post || exit 1
 if [[ "$stage" == *.xml ]]; then
   case_xml=$stage
   name=$(basename "$stage" .xml)
