@@ -7,9 +7,10 @@
 # (the two scripts below add .device-bin/lib to LD_LIBRARY_PATH themselves):
 #   BUILD=.device-bin SKIP_BUILD=1 bash examples/cylinder2d/run-gpu-validation.sh 40 100 60
 #   BUILD=.device-bin SKIP_BUILD=1 bash bench/run-device-bench.sh
-# It works because the GPU machine (Ubuntu 24.04, CUDA 13.0) has a newer glibc and libstdc++ than
-# Debian 12 and the same CUDA runtime, which travels along (lib/libcudart.so.13); TinyXML2 comes
-# from .gpu-deps as for a build there. Check it there with `.device-bin/vrsph info`.
+# This should work (not yet tried there as of 2026-12-16): the GPU machine (Ubuntu 24.04, CUDA 13.0)
+# has a newer glibc and libstdc++ than Debian 12, the CUDA runtime travels along
+# (lib/libcudart.so.13), and TinyXML2 comes from .gpu-deps as for a build there. Check it there
+# with `.device-bin/vrsph info` ("built (sm_90), device: ...") before relying on it.
 set -euo pipefail
 root=$(git rev-parse --show-toplevel)
 src=$(realpath "${1:-$root}")
