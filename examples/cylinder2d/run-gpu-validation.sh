@@ -21,7 +21,7 @@ set -uo pipefail
 OUT=${OUT:-/tmp/cyl-gpu}
 BUILD=${BUILD:-build-device}
 WALL=${WALL:-500}
-[ -d "$BUILD/lib" ] && export LD_LIBRARY_PATH="${LD_LIBRARY_PATH:-}:$(realpath "$BUILD/lib")"  # tools/pack-device-binaries.sh
+[ -d "$BUILD/lib" ] && export LD_LIBRARY_PATH="${LD_LIBRARY_PATH:+$LD_LIBRARY_PATH:}$(realpath "$BUILD/lib")"  # tools/pack-device-binaries.sh
 mkdir -p "$OUT"
 BACKEND=${BACKEND---gpu}  # BACKEND= (empty) with SKIP_BUILD=1 BUILD=build: the same steps on the CPU, to try the script
 # The log of a good build is removed: at most 8 files come back from the machine.
