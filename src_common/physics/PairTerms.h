@@ -26,6 +26,16 @@ struct FluidSums {
   real divR = 0;    // divergence of position (free-surface detection)
 };
 
+/// max(m, x) for a running maximum m that is never NaN. The GPU has an instruction for fmax; on
+/// the CPU fmax is a libm call per pair (its NaN rules keep the compiler from inlining it).
+VRSPH_HD real largerOf(real m, real x) {
+#if defined(__CUDA_ARCH__)
+  return fmax(m, x);
+#else
+  return x > m ? x : m;  // a NaN x keeps m, as fmax does
+#endif
+}
+
 /// Hydrostatic density difference rho^H_b - rho^H_a under gravity (Fourtakas et al. 2019).
 VRSPH_HD real hydrostaticDensityJump(const SimParams& p, Real3 rab) {
   const real dpress = -p.rho0 * dot(p.gravity, rab);  // p_b - p_a in a still fluid
@@ -51,7 +61,7 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
   // Momentum: symmetric pressure gradient.
   real acc = -b.mass * (a.press + b.press) * invRhoAB * fac;
 
-  s.viscDt = fmax(s.viscDt, fabs(p.h * vr * invR2Eta));
+  s.viscDt = largerOf(s.viscDt, fabs(p.h * vr * invR2Eta));
   const real viscFactor = kBound ? p.viscoBoundFactor : real(1);
   const Real3 vabVisc = kBound ? a.vel - b.viscVel : vab;
   if constexpr (F::visco == ViscoType::Artificial) {
