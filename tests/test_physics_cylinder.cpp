@@ -1,9 +1,10 @@
 // The reduced cylinder at Re = 100 (examples/cylinder2d/cylinder2d_ci.xml, D/dx = 10): it must
 // shed vortices at a Strouhal number within 15% of 0.165 at this resolution (the Welch PSD of Cl
-// over t in [20, 40], one segment, as vrsph-post computes it), keep a drag coefficient of the
-// right size, and let no fluid particle through the cylinder wall. The test stops at t = 40, not
-// at the example's 60: shedding is established from t = 20 (St over [20, 40] is 0.1855, over
-// [30, 60] 0.1871), and CI's time goes mostly to this test.
+// over t in [15, 30], one segment, as vrsph-post computes it), keep a drag coefficient of the
+// right size, and let no fluid particle through the cylinder wall. The test stops at t = 30, not
+// at the example's 60, since CI's time goes mostly to this test: the wake sheds from t = 10 at a
+// Strouhal number that still rises by a few per cent (from the example's forces.csv: St 0.1745
+// over [10, 30], 0.1804 over [15, 30], 0.1855 over [20, 40], 0.1871 over [30, 60]).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,7 +22,7 @@ TEST(Cylinder, ReducedCaseShedsAndDoesNotLeak) {
   post::ForceSeries series;
   std::size_t leaked = 0;
   double nextCheck = 1;
-  const double from = 20, to = 40;
+  const double from = 15, to = 30;
   ASSERT_GE(s.c.params.timeMax, to);
   s.runTo(to, [&](test::Sim& sim) {
     const BodyLoad l = sim.sd().bodyLoads().at(0);
