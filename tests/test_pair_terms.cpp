@@ -1,6 +1,7 @@
 // Two-particle checks of the WCSPH pair terms (PairTerms.h): signs, symmetries, vanishing cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -234,6 +235,34 @@ TEST(PairTerms, FourtakasRemovesHydrostaticPartAtDepth) {
     // sign-flipped hydrostatic jump gives ratio 1 or 2.
     EXPECT_NEAR(ratio, expect, 0.05 * expect) << "depth " << depth;
   }
+}
+
+TEST(PairTerms, HydrostaticJumpPolynomialMatchesPow) {
+  // The Taylor polynomial of rho0 ((1 + x)^(1/gamma) - 1) against expm1(log1p(x) / gamma) in long double,
+  // on both sides of the switch to pow, for the gamma of water, air and the trivial gamma = 1.
+  for (double gamma : {7.0, 7.15, 1.4, 1.0}) {
+    SimParams p = makeParams();
+    p.gamma = gamma;
+    p.B = p.c0 * p.c0 * p.rho0 / p.gamma;
+    p = withReciprocals(p);
+    ASSERT_GT(p.hydroSeriesMax, 1e-3) << "gamma " << gamma;  // the polynomial covers the usual |x|
+    double worst = 0;
+    for (double x : {1e-6, -3e-5, 2e-4, -1e-3, 4e-3, -9e-3, 0.0155, -0.0156, 0.02, -0.05, 0.2}) {
+      const Real3 rab = make3(0.0, 0.0, x * p.B / (p.rho0 * 9.81));  // x = -rho0 g.r_ab / B, g = -9.81 z
+      const long double xs = dot(p.hydroX, rab);  // x as the pair sees it (within an ulp of x)
+      const long double exact = p.rho0 * std::expm1(std::log1p(xs) / gamma);  // no cancellation
+      const double got = hydrostaticDensityJump(p, rab);
+      const double err = double(std::fabs((got - exact) / exact));
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-14) << "gamma " << gamma << ", x " << x;  // truncation 1e-15, plus rounding
+    }
+    std::printf("hydrostatic jump, gamma %.2f: polynomial up to |x| = %.4f, worst relative error %.1e\n", gamma,
+                double(p.hydroSeriesMax), worst);
+  }
+  SimParams still = makeParams();
+  still.gravity = Real3{};
+  still = withReciprocals(still);
+  EXPECT_EQ(hydrostaticDensityJump(still, make3(0.01, 0.02, 0.03)), 0.0);  // no gravity: no jump
 }
 
 TEST(PairTerms, SelfPairAndShiftingSums) {

@@ -36,10 +36,17 @@ VRSPH_HD real largerOf(real m, real x) {
 #endif
 }
 
-/// Hydrostatic density difference rho^H_b - rho^H_a under gravity (Fourtakas et al. 2019).
+/// Hydrostatic density difference rho^H_b - rho^H_a under gravity (Fourtakas et al. 2019):
+/// rho0 ((1 + x)^(1/gamma) - 1) with x = (p^H_b - p^H_a) / B. A Taylor polynomial (eight FMAs, within
+/// 1e-15 of the exact value where it is used) for |x| ~ 1e-3: pow was a third of a hydrostatic
+/// tank's CPU time, a libm call per pair (some hundred FP64 instructions on a GPU), and pow(1 + x)
+/// - 1 cancels digits. Beyond the polynomial's range, expm1 of log1p, which does not cancel.
 VRSPH_HD real hydrostaticDensityJump(const SimParams& p, Real3 rab) {
-  const real dpress = -p.rho0 * dot(p.gravity, rab);  // p_b - p_a in a still fluid
-  return p.rho0 * (std::pow(1 + dpress / p.B, 1 / p.gamma) - 1);
+  const real x = dot(p.hydroX, rab);
+  if (fabs(x) > p.hydroSeriesMax) return p.rho0 * std::expm1(std::log1p(x) / p.gamma);
+  real s = p.hydroSeries[SimParams::kHydroSeriesTerms - 1];
+  for (int n = SimParams::kHydroSeriesTerms - 2; n >= 0; --n) s = s * x + p.hydroSeries[n];
+  return s * x;
 }
 
 /// a fluid, b fluid (kBound false) or a boundary particle (kBound true).

@@ -1,6 +1,8 @@
 // Constants of one subdomain that the physics functions read. Plain data, copied to the device
 // as a kernel argument.
 #pragma once
+#include <cmath>
+
 #include "physics/Real3.h"
 
 namespace vrsph {
@@ -40,12 +42,32 @@ struct SimParams {
   int periodic[3] = {0, 0, 0};
   Real3 domainMin, domainMax;  // outside: excluded (periodic axes wrap instead)
   real rhopOutMin = 0, rhopOutMax = 0;
+  // Set by withReciprocals, for the hydrostatic term of Fourtakas' density diffusion (PairTerms.h):
+  // x = dot(hydroX, r_ab) = (p^H_b - p^H_a) / B, and rho0 ((1 + x)^(1/gamma) - 1) as the Taylor
+  // polynomial sum_n hydroSeries[n] x^(n+1) where |x| <= hydroSeriesMax, pow beyond.
+  static constexpr int kHydroSeriesTerms = 8;
+  Real3 hydroX;
+  real hydroSeries[kHydroSeriesTerms] = {};
+  real hydroSeriesMax = 0;
 };
 
 /// p with the reciprocals derived from h and kernelNorm (the solvers apply it to what they get).
 inline SimParams withReciprocals(SimParams p) {
   p.invH = 1 / p.h;
   p.gradNorm = p.kernelNorm / (p.h * p.h);
+  p.hydroX = p.B > 0 ? (-p.rho0 / p.B) * p.gravity : Real3{};
+  // (1 + x)^k - 1 = sum_n binom(k, n) x^n. Over one kernel support |x| = gamma g dz / c0^2 is
+  // about 1e-3 (at most a few 1e-2 for c0 = 10 sqrt(g H) and h = H / 10). The polynomial is used
+  // where the first term left out, binom(k, 9) x^9, is below 1e-15 of the first, binom(k, 1) x.
+  const double k = 1 / double(p.gamma);
+  double c = 1, next = 0;
+  for (int n = 0; n <= SimParams::kHydroSeriesTerms; ++n) {
+    c *= (k - n) / (n + 1);  // binom(k, n + 1)
+    if (n < SimParams::kHydroSeriesTerms) p.hydroSeries[n] = real(p.rho0 * c);
+    else next = c;
+  }
+  const double xMax = next == 0 ? 1.0 : std::pow(1e-15 * std::fabs(k / next), 1.0 / SimParams::kHydroSeriesTerms);
+  p.hydroSeriesMax = real(xMax < 1.0 / 64 ? xMax : 1.0 / 64);
   return p;
 }
 
