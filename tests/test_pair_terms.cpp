@@ -256,8 +256,8 @@ TEST(PairTerms, HydrostaticJumpPolynomialMatchesPow) {
       worst = std::max(worst, err);
       EXPECT_LT(err, 1e-14) << "gamma " << gamma << ", x " << x;  // truncation 1e-15, plus rounding
     }
-    std::printf("hydrostatic jump, gamma %.2f: polynomial up to |x| = %.4f, worst relative error %.1e\n", gamma,
-                double(p.hydroSeriesMax), worst);
+    std::printf("hydrostatic jump, gamma %.2f: polynomial up to |x| = %.4f, worst relative error %.1e\n",
+                gamma, double(p.hydroSeriesMax), worst);
   }
   SimParams still = makeParams();
   still.gravity = Real3{};

@@ -41,12 +41,13 @@ TEST(Cylinder, ReducedCaseShedsAndDoesNotLeak) {
   });
   // One PSD segment over the window (the uniform resampling may hold a few samples fewer).
   const post::ForceStats st = post::computeStats(series, 1.0, 1.0, series.size() * 99 / 100);
-  std::printf("reduced cylinder (D/dx = 10, lateral period 8 D): Cd %.3f, Cl rms %.3f, St %.4f (%+.1f%% of 0.165), "
-              "fluid inside the wall: %zu\n",
-              st.cdMean, st.clRms, *st.st, 100 * (*st.st - 0.165) / 0.165, leaked);
+  std::printf(
+      "reduced cylinder (D/dx = 10, lateral period 8 D): Cd %.3f, Cl rms %.3f, St %.4f (%+.1f%% of 0.165), "
+      "fluid inside the wall: %zu\n",
+      st.cdMean, st.clRms, *st.st, 100 * (*st.st - 0.165) / 0.165, leaked);
   EXPECT_NEAR(*st.st, 0.165, 0.15 * 0.165);
-  EXPECT_GT(st.clRms, 0.1);                  // it sheds: Cl swings by a tenth and more
-  EXPECT_GT(st.cdMean, 1.2);                 // 1.33-1.37 at fine resolution; coarse and blocked: higher
+  EXPECT_GT(st.clRms, 0.1);   // it sheds: Cl swings by a tenth and more
+  EXPECT_GT(st.cdMean, 1.2);  // 1.33-1.37 at fine resolution; coarse and blocked: higher
   EXPECT_LT(st.cdMean, 1.8);
   EXPECT_EQ(leaked, 0u);
   EXPECT_TRUE(s.sd().takeExcluded().empty());

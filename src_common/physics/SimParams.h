@@ -63,10 +63,13 @@ inline SimParams withReciprocals(SimParams p) {
   double c = 1, next = 0;
   for (int n = 0; n <= SimParams::kHydroSeriesTerms; ++n) {
     c *= (k - n) / (n + 1);  // binom(k, n + 1)
-    if (n < SimParams::kHydroSeriesTerms) p.hydroSeries[n] = real(p.rho0 * c);
-    else next = c;
+    if (n < SimParams::kHydroSeriesTerms)
+      p.hydroSeries[n] = real(p.rho0 * c);
+    else
+      next = c;
   }
-  const double xMax = next == 0 ? 1.0 : std::pow(1e-15 * std::fabs(k / next), 1.0 / SimParams::kHydroSeriesTerms);
+  const double xMax =
+      next == 0 ? 1.0 : std::pow(1e-15 * std::fabs(k / next), 1.0 / SimParams::kHydroSeriesTerms);
   p.hydroSeriesMax = real(xMax < 1.0 / 64 ? xMax : 1.0 / 64);
   return p;
 }
