@@ -239,7 +239,7 @@ TEST(PairTerms, FourtakasRemovesHydrostaticPartAtDepth) {
 
 TEST(PairTerms, HydrostaticJumpPolynomialMatchesPow) {
   // The Taylor polynomial of rho0 ((1 + x)^(1/gamma) - 1) against expm1(log1p(x) / gamma) in long double,
-  // on both sides of the switch to pow, for the gamma of water, air and the trivial gamma = 1.
+  // on both sides of the switch to expm1(log1p), for the gamma of water, air and the trivial gamma = 1.
   for (double gamma : {7.0, 7.15, 1.4, 1.0}) {
     SimParams p = makeParams();
     p.gamma = gamma;

@@ -44,7 +44,7 @@ struct SimParams {
   real rhopOutMin = 0, rhopOutMax = 0;
   // Set by withReciprocals, for the hydrostatic term of Fourtakas' density diffusion (PairTerms.h):
   // x = dot(hydroX, r_ab) = (p^H_b - p^H_a) / B, and rho0 ((1 + x)^(1/gamma) - 1) as the Taylor
-  // polynomial sum_n hydroSeries[n] x^(n+1) where |x| <= hydroSeriesMax, pow beyond.
+  // polynomial sum_n hydroSeries[n] x^(n+1) where |x| <= hydroSeriesMax, expm1(log1p) beyond.
   static constexpr int kHydroSeriesTerms = 8;
   Real3 hydroX;
   real hydroSeries[kHydroSeriesTerms] = {};
