@@ -47,7 +47,7 @@ namespace g = bench::gpu;
 /// fluid-fluid pair in PairTerms.h fluidPair, per feature set: Wendland + laminar viscosity
 /// (taylorgreen2d, periodicbox3d) and Wendland + artificial viscosity + Fourtakas diffusion
 /// (dam breaks).
-constexpr double kBodyFlopsLaminar = 52;  // 50 before the divisions became products (2026-12-15)
+constexpr double kBodyFlopsLaminar = 52;   // 50 before the divisions became products (2026-12-15)
 constexpr double kBodyFlopsDamBreak = 68;  // 64 before
 /// FP64 operations per candidate of the neighbour loop (rab: 3, r2: 5) and candidates per pair
 /// inside the support: cells of half the support, rows and row ends beyond the support trimmed
@@ -160,6 +160,9 @@ struct Row {
   std::uint64_t pairsPerStep = 0, fluidPairsPerStep = 0;
   int steps = 0;
   double seconds = 0;                       // timed block, wall
+  bool fused = false;                       // the timed block's corrector ran in the IC pass
+  bool canFuse = false;                     // the case allows both correctors (GpuSubdomain)
+  double otherSeconds = 0;                  // the same N steps with the other corrector (A/B)
   std::array<double, kPhaseCount> phase{};  // event block: GPU-timeline seconds per phase
   int eventSteps = 0;
   double eventWall = 0;            // event block, wall
@@ -177,8 +180,14 @@ struct Row {
   double phaseShare(Phase p) const {
     return eventWall > 0 ? phase[static_cast<std::size_t>(p)] / eventWall : 0;
   }
-  /// Share of a step outside the interaction kernels: 1 - 2 interaction launches / step.
+  /// Share of a step outside the interaction kernels: 1 - 2 interaction launches / step. The
+  /// launch timed alone is the plain one (no fused corrector), so fusing counts only for what it
+  /// saves, not for the work it moves into the IC kernel.
   double outsideShare() const { return perStep() > 0 ? 1 - 2 * interactionCall / perStep() : 0; }
+  double perStepOther() const { return steps > 0 ? otherSeconds / steps : 0; }
+  double outsideShareOther() const {
+    return perStepOther() > 0 ? 1 - 2 * interactionCall / perStepOther() : 0;
+  }
   /// Pairs per second of the interaction kernels alone (both launches' pairs over their time).
   double kernelPairsPerSecond() const {
     return interactionCall > 0 ? double(pairsPerStep) / (2 * interactionCall) : 0;
@@ -251,6 +260,20 @@ void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
   g::synchronize();
   r.seconds = nowSeconds() - a0;
   r.steps = n;
+  // A/B in the same run where the case allows both correctors: the same number of steps with the
+  // other one (the corrector fused into the IC pass, or the separate pass), then back.
+  r.fused = gpuSd->fusedCorrector();
+  gpuSd->setFusedCorrector(!r.fused);
+  r.canFuse = gpuSd->fusedCorrector() != r.fused;
+  if (r.canFuse) {
+    driver.advance();  // untimed: the first step of the other path
+    g::synchronize();
+    const double b0 = nowSeconds();
+    for (int k = 0; k < n; ++k) driver.advance();
+    g::synchronize();
+    r.otherSeconds = nowSeconds() - b0;
+  }
+  gpuSd->setFusedCorrector(r.fused);
 
   // Phase shares: a quarter as many steps with events on (at least 3).
   g::PhaseEvents ev;
@@ -288,15 +311,15 @@ void printHeader() {
       << "| case | dim | particles | of which boundary | steps timed | s/step | particle-steps/s | pairs/s | "
          "mean neighbours | IP | PRE | IC | COR | outside interaction kernels | kernel pairs/s | "
          "FLOP/pair | GFLOP/s | of FP64 peak | GB/s at 64 B/pair | of copy BW | kernel speed-up of the row "
-         "trim |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "trim | corrector | other corrector: s/step, outside |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 void printRow(const Row& r, const Ceilings& c) {
   if (!r.note.empty()) {
     std::cout << "| " << r.name << " | " << r.dim << " | "
               << (r.particles ? std::to_string(r.particles) : fmtSci(r.target)) << " | | " << r.note
-              << " | | | | | | | | | | | | | | | | |" << std::endl;
+              << " | | | | | | | | | | | | | | | | | | |" << std::endl;
     return;
   }
   const double flops = r.pairsPerSecond() * r.flopsPerPair;
@@ -311,7 +334,9 @@ void printRow(const Row& r, const Ceilings& c) {
             << (c.dev.fp64VectorPeak > 0 ? pct(flops / c.dev.fp64VectorPeak) : "?") << " | "
             << fmtFix(bytes * 1e-9, 0) << " | "
             << (c.copyBytesPerSecond > 0 ? pct(bytes / c.copyBytesPerSecond) : "?") << " | "
-            << (r.interactionCall > 0 ? fmtFix(r.interactionCallFull / r.interactionCall, 3) : "?") << " |"
+            << (r.interactionCall > 0 ? fmtFix(r.interactionCallFull / r.interactionCall, 3) : "?") << " | "
+            << (r.fused ? "fused in IC" : "separate") << " | "
+            << (r.canFuse ? fmtStep(r.perStepOther()) + ", " + pct(r.outsideShareOther()) : "-") << " |"
             << std::endl;
 }
 
@@ -340,6 +365,9 @@ nlohmann::json rowJson(const Row& r, const Ceilings& c) {
             {"interaction_launch_seconds", r.interactionCall},
             {"interaction_launch_seconds_full_block", r.interactionCallFull},
             {"outside_interaction_share", r.outsideShare()},
+            {"fused_corrector", r.fused},
+            {"seconds_per_step_other_corrector", r.perStepOther()},
+            {"outside_interaction_share_other_corrector", r.outsideShareOther()},
             {"kernel_pairs_per_second", r.kernelPairsPerSecond()},
             {"flops_per_pair_assumed", r.flopsPerPair},
             {"flops_per_second", flops},

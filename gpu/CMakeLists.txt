@@ -31,6 +31,8 @@ option(VRSPH_CUDA_FMAD "Let nvcc contract a*b+c into FMA in device code (faster,
 set(VRSPH_GPU_FLAGS -Xcompiler=-Wall,-Wextra)
 if(NOT VRSPH_CUDA_FMAD)
   list(APPEND VRSPH_GPU_FLAGS --fmad=false)
+else()
+  target_compile_definitions(vrsph_gpu PUBLIC VRSPH_CUDA_FMAD=1)  # tests that expect exact equality relax
 endif()
 if(VRSPH_WERROR)
   list(APPEND VRSPH_GPU_FLAGS -Xcompiler=-Werror --Werror=all-warnings)

@@ -120,6 +120,12 @@ void GpuSubdomain::interact(Phase phase) {
     a.bodyTerms = bodyTerms_.data();
     a.nBodyTerms = static_cast<int>(bodyTerms_.size());
   }
+  if (phase_ == Phase::IC && fusedCorrector()) {
+    prepareFlags(nf);
+    a.corrector =
+        FusedCorrector{dtStep_, pos0_.data(), vel0_.data(), rho0_.data(), counts_.data(), sort_.keysFor(nf)};
+    corrected_ = true;
+  }
   launch_(a);
   if (forcePhase && !opt_.bodies.empty()) sumBodyLoads();
   if (countPairs_) {

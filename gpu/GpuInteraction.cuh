@@ -3,11 +3,14 @@
 // GpuInteraction<Kernel><Visco>.cu files, which instantiate launchInteraction<F>.
 #pragma once
 #include <cub/block/block_reduce.cuh>
+#include <stdexcept>
 
 #include "gpu/GpuCheck.cuh"
+#include "gpu/GpuExclusion.cuh"
 #include "gpu/GpuInteraction.h"
 #include "physics/BodyForce.h"
 #include "physics/Eos.h"
+#include "physics/Integrator.h"
 #include "physics/Mdbc.h"
 
 #ifndef VRSPH_CUDA_MIN_BLOCKS
@@ -36,22 +39,40 @@ __device__ inline void atomicMaxNonNegative(float* a, float v) {
 /// with one atomic per criterion and block, so no reduction pass follows the kernel. The criteria
 /// are >= 0, where the order of doubles is that of their bits as unsigned integers (+ 0 turns a
 /// -0 into +0). Every thread reaches the block reduction; those past n bring the identity (zeros).
-template <class F>
+/// With kFused, the corrector (FusedCorrector) follows the sums instead of storing them.
+template <class F, bool kFused>
 __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
     fluidInteractionKernel(InteractionView v, FluidDerivatives out, const std::uint8_t* zone,
-                           StabilityCriteria* __restrict__ crit, int n) {
+                           StabilityCriteria* __restrict__ crit, FusedCorrector cor, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   // Read before the pair loop: the flag kept across it costs no spills, a read after it does (and
   // so would __restrict__ on zone, which lets the compiler sink the read).
   const bool buffer = a < n && zone && zone[a] != 0;
   StabilityCriteria c;
   if (a < n) {
-    interactFluidParticle<F>(a, v, out);
-    // A buffer particle's acceleration is zeroed afterwards (zeroBufferKernel): 0 enters the max.
-    c.aceMax = norm(out.ace[a]);
-    if (buffer) c.aceMax = 0;
-    c.viscDtMax = out.viscDt[a];
-    c.velMax = norm(v.fluid.vel[a]);
+    if constexpr (kFused) {
+      static_assert(!F::shifting, "the fused corrector has no shifting (its D needs the step's velMax)");
+      const FluidSums s = fluidParticleSums<F>(a, v);
+      const Real3 ace = s.ace + v.params.gravity;
+      c.aceMax = norm(ace);
+      c.viscDtMax = s.viscDt;
+      c.velMax = norm(v.fluid.vel[a]);
+      Real3 x, u;
+      real r = v.fluid.rho[a];
+      symplecticCorrect(cor.dt, cor.pos0[a], cor.vel0[a], cor.rho0[a], ace, s.drho, Real3{}, x, u, r);
+      flagParticle(a, v.params, true, x, u, r, FlagOut{nullptr, nullptr, cor.counts});
+      cor.cellKeys[a] = v.fluidGrid.cellOf(x);
+      cor.pos0[a] = x;
+      cor.vel0[a] = u;
+      cor.rho0[a] = r;
+    } else {
+      interactFluidParticle<F>(a, v, out);
+      // A buffer particle's acceleration is zeroed afterwards (zeroBufferKernel): 0 enters the max.
+      c.aceMax = norm(out.ace[a]);
+      if (buffer) c.aceMax = 0;
+      c.viscDtMax = out.viscDt[a];
+      c.velMax = norm(v.fluid.vel[a]);
+    }
   }
   using BlockMax = cub::BlockReduce<StabilityCriteria, kBlock>;
   __shared__ typename BlockMax::TempStorage temp;
@@ -88,8 +109,8 @@ __global__ void zeroBufferKernel(const std::uint8_t* __restrict__ zone, FluidDer
 }
 
 template <class F>
-__global__ void bodyTermKernel(InteractionView v, const int* __restrict__ idx, const Real3* __restrict__ center,
-                               BodyTerm* __restrict__ out, int n) {
+__global__ void bodyTermKernel(InteractionView v, const int* __restrict__ idx,
+                               const Real3* __restrict__ center, BodyTerm* __restrict__ out, int n) {
   const int e = blockIdx.x * blockDim.x + threadIdx.x;
   if (e >= n) return;
   const int a = idx[e];
@@ -105,12 +126,25 @@ void launchInteraction(const InteractionArgs& a) {
                                                                   a.boundPress, a.boundViscVel, a.nBound);
       VRSPH_CUDA_LAUNCHED(mdbcBoundKernel);
     } else {
-      boundInteractionKernel<F><<<blocksFor(a.nBound), kBlock>>>(a.view, a.boundDrho, a.boundViscVel, a.nBound);
+      boundInteractionKernel<F>
+          <<<blocksFor(a.nBound), kBlock>>>(a.view, a.boundDrho, a.boundViscVel, a.nBound);
       VRSPH_CUDA_LAUNCHED(boundInteractionKernel);
     }
   }
   if (a.nFluid > 0) {
-    fluidInteractionKernel<F><<<blocksFor(a.nFluid), kBlock>>>(a.view, a.out, a.zone, a.crit, a.nFluid);
+    if (a.corrector.pos0) {
+      if constexpr (F::shifting) {
+        throw std::logic_error("GPU backend: the fused corrector was asked for with shifting");
+      } else {
+        if (a.zone)
+          throw std::logic_error("GPU backend: the fused corrector was asked for with open boundaries");
+        fluidInteractionKernel<F, true>
+            <<<blocksFor(a.nFluid), kBlock>>>(a.view, a.out, a.zone, a.crit, a.corrector, a.nFluid);
+      }
+    } else {
+      fluidInteractionKernel<F, false>
+          <<<blocksFor(a.nFluid), kBlock>>>(a.view, a.out, a.zone, a.crit, a.corrector, a.nFluid);
+    }
     VRSPH_CUDA_LAUNCHED(fluidInteractionKernel);
     if (a.zone) {
       zeroBufferKernel<F::shifting><<<blocksFor(a.nFluid), kBlock>>>(a.zone, a.out, a.nFluid);
@@ -118,8 +152,8 @@ void launchInteraction(const InteractionArgs& a) {
     }
   }
   if (a.nBodyTerms > 0) {
-    bodyTermKernel<F><<<blocksFor(a.nBodyTerms), kBlock>>>(a.view, a.bodyIdx, a.bodyCenter, a.bodyTerms,
-                                                           a.nBodyTerms);
+    bodyTermKernel<F>
+        <<<blocksFor(a.nBodyTerms), kBlock>>>(a.view, a.bodyIdx, a.bodyCenter, a.bodyTerms, a.nBodyTerms);
     VRSPH_CUDA_LAUNCHED(bodyTermKernel);
   }
 }

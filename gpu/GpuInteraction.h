@@ -28,6 +28,20 @@ struct MaxCriteria {
   }
 };
 
+/// The symplectic corrector run by the IC fluid pass itself (no shifting, no open boundaries): each
+/// thread takes its particle from x^n (pos0, vel0, rho0) to x^{n+1} in place with the derivatives
+/// still in registers, so ace and drho are not stored and read back. In place is safe because no
+/// other thread reads a particle's x^n; the pass reads the predicted state of the neighbours from
+/// the view. Also counts exclusions and non-finite states ({non-finite, excluded}, as the separate
+/// corrector) and writes the cell key of each wrapped position for the next sort.
+struct FusedCorrector {
+  real dt = 0;
+  Real3 *pos0 = nullptr, *vel0 = nullptr;  // null: no fused corrector
+  real* rho0 = nullptr;
+  int* counts = nullptr;
+  int* cellKeys = nullptr;
+};
+
 /// Device pointers and sizes of one interaction (IP or IC).
 struct InteractionArgs {
   InteractionView view;               // device pointers, cell order
@@ -48,6 +62,7 @@ struct InteractionArgs {
   const Real3* bodyCenter = nullptr;  // moment centre of each entry's body
   BodyTerm* bodyTerms = nullptr;
   int nBodyTerms = 0;
+  FusedCorrector corrector;  // IC only, when set
 };
 
 using InteractionLauncher = void (*)(const InteractionArgs&);

@@ -283,6 +283,7 @@ void GpuSubdomain::predict(real dt) {
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
   const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
+  dtStep_ = dt;
   if (opt_.integrator == Integrator::Symplectic) {
     // Predict into the x^n arrays (sized at IP), then swap: pos0_ etc. hold x^n for COR and pos_
     // etc. the prediction, with 144 B per fluid particle moved instead of 200 for a copy.
@@ -335,14 +336,20 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   // It only counts (the flags are written when there is something to report) and writes the next
   // sort's cell keys.
   const bool flagHere = zones_.empty() && nf > 0;
-  FlagOut f{};
-  int* keys = nullptr;
-  if (flagHere) {
-    prepareFlags(nf);
-    f = FlagOut{nullptr, nullptr, counts_.data()};
-    keys = sort_.keysFor(nf);
-  }
-  if (nf > 0) {
+  if (corrected_) {  // the IC pass wrote x^{n+1} into pos0_/vel0_/rho0_, flagged it and wrote the keys
+    corrected_ = false;
+    if (dt != dtStep_) throw std::logic_error("GPU backend: the corrector's dt is not the predictor's");
+    pos_.swap(pos0_);
+    vel_.swap(vel0_);
+    rho_.swap(rho0_);
+  } else if (nf > 0) {
+    FlagOut f{};
+    int* keys = nullptr;
+    if (flagHere) {
+      prepareFlags(nf);
+      f = FlagOut{nullptr, nullptr, counts_.data()};
+      keys = sort_.keysFor(nf);
+    }
     if (opt_.shifting) {
       correctKernel<true><<<blocksFor(nf), kBlock>>>(
           nf, dt, p_, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),

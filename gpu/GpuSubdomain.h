@@ -55,6 +55,14 @@ class GpuSubdomain : public Subdomain {
 
   /// Count neighbour pairs at each interaction (a separate pass; for benchmarks).
   void setPairCounting(bool on) { countPairs_ = on; }
+  /// Whether the IC fluid pass runs the symplectic corrector itself (FusedCorrector), where the
+  /// case allows it (symplectic, no shifting, no open boundaries). Off: the separate corrector
+  /// pass at COR, with the same results. Off by default until it has run on a GPU (the test
+  /// FusedCorrectorEqualsTheSeparatePass and the benchmark's A/B); see docs/results/gpu-throughput.md.
+  void setFusedCorrector(bool on) { fuseWanted_ = on; }
+  bool fusedCorrector() const {
+    return fuseWanted_ && opt_.integrator == Integrator::Symplectic && !opt_.shifting && opt_.zones.empty();
+  }
 
  private:
   void sortFluid();
@@ -136,6 +144,11 @@ class GpuSubdomain : public Subdomain {
   std::uint64_t created_ = 0, removed_ = 0;
   std::int64_t stepCount_ = 0;
   bool countPairs_ = false, pairsCounted_ = false;
+  bool fuseWanted_ = false;
+  // The IC pass of this step already corrected the fluid into pos0_/vel0_/rho0_, with the dt of
+  // the predictor (dtStep_); COR swaps them in.
+  bool corrected_ = false;
+  real dtStep_ = 0;
   // press_ already holds the pressure of rho_ (written by the IP gather or the predictor);
   // sort_'s keys already hold the cells of pos_ (written by the corrector; cleared when the
   // fluid set changes after it).

@@ -149,6 +149,7 @@ SubdomainState GpuSubdomain::saveState() const {
 void GpuSubdomain::loadState(const SubdomainState& st) {
   const SnapshotData& s = st.particles;
   const std::size_t nb = bPos_.size();
+  corrected_ = false;  // a checkpoint holds the state between steps
   if (s.size() < nb) throw std::runtime_error("checkpoint: fewer particles than boundary particles");
   for (std::size_t i = 0; i < nb; ++i)
     if (s.type[i] != 0) throw std::runtime_error("checkpoint: boundary particles do not match the case");

@@ -46,6 +46,7 @@
 #include "cpu/CellSort.h"
 #ifdef VRSPH_HAVE_CUDA
 #include "gpu/GpuCellSort.h"
+#include "gpu/GpuSubdomain.h"
 #endif
 
 using namespace vrsph;
@@ -385,6 +386,44 @@ TEST_P(GpuVsCpu, ContinuesFromCpuState) {
   const Divergence d = compare(oc.snap, og.snap, p.g.params);
   EXPECT_EQ(d.unmatched, 0u);
   EXPECT_LT(d.worst(), kTol);
+}
+
+// The corrector fused into the IC pass (FusedCorrector) against the separate pass at COR: the
+// same functions on the same inputs, so without FMA contraction (the default) the particles are the
+// same bit for bit; with VRSPH_CUDA_FMAD the two kernels may contract differently (kTol then).
+TEST_P(GpuVsCpu, FusedCorrectorEqualsTheSeparatePass) {
+#ifdef VRSPH_HAVE_CUDA
+  const CaseSpec& spec = GetParam();
+  Prepared p = prepare(spec);
+  Solver fused = makeGpuSolver(p.c, p.g);
+  Solver separate = makeGpuSolver(p.c, p.g);
+  auto* f = dynamic_cast<gpu::GpuSubdomain*>(fused.subdomains[0].get());
+  auto* s = dynamic_cast<gpu::GpuSubdomain*>(separate.subdomains[0].get());
+  ASSERT_TRUE(f && s);
+  f->setFusedCorrector(true);
+  if (!f->fusedCorrector())
+    GTEST_SKIP() << spec.name << ": the case does not fuse (Verlet, shifting or open boundaries)";
+  s->setFusedCorrector(false);
+  ASSERT_FALSE(s->fusedCorrector());
+  const Outcome of = advance(fused, spec.steps), os = advance(separate, spec.steps);
+  EXPECT_EQ(of.excluded, os.excluded);
+  ASSERT_EQ(of.snap.size(), os.snap.size());
+  const Divergence d = compare(os.snap, of.snap, p.g.params);
+  std::printf("%s: %d steps, fused - separate corrector = pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
+              spec.name, spec.steps, d.pos, d.vel, d.rho);
+  EXPECT_EQ(d.unmatched, 0u);
+#ifdef VRSPH_CUDA_FMAD
+  EXPECT_LT(d.worst(), kTol);
+#else
+  EXPECT_EQ(std::memcmp(&of.time, &os.time, sizeof(double)), 0);
+  EXPECT_EQ(of.snap.id, os.snap.id);
+  EXPECT_EQ(std::memcmp(of.snap.pos.data(), os.snap.pos.data(), os.snap.size() * sizeof(Real3)), 0);
+  EXPECT_EQ(std::memcmp(of.snap.vel.data(), os.snap.vel.data(), os.snap.size() * sizeof(Real3)), 0);
+  EXPECT_EQ(std::memcmp(of.snap.rho.data(), os.snap.rho.data(), os.snap.size() * sizeof(real)), 0);
+#endif
+#else
+  GTEST_SKIP() << "no CUDA device: built without the CUDA backend";
+#endif
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, GpuVsCpu, ::testing::ValuesIn(cases()), caseName);

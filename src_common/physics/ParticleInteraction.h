@@ -30,8 +30,9 @@ struct InteractionView {
   ParticleFields fluid, bound;
 };
 
+/// The sums of fluid particle a over its fluid and wall neighbours (gravity not added).
 template <class F>
-VRSPH_HD void interactFluidParticle(int a, const InteractionView& v, const FluidDerivatives& out) {
+VRSPH_HD FluidSums fluidParticleSums(int a, const InteractionView& v) {
   const SimParams& p = v.params;
   const Real3 pa = v.fluidGrid.pos[a];
   const PairSide sa{v.fluid.vel[a], v.fluid.rho[a], v.fluid.press[a], p.massFluid, v.fluid.vel[a]};
@@ -48,7 +49,13 @@ VRSPH_HD void interactFluidParticle(int a, const InteractionView& v, const Fluid
       fluidPair<F, true>(p, rab, r2, sa, sb, s);
     });
   }
-  out.ace[a] = s.ace + p.gravity;
+  return s;
+}
+
+template <class F>
+VRSPH_HD void interactFluidParticle(int a, const InteractionView& v, const FluidDerivatives& out) {
+  const FluidSums s = fluidParticleSums<F>(a, v);
+  out.ace[a] = s.ace + v.params.gravity;
   out.drho[a] = s.drho;
   out.viscDt[a] = s.viscDt;
   if constexpr (F::shifting) {
