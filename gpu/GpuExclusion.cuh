@@ -2,6 +2,8 @@
 // excludeAndWrap rules in its order. Called by the flag pass at COR and, without open boundaries,
 // by the symplectic corrector on the state it has just computed (saving a second read of it).
 #pragma once
+#include "physics/GridView.h"
+#include "physics/Integrator.h"
 #include "physics/SimParams.h"
 
 namespace vrsph::gpu {
@@ -48,6 +50,19 @@ __device__ inline bool flagParticle(int i, const SimParams& p, bool checkFinite,
   if (f.why) f.why[i] = w, f.keep[i] = w == 0;
   if (w) atomicAdd(&f.counts[1], 1);
   return moved;
+}
+
+/// The symplectic corrector of fluid particle i without open boundaries, shared by the corrector
+/// pass and the IC kernel that runs it (FusedCorrector): x^{n+1} from x^n (pos0, vel0, rho0), the
+/// derivatives and the predicted density r (replaced by the new one); then the counts (f.counts,
+/// when set) with the periodic wrap, and the next sort's cell key (when cell is set).
+__device__ inline void correctFluidParticle(int i, real dt, const SimParams& p, const GridView& grid,
+                                            Real3 pos0, Real3 vel0, real rho0, Real3 ace, real drho,
+                                            Real3 shift, const FlagOut& f, int* cell, Real3& x, Real3& u,
+                                            real& r) {
+  symplecticCorrect(dt, pos0, vel0, rho0, ace, drho, shift, x, u, r);
+  if (f.counts) flagParticle(i, p, true, x, u, r, f);
+  if (cell) cell[i] = grid.cellOf(x);  // unused when a particle is excluded (the sort reads pos then)
 }
 
 }  // namespace vrsph::gpu

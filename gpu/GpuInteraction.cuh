@@ -10,7 +10,6 @@
 #include "gpu/GpuInteraction.h"
 #include "physics/BodyForce.h"
 #include "physics/Eos.h"
-#include "physics/Integrator.h"
 #include "physics/Mdbc.h"
 
 #ifndef VRSPH_CUDA_MIN_BLOCKS
@@ -59,9 +58,8 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
       c.velMax = norm(v.fluid.vel[a]);
       Real3 x, u;
       real r = v.fluid.rho[a];
-      symplecticCorrect(cor.dt, cor.pos0[a], cor.vel0[a], cor.rho0[a], ace, s.drho, Real3{}, x, u, r);
-      flagParticle(a, v.params, true, x, u, r, FlagOut{nullptr, nullptr, cor.counts});
-      cor.cellKeys[a] = v.fluidGrid.cellOf(x);
+      correctFluidParticle(a, cor.dt, v.params, v.fluidGrid, cor.pos0[a], cor.vel0[a], cor.rho0[a], ace,
+                           s.drho, Real3{}, FlagOut{nullptr, nullptr, cor.counts}, cor.cellKeys, x, u, r);
       cor.pos0[a] = x;
       cor.vel0[a] = u;
       cor.rho0[a] = r;

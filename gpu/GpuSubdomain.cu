@@ -112,9 +112,7 @@ __global__ void correctKernel(int n, real dt, SimParams p, const StabilityCriter
   }
   Real3 x, u;
   real r = rho[i];
-  symplecticCorrect(dt, pos0[i], vel0[i], rho0[i], ace[i], drho[i], d, x, u, r);
-  if (f.counts) flagParticle(i, p, true, x, u, r, f);
-  if (cell) cell[i] = grid.cellOf(x);  // unused when a particle is excluded (the sort reads pos then)
+  correctFluidParticle(i, dt, p, grid, pos0[i], vel0[i], rho0[i], ace[i], drho[i], d, f, cell, x, u, r);
   pos[i] = x;
   vel[i] = u;
   rho[i] = r;
