@@ -13,7 +13,7 @@
 # commands of one warm machine, as long as those commands do not carry that folder (a carried
 # folder replaces the machine's copy); RESTART=DIR continues from a copy of an earlier run's folder.
 # Across machines: CKPT_BACK=1 sends the stopped run's checkpoint back as $OUT/NAME/ckpt.tgz.NN
-# (gzip, pieces of 15 MiB); put those pieces in an ignored folder here, carry it, and set
+# (xz, or gzip where xz is missing; pieces of 15 MiB); put those pieces in an ignored folder here, carry it, and set
 # RESTART_PARTS=that/folder. Results (statistics, run.json and the forces decimated to every 10th
 # step, gzipped, from the restart time on when the run folder is new) under $OUT/NAME; join the
 # pieces of several commands with merge_forces.py. A short table last.
@@ -69,7 +69,12 @@ fi
 unpacked=0
 if [ -n "${RESTART_PARTS:-}" ] && [ ! -f "$run/checkpoint.vrc" ]; then
   unpacked=1
-  mkdir -p "$run" && cat "$RESTART_PARTS"/ckpt.tgz.* | tar -xzf - -C "$run" || { echo "bad RESTART_PARTS"; exit 1; }
+  mkdir -p "$run"
+  if compgen -G "$RESTART_PARTS/ckpt.vrc.xz.*" >/dev/null; then
+    cat "$RESTART_PARTS"/ckpt.vrc.xz.* | xz -dc >"$run/checkpoint.vrc.part" && mv "$run/checkpoint.vrc.part" "$run/checkpoint.vrc"
+  else
+    cat "$RESTART_PARTS"/ckpt.tgz.* | tar -xzf - -C "$run"
+  fi || { echo "bad RESTART_PARTS"; rm -f "$run/checkpoint.vrc.part"; exit 1; }
 fi
 [ -f "$run/checkpoint.vrc" ] && restart=(--restart "$run")
 # --wall-limit stops it with a checkpoint (exit 5); the timeout is only a backstop (SIGINT: also a checkpoint).
@@ -89,8 +94,13 @@ s0=0
 [ "$unpacked" = 1 ] && s0=$(sed -n 's/.*"restarted_from_step": *\([0-9]*\).*/\1/p' "$run/run.json")
 awk -v s0="${s0:-0}" 'NR == 1 || (NR - 1 + s0) % 10 == 1' "$run/forces.csv" | gzip >"$res/forces_every10.csv.gz"
 if [ "${CKPT_BACK:-0}" = 1 ] && [ "$rc" != 0 ] && [ -f "$run/checkpoint.vrc" ]; then
-  tar -cf - -C "$run" checkpoint.vrc | gzip -1 | split -b 15M -d - "$res/ckpt.tgz."
-  ls -la "$res"/ckpt.tgz.*
+  # xz leaves about 57% of a developed run's checkpoint, gzip -1 63%: at D/dx = 40 that is 3 pieces, not 4.
+  if command -v xz >/dev/null 2>&1; then
+    xz -1 -T0 -c "$run/checkpoint.vrc" | split -b 15M -d - "$res/ckpt.vrc.xz."
+  else
+    tar -cf - -C "$run" checkpoint.vrc | gzip -1 | split -b 15M -d - "$res/ckpt.tgz."
+  fi
+  ls -la "$res"/ckpt.*
 fi
 echo "== $stage: run rc=$rc (5: stopped at WALL with a checkpoint, continue it), stats from t = $from:"
 grep -E '"(time|fluid|wall_seconds|status)"' "$run/run.json" | head -6
