@@ -93,6 +93,23 @@ double rmsAboutMean(const std::vector<double>& v) {
   return std::sqrt(sum / static_cast<double>(v.size()));
 }
 
+namespace {
+
+// The extremum at sample i refined by the vertex of the parabola through i and its two neighbours
+// (possibly unevenly spaced); v[i] itself at either end of the series.
+double refinedPeak(const std::vector<double>& time, const std::vector<double>& v, std::size_t i) {
+  if (i == 0 || i + 1 >= v.size()) return v[i];
+  const double x0 = time[i - 1] - time[i], x2 = time[i + 1] - time[i];
+  const double d0 = (v[i - 1] - v[i]) / x0, d2 = (v[i + 1] - v[i]) / x2;
+  const double a = (d2 - d0) / (x2 - x0);  // y = v[i] + b x + a x^2
+  const double b = d0 - a * x0;
+  if (a == 0.0) return v[i];
+  const double xv = -b / (2.0 * a);
+  return xv > x0 && xv < x2 ? v[i] - b * b / (4.0 * a) : v[i];
+}
+
+}  // namespace
+
 double halfPeakToPeak(const std::vector<double>& time, const std::vector<double>& v) {
   double maxSum = 0.0, minSum = 0.0;
   std::size_t maxCount = 0, minCount = 0;
@@ -100,16 +117,7 @@ double halfPeakToPeak(const std::vector<double>& time, const std::vector<double>
     const bool isMax = v[i] > v[i - 1] && v[i] >= v[i + 1];
     const bool isMin = v[i] < v[i - 1] && v[i] <= v[i + 1];
     if (!isMax && !isMin) continue;
-    // Vertex of the parabola through the three (possibly unevenly spaced) points.
-    const double x0 = time[i - 1] - time[i], x2 = time[i + 1] - time[i];
-    const double d0 = (v[i - 1] - v[i]) / x0, d2 = (v[i + 1] - v[i]) / x2;
-    const double a = (d2 - d0) / (x2 - x0);  // y = v[i] + b x + a x^2
-    const double b = d0 - a * x0;
-    double peak = v[i];
-    if (a != 0.0) {
-      const double xv = -b / (2.0 * a);
-      if (xv > x0 && xv < x2) peak = v[i] - b * b / (4.0 * a);
-    }
+    const double peak = refinedPeak(time, v, i);
     if (isMax) {
       maxSum += peak;
       ++maxCount;
@@ -117,6 +125,30 @@ double halfPeakToPeak(const std::vector<double>& time, const std::vector<double>
       minSum += peak;
       ++minCount;
     }
+  }
+  if (maxCount == 0 || minCount == 0) return 0.0;
+  return 0.5 * (maxSum / static_cast<double>(maxCount) - minSum / static_cast<double>(minCount));
+}
+
+double lobeHalfPeakToPeak(const std::vector<double>& time, const std::vector<double>& v) {
+  const double m = mean(v), threshold = 0.25 * rmsAboutMean(v);
+  double maxSum = 0.0, minSum = 0.0;
+  std::size_t maxCount = 0, minCount = 0;
+  int sign = 0;             // the lobe the series is in: +1 above, -1 below the mean, 0 not yet known
+  bool whole = false;       // the current lobe began inside the window
+  std::size_t extreme = 0;  // its extremum so far
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double x = v[i] - m;
+    const int now = x > threshold ? 1 : (x < -threshold ? -1 : 0);
+    if (now != 0 && now != sign) {  // a new lobe: the one it ends was whole unless the window cut it
+      if (whole && sign > 0) maxSum += refinedPeak(time, v, extreme), ++maxCount;
+      if (whole && sign < 0) minSum += refinedPeak(time, v, extreme), ++minCount;
+      whole = sign != 0;
+      sign = now;
+      extreme = i;
+    }
+    if (sign > 0 && v[i] > v[extreme]) extreme = i;
+    if (sign < 0 && v[i] < v[extreme]) extreme = i;
   }
   if (maxCount == 0 || minCount == 0) return 0.0;
   return 0.5 * (maxSum / static_cast<double>(maxCount) - minSum / static_cast<double>(minCount));
@@ -148,7 +180,8 @@ ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
     const UniformSeries u = lowPass(resampleUniform(series.time, series.cl), 3.0 * st.stFrequency);
     std::vector<double> t(u.values.size());
     for (std::size_t i = 0; i < t.size(); ++i) t[i] = u.t0 + static_cast<double>(i) * u.dt;
-    st.clAmplitude = halfPeakToPeak(t, u.values);
+    st.clAmplitude = lobeHalfPeakToPeak(t, u.values);
+    if (st.clAmplitude == 0.0) st.clAmplitude = halfPeakToPeak(t, u.values);  // less than a cycle
   } else {
     st.clAmplitude = halfPeakToPeak(series.time, series.cl);
   }

@@ -35,6 +35,11 @@ double rmsAboutMean(const std::vector<double>& v);
 // refined by the parabola through it and its two neighbours. Returns 0 when there is no maximum or
 // no minimum. Meant for smooth (periodic) signals; noise adds spurious extrema.
 double halfPeakToPeak(const std::vector<double>& time, const std::vector<double>& v);
+// Half the mean peak-to-peak over whole half-cycles: the series is cut into lobes where it crosses
+// its mean by more than a quarter of its rms (hysteresis, so a ripple near the mean opens no lobe);
+// each lobe gives one extremum (parabola-refined), and the lobes cut by the two ends of the window
+// are left out. Returns 0 with fewer than one whole positive and one whole negative lobe.
+double lobeHalfPeakToPeak(const std::vector<double>& time, const std::vector<double>& v);
 
 struct ForceStats {
   std::size_t samples = 0;

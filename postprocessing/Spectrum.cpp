@@ -139,23 +139,27 @@ namespace vrsph::post {
 UniformSeries lowPass(const UniformSeries& series, double cutoff) {
   const std::size_t n = series.values.size();
   if (n < 4 || !(series.dt > 0.0) || !(cutoff > 0.0)) return series;
-  const std::size_t nbins = n / 2 + 1;
+  // The series followed by its mirror image: its periodic extension has no jump where the window's
+  // end meets its start, so the cut-off leaves no ringing there.
+  const std::size_t m = 2 * n, nbins = m / 2 + 1;
   std::vector<double> data(series.values);
+  data.insert(data.end(), series.values.rbegin(), series.values.rend());
   std::vector<std::complex<double>> spec(nbins);
-  fftw_plan fwd = fftw_plan_dft_r2c_1d(static_cast<int>(n), data.data(),
+  fftw_plan fwd = fftw_plan_dft_r2c_1d(static_cast<int>(m), data.data(),
                                        reinterpret_cast<fftw_complex*>(spec.data()), FFTW_ESTIMATE);
-  fftw_plan inv = fftw_plan_dft_c2r_1d(static_cast<int>(n), reinterpret_cast<fftw_complex*>(spec.data()),
+  fftw_plan inv = fftw_plan_dft_c2r_1d(static_cast<int>(m), reinterpret_cast<fftw_complex*>(spec.data()),
                                        data.data(), FFTW_ESTIMATE);
   if (fwd == nullptr || inv == nullptr) throw std::runtime_error("FFTW could not create a plan");
   fftw_execute(fwd);
-  const double df = 1.0 / (static_cast<double>(n) * series.dt);
+  const double df = 1.0 / (static_cast<double>(m) * series.dt);
   for (std::size_t k = 0; k < nbins; ++k)
     if (static_cast<double>(k) * df > cutoff) spec[k] = 0.0;
-  fftw_execute(inv);  // c2r overwrites spec and scales by n
+  fftw_execute(inv);  // c2r overwrites spec and scales by m
   fftw_destroy_plan(fwd);
   fftw_destroy_plan(inv);
+  data.resize(n);
   UniformSeries out{series.t0, series.dt, std::move(data)};
-  for (double& v : out.values) v /= static_cast<double>(n);
+  for (double& v : out.values) v /= static_cast<double>(m);
   return out;
 }
 

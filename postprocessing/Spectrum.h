@@ -43,8 +43,9 @@ Psd welchPsd(const std::vector<double>& time, const std::vector<double>& values,
 // maximum bin and its two neighbours. Returns 0 for a flat or empty spectrum.
 double peakFrequency(const Psd& psd);
 
-// The series with every Fourier component above `cutoff` (Hz) removed (FFTW, periodic extension:
-// the ends carry a little ringing). Returned unchanged for fewer than 4 samples or cutoff <= 0.
+// The series with every Fourier component above `cutoff` (Hz) removed (FFTW, on the series and its
+// mirror image, so that the two ends do not ring against each other). Returned unchanged for fewer
+// than 4 samples or cutoff <= 0.
 UniformSeries lowPass(const UniformSeries& series, double cutoff);
 
 }  // namespace vrsph::post

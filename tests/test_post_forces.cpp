@@ -87,6 +87,39 @@ TEST(PostForces, AmplitudeOfANoisySignal) {
   EXPECT_NEAR(*st.st, kF, 0.01 * kF);
 }
 
+// A window of 4.3 cycles that starts and ends mid-cycle, as any --from does on a real run: the cut
+// half-cycles at the ends must not count as extrema (nor may the low-pass ring where the window's end
+// meets its start).
+TEST(PostForces, AmplitudeOfAWindowCutMidCycle) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  for (double phase : {0.4, 2.0, 4.5}) {
+    ForceSeries s;
+    for (double t = 0; t < 4.3 / kF; t += 0.005) {
+      s.time.push_back(t);
+      s.cl.push_back(kClAmp * std::sin(2.0 * kPi * kF * t + phase) + noise(rng));
+      s.cd.push_back(kCdMean);
+      s.fx.push_back(0), s.fy.push_back(0), s.fz.push_back(0);
+    }
+    const ForceStats st = computeStats(s, 1.0, 1.0, s.size() * 99 / 100);
+    std::printf("phase %.1f: cl_amplitude %.4f of %.4f\n", phase, st.clAmplitude, kClAmp);
+    EXPECT_NEAR(st.clAmplitude, kClAmp, 0.02 * kClAmp) << "phase " << phase;
+  }
+}
+
+TEST(PostForces, LobesCountEachHalfCycleOnceAndDropTheCutEnds) {
+  // A square-ish wave with a ripple on each plateau: local extrema everywhere, one lobe per half-cycle.
+  std::vector<double> t, v;
+  for (double x = 0.25; x < 5.25; x += 0.001) {  // starts inside a +1 lobe, ends inside a -1 lobe
+    const double base = std::sin(2.0 * kPi * x) > 0 ? 1.0 : -1.0;
+    t.push_back(x);
+    v.push_back(base + 0.05 * std::sin(2.0 * kPi * 40.0 * x) + (x < 0.5 ? 1.0 : 0.0));  // a cut first lobe, taller
+  }
+  EXPECT_NEAR(lobeHalfPeakToPeak(t, v), 1.05, 1e-3);
+  EXPECT_LT(halfPeakToPeak(t, v), 0.5);  // every ripple counted: far from the amplitude
+  EXPECT_EQ(lobeHalfPeakToPeak({0, 1, 2}, {0, 1, 0}), 0.0);  // no whole lobe of either sign
+}
+
 TEST(PostForces, TransientIsExcluded) {
   std::istringstream in(syntheticCsv());
   const ForceSeries all = readForcesCsv(in, "synthetic.csv", std::string("1"));
