@@ -81,7 +81,14 @@ TEST(Restart, BitIdenticalToUninterruptedRun) {
   expectSameState(a, b);
   // The restarted run continued the frame numbering and the ParaView collection.
   EXPECT_EQ(a.nextFrame, b.nextFrame);
-  EXPECT_TRUE(std::filesystem::exists(split + "/run.json"));
+  // run.json's throughput counts only the steps this run did, not those before the checkpoint.
+  const auto summary = summaryOf(split);
+  const double stepsHere = summary["steps"]["global"].get<double>() - summary["restarted_from_step"].get<double>();
+  EXPECT_EQ(summary["restarted_from_step"].get<std::int64_t>(), mid.driver.globalSteps);
+  EXPECT_NEAR(summary["throughput"]["particle_steps_per_second"].get<double>() *
+                  summary["wall_seconds"]["total"].get<double>(),
+              summary["particles"]["final_total"].get<double>() * stepsHere,
+              1e-9 * summary["particles"]["final_total"].get<double>() * stepsHere);
   std::filesystem::remove_all(tmp);
 }
 

@@ -109,6 +109,7 @@ void restore(RunContext& rc, FrameOutput& frames) {
   rc.report.excludedFirst = ck.excludedFirst;
   for (const ExcludedParticle& e : ck.excludedFirst) ++rc.report.excludedByReason[e.reason];
   rc.report.restartedFromStep = ck.driver.globalSteps;
+  rc.report.restartedLocalSteps = ck.driver.localSteps;
   rc.log.info("restarted from " + path + " at t=" + std::to_string(ck.driver.time) + " (global step " +
               std::to_string(ck.driver.globalSteps) + ")");
 }
