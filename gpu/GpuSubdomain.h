@@ -57,8 +57,8 @@ class GpuSubdomain : public Subdomain {
   void setPairCounting(bool on) { countPairs_ = on; }
   /// Whether the IC fluid pass runs the symplectic corrector itself (FusedCorrector), where the
   /// case allows it (symplectic, no shifting, no open boundaries). Off: the separate corrector
-  /// pass at COR, with the same results. Off by default until it has run on a GPU (the test
-  /// FusedCorrectorEqualsTheSeparatePass and the benchmark's A/B); see docs/results/gpu-throughput.md.
+  /// pass at COR, with the same results (bit-identical: FusedCorrectorEqualsTheSeparatePass). On by
+  /// default: 1.7% faster per step at 1e7 TG2D on an H200 (docs/results/gpu-throughput.md).
   void setFusedCorrector(bool on) { fuseWanted_ = on; }
   bool fusedCorrector() const {
     return fuseWanted_ && opt_.integrator == Integrator::Symplectic && !opt_.shifting && opt_.zones.empty();
@@ -144,7 +144,7 @@ class GpuSubdomain : public Subdomain {
   std::uint64_t created_ = 0, removed_ = 0;
   std::int64_t stepCount_ = 0;
   bool countPairs_ = false, pairsCounted_ = false;
-  bool fuseWanted_ = false;
+  bool fuseWanted_ = true;
   // The IC pass of this step already corrected the fluid into pos0_/vel0_/rho0_, with the dt of
   // the predictor (dtStep_); COR swaps them in.
   bool corrected_ = false;
