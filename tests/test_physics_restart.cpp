@@ -83,7 +83,8 @@ TEST(Restart, BitIdenticalToUninterruptedRun) {
   EXPECT_EQ(a.nextFrame, b.nextFrame);
   // run.json's throughput counts only the steps this run did, not those before the checkpoint.
   const auto summary = summaryOf(split);
-  const double stepsHere = summary["steps"]["global"].get<double>() - summary["restarted_from_step"].get<double>();
+  const double stepsHere =
+      summary["steps"]["global"].get<double>() - summary["restarted_from_step"].get<double>();
   EXPECT_EQ(summary["restarted_from_step"].get<std::int64_t>(), mid.driver.globalSteps);
   EXPECT_NEAR(summary["throughput"]["particle_steps_per_second"].get<double>() *
                   summary["wall_seconds"]["total"].get<double>(),

@@ -81,8 +81,9 @@ TEST(PostForces, AmplitudeOfANoisySignal) {
     s.fx.push_back(0), s.fy.push_back(0), s.fz.push_back(0);
   }
   const ForceStats st = computeStats(s, 1.0, 1.0, s.size() * 99 / 100);
-  std::printf("noisy Cl (noise rms %.2f of amplitude %.2f): cl_amplitude %.4f, raw half peak-to-peak %.4f, St %.4f\n",
-              0.05, kClAmp, st.clAmplitude, halfPeakToPeak(s.time, s.cl), *st.st);
+  std::printf(
+      "noisy Cl (noise rms %.2f of amplitude %.2f): cl_amplitude %.4f, raw half peak-to-peak %.4f, St %.4f\n",
+      0.05, kClAmp, st.clAmplitude, halfPeakToPeak(s.time, s.cl), *st.st);
   EXPECT_NEAR(st.clAmplitude, kClAmp, 0.03 * kClAmp);  // 3%: the noise left below 3 f
   EXPECT_NEAR(*st.st, kF, 0.01 * kF);
 }
@@ -113,10 +114,11 @@ TEST(PostForces, LobesCountEachHalfCycleOnceAndDropTheCutEnds) {
   for (double x = 0.25; x < 5.25; x += 0.001) {  // starts inside a +1 lobe, ends inside a -1 lobe
     const double base = std::sin(2.0 * kPi * x) > 0 ? 1.0 : -1.0;
     t.push_back(x);
-    v.push_back(base + 0.05 * std::sin(2.0 * kPi * 40.0 * x) + (x < 0.5 ? 1.0 : 0.0));  // a cut first lobe, taller
+    v.push_back(base + 0.05 * std::sin(2.0 * kPi * 40.0 * x) +
+                (x < 0.5 ? 1.0 : 0.0));  // a cut first lobe, taller
   }
   EXPECT_NEAR(lobeHalfPeakToPeak(t, v), 1.05, 1e-3);
-  EXPECT_LT(halfPeakToPeak(t, v), 0.5);  // every ripple counted: far from the amplitude
+  EXPECT_LT(halfPeakToPeak(t, v), 0.5);                      // every ripple counted: far from the amplitude
   EXPECT_EQ(lobeHalfPeakToPeak({0, 1, 2}, {0, 1, 0}), 0.0);  // no whole lobe of either sign
 }
 

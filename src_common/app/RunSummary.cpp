@@ -40,7 +40,8 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   double particleSteps = 0;
   for (std::size_t i = 0; i < particlesPerSubdomain.size() && i < d.localSteps.size(); ++i) {
     const std::int64_t before = i < r.restartedLocalSteps.size() ? r.restartedLocalSteps[i] : 0;
-    particleSteps += static_cast<double>(particlesPerSubdomain[i]) * static_cast<double>(d.localSteps[i] - before);
+    particleSteps +=
+        static_cast<double>(particlesPerSubdomain[i]) * static_cast<double>(d.localSteps[i] - before);
   }
   j["throughput"] = {{"particle_steps_per_second", r.wallSeconds > 0 ? particleSteps / r.wallSeconds : 0.0}};
   j["frames_written"] = r.framesWritten;
