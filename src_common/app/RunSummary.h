@@ -27,8 +27,8 @@ struct RunReport {
   std::vector<ExcludedParticle> excludedFirst;  // the first ones, with details
   std::vector<std::string> warnings;
   std::int64_t restartedFromStep = -1;
-  std::vector<std::int64_t>
-      restartedLocalSteps;  // per subdomain, at the checkpoint: the throughput counts only this run's steps
+  // Per subdomain, at the checkpoint: the throughput counts only this run's steps.
+  std::vector<std::int64_t> restartedLocalSteps;
   std::uint64_t openCreated = 0, openRemoved = 0;  // by the open-boundary zones, all subdomains
 };
 
