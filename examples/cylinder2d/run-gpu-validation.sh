@@ -12,8 +12,9 @@
 # in an ignored folder of the repository (e.g. out/device) and the folder survives between the
 # commands of one warm machine, as long as those commands do not carry that folder (a carried
 # folder replaces the machine's copy); RESTART=DIR continues from a copy of an earlier run's folder.
-# Across machines: CKPT_BACK=1 sends the stopped run's checkpoint back as $OUT/NAME/ckpt.tgz.NN
-# (xz, or gzip where xz is missing; pieces of 15 MiB); put those pieces in an ignored folder here, carry it, and set
+# Across machines: CKPT_BACK=1 sends the stopped run's checkpoint back as $OUT/NAME/ckpt.vrc.xz.NN
+# (ckpt.tgz.NN, gzip, where xz is missing; pieces of 15 MiB); put those pieces in an ignored folder
+# here, carry it, and set
 # RESTART_PARTS=that/folder. Results (statistics, run.json and the forces decimated to every 10th
 # step, gzipped, from the restart time on when the run folder is new) under $OUT/NAME; join the
 # pieces of several commands with merge_forces.py. A short table last.
