@@ -143,7 +143,8 @@ double lobeHalfPeakToPeak(const std::vector<double>& time, const std::vector<dou
     if (now != 0 && now != sign) {  // a new lobe: the one it ends was whole unless the window cut it
       if (whole && sign > 0) maxSum += refinedPeak(time, v, extreme), ++maxCount;
       if (whole && sign < 0) minSum += refinedPeak(time, v, extreme), ++minCount;
-      whole = sign != 0;
+      // Whole unless it is the first and the window opened inside it (i == 0: no band crossed).
+      whole = sign != 0 || i > 0;
       sign = now;
       extreme = i;
     }

@@ -59,6 +59,7 @@ double Driver::advance() {
         s->predict(dtLocal);
         break;
       case Phase::COR:
+        particleSteps_ += static_cast<double>(s->particleCount());
         s->correct(dtLocal, st_.time + tickLen * static_cast<double>(e.tick));
         ++st_.localSteps[e.subdomain];
         break;

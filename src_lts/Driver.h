@@ -47,6 +47,9 @@ class Driver {
   const std::vector<int>& levels() const { return levels_; }
   /// Wall seconds spent in each phase, indexed by Phase.
   const std::array<double, kPhaseCount>& phaseSeconds() const { return phaseSeconds_; }
+  /// Particle-steps advanced by this object (not those before a restart): each subdomain's
+  /// particle count at each of its local steps, so that inflow and outflow are counted as they happen.
+  double particleSteps() const { return particleSteps_; }
 
  private:
   std::vector<double> stableSteps();
@@ -57,6 +60,7 @@ class Driver {
   DriverState st_;
   std::vector<int> levels_;
   std::array<double, kPhaseCount> phaseSeconds_{};
+  double particleSteps_ = 0;
 };
 
 }  // namespace vrsph

@@ -121,3 +121,29 @@ TEST(OpenBoundary, UniformFlowStaysUniformIn3D) {
   EXPECT_NEAR(double(s.sd().openRemoved()), 1440.0, 144.0);
   EXPECT_LE(std::abs(double(s.sd().fluidCount()) - double(n0)), 144.0);  // within one layer
 }
+
+// With the outlet only, the channel drains: the particle count falls as particles leave, and the
+// driver's particle-steps (run.json's throughput) count each step at the particles it advanced.
+TEST(OpenBoundary, DrainingChannelCountsParticleStepsAsTheyHappen) {
+  test::Sim s = test::makeSim("tests/cases/channel2d.xml", [](CaseDef& c) {
+    c.inout.erase(c.inout.begin());  // mk 1, the inlet buffer, becomes plain fluid
+    for (int mk = 0; mk < 3; ++mk) c.initials.velocities.push_back(VelocityInit{mk, Real3{1, 0, 0}, {}});
+  });
+  const std::size_t n0 = s.sd().particleCount();
+  double expected = 0;
+  std::size_t before = n0;
+  std::int64_t steps = 0;
+  s.runTo(0.5, [&](test::Sim& sim) {
+    expected += static_cast<double>(before);  // one subdomain, no LTS: one local step per global step
+    before = sim.sd().particleCount();
+    ++steps;
+  });
+  const std::size_t n1 = s.sd().particleCount();
+  std::printf("draining channel to t=0.5: %zu -> %zu particles over %lld steps, %llu removed\n", n0, n1,
+              static_cast<long long>(steps), static_cast<unsigned long long>(s.sd().openRemoved()));
+  // Half a time unit carries 10 columns of 20 particles out, and none come in.
+  EXPECT_NEAR(double(n0 - n1), 200.0, 20.0);
+  EXPECT_EQ(s.sd().openCreated(), 0u);
+  EXPECT_EQ(s.solver.driver->particleSteps(), expected);
+  EXPECT_GT(s.solver.driver->particleSteps(), double(n1) * double(steps) + 50.0 * double(steps));
+}

@@ -86,6 +86,8 @@ TEST(Restart, BitIdenticalToUninterruptedRun) {
   const double stepsHere =
       summary["steps"]["global"].get<double>() - summary["restarted_from_step"].get<double>();
   EXPECT_EQ(summary["restarted_from_step"].get<std::int64_t>(), mid.driver.globalSteps);
+  EXPECT_EQ(summary["throughput"]["particle_steps"].get<double>(),
+            summary["particles"]["final_total"].get<double>() * stepsHere);  // no inflow or outflow here
   EXPECT_NEAR(summary["throughput"]["particle_steps_per_second"].get<double>() *
                   summary["wall_seconds"]["total"].get<double>(),
               summary["particles"]["final_total"].get<double>() * stepsHere,

@@ -122,6 +122,17 @@ TEST(PostForces, LobesCountEachHalfCycleOnceAndDropTheCutEnds) {
   EXPECT_EQ(lobeHalfPeakToPeak({0, 1, 2}, {0, 1, 0}), 0.0);  // no whole lobe of either sign
 }
 
+TEST(PostForces, AFirstLobeThatBeginsInsideTheWindowCounts) {
+  // The window opens at a zero crossing: the first lobe, twice as tall, is whole and counts.
+  // Maxima 2, 1, 1, 1 and minima -1 x4 (the lobe begun at x = 4 is cut): (1.25 + 1) / 2.
+  std::vector<double> t, v;
+  for (double x = 0.0; x < 4.1; x += 0.001) {
+    t.push_back(x);
+    v.push_back(std::sin(2.0 * kPi * x) * (x < 0.5 ? 2.0 : 1.0));
+  }
+  EXPECT_NEAR(lobeHalfPeakToPeak(t, v), 1.125, 1e-3);
+}
+
 TEST(PostForces, TransientIsExcluded) {
   std::istringstream in(syntheticCsv());
   const ForceSeries all = readForcesCsv(in, "synthetic.csv", std::string("1"));

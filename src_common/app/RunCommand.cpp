@@ -109,7 +109,6 @@ void restore(RunContext& rc, FrameOutput& frames) {
   rc.report.excludedFirst = ck.excludedFirst;
   for (const ExcludedParticle& e : ck.excludedFirst) ++rc.report.excludedByReason[e.reason];
   rc.report.restartedFromStep = ck.driver.globalSteps;
-  rc.report.restartedLocalSteps = ck.driver.localSteps;
   rc.log.info("restarted from " + path + " at t=" + std::to_string(ck.driver.time) + " (global step " +
               std::to_string(ck.driver.globalSteps) + ")");
 }
@@ -231,6 +230,7 @@ int loop(RunContext& rc) {
                           std::to_string(drv.globalSteps());
     rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
     rc.report.phaseSeconds = drv.phaseSeconds();
+    rc.report.particleSteps = drv.particleSteps();
     rc.report.framesWritten = frames.framesWritten();
     rc.log.error("run stopped, unstable: " + rc.report.diagnosis);
     rc.log.error("the output written so far is kept in " + rc.opt.outDir);
@@ -245,6 +245,7 @@ int loop(RunContext& rc) {
                           std::to_string(drv.globalSteps()) + "; continue with --restart " + rc.opt.outDir;
   rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   rc.report.phaseSeconds = drv.phaseSeconds();
+  rc.report.particleSteps = drv.particleSteps();
   rc.report.framesWritten = frames.framesWritten();
   rc.writeSummary();
   char line[200];

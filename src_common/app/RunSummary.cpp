@@ -37,13 +37,9 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   for (int i = 0; i < kPhaseCount; ++i) phases[phaseName(static_cast<Phase>(i))] = r.phaseSeconds[i];
   phases["output"] = r.outputSeconds;
   j["wall_seconds"] = {{"total", r.wallSeconds}, {"per_phase", phases}};
-  double particleSteps = 0;
-  for (std::size_t i = 0; i < particlesPerSubdomain.size() && i < d.localSteps.size(); ++i) {
-    const std::int64_t before = i < r.restartedLocalSteps.size() ? r.restartedLocalSteps[i] : 0;
-    particleSteps +=
-        static_cast<double>(particlesPerSubdomain[i]) * static_cast<double>(d.localSteps[i] - before);
-  }
-  j["throughput"] = {{"particle_steps_per_second", r.wallSeconds > 0 ? particleSteps / r.wallSeconds : 0.0}};
+  j["throughput"] = {
+      {"particle_steps", r.particleSteps},
+      {"particle_steps_per_second", r.wallSeconds > 0 ? r.particleSteps / r.wallSeconds : 0.0}};
   j["frames_written"] = r.framesWritten;
   json ex = {{"total", r.excludedTotal}, {"by_reason", r.excludedByReason}};
   json list = json::array();

@@ -27,8 +27,7 @@ struct RunReport {
   std::vector<ExcludedParticle> excludedFirst;  // the first ones, with details
   std::vector<std::string> warnings;
   std::int64_t restartedFromStep = -1;
-  // Per subdomain, at the checkpoint: the throughput counts only this run's steps.
-  std::vector<std::int64_t> restartedLocalSteps;
+  double particleSteps = 0;  // this run's, not those before the checkpoint it restarted from
   std::uint64_t openCreated = 0, openRemoved = 0;  // by the open-boundary zones, all subdomains
 };
 
