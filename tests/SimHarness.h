@@ -11,8 +11,12 @@
 
 namespace vrsph::test {
 
+/// A file of the source tree. The environment's VRSPH_SOURCE_DIR, where set, replaces the tree the
+/// test was built from: programs packed here (tools/pack-device-binaries.sh) run in the copy of the
+/// checkout on the GPU machine.
 inline std::string sourcePath(const std::string& rel) {
-  return std::string(VRSPH_SOURCE_DIR) + "/" + rel;
+  const char* dir = std::getenv("VRSPH_SOURCE_DIR");
+  return std::string(dir != nullptr && *dir != '\0' ? dir : VRSPH_SOURCE_DIR) + "/" + rel;
 }
 
 /// VRSPH_TEST_BACKEND=gpu runs the physics tests on the CUDA backend (on the GPU machine):

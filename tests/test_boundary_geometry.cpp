@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "SimHarness.h"
 #include "case/CaseError.h"
 #include "case/ParticleGenerator.h"
 #include "case/XmlCaseReader.h"
@@ -22,7 +23,7 @@ using namespace vrsph;
 namespace {
 
 CaseDef tankDef(int extraLayers, bool cylinder) {
-  CaseDef c = readCaseXml(std::string(VRSPH_SOURCE_DIR) + "/examples/hydrostatic2d/hydrostatic2d.xml");
+  CaseDef c = readCaseXml(vrsph::test::sourcePath("examples/hydrostatic2d/hydrostatic2d.xml"));
   c.params.boundary = BoundaryMethod::MDBC;
   const real dp = c.dp;
   c.pointMin = c.pointMin - Real3{extraLayers * dp, 0, extraLayers * dp};
@@ -204,7 +205,7 @@ TEST(BoundaryGeometry, GeometryFileOf2DSurfaceGivesTheDrawnGhosts) {
 }
 
 TEST(BoundaryGeometry, GeometryFileOf3DTankGivesTheDrawnGhosts) {
-  CaseDef c = readCaseXml(std::string(VRSPH_SOURCE_DIR) + "/examples/dambreak3d/dambreak3d.xml");
+  CaseDef c = readCaseXml(vrsph::test::sourcePath("examples/dambreak3d/dambreak3d.xml"));
   c.params.boundary = BoundaryMethod::MDBC;
   const GeneratedCase drawn = generateCase(c);
   // The drawn walls' surface, dp/2 = 0.01 inside the innermost layers: five quads, open at the top.
@@ -221,7 +222,7 @@ TEST(BoundaryGeometry, GeometryFileOf3DTankGivesTheDrawnGhosts) {
 }
 
 TEST(BoundaryGeometry, NormalsElementErrors) {
-  std::ifstream in(std::string(VRSPH_SOURCE_DIR) + "/examples/hydrostatic2d/hydrostatic2d.xml");
+  std::ifstream in(vrsph::test::sourcePath("examples/hydrostatic2d/hydrostatic2d.xml"));
   std::stringstream text;
   text << in.rdbuf();
   const auto caseWith = [&](const std::string& normals) {
@@ -278,7 +279,7 @@ TEST(BoundaryGeometry, AnotherWallOfTheSameMkFacingTheSameWayStaysOut) {
 // the particles on the drawn faces (DualSPHysics' habit) or half a spacing inside them (the
 // Poiseuille example: walls below z = 0 and above z = L, particles at -dp/2, -3dp/2, ...).
 TEST(BoundaryGeometry, SolidBoxesMirrorHalfASpacingBeyondTheirOutermostLayer) {
-  CaseDef c = readCaseXml(std::string(VRSPH_SOURCE_DIR) + "/examples/poiseuille2d/poiseuille2d.xml");
+  CaseDef c = readCaseXml(vrsph::test::sourcePath("examples/poiseuille2d/poiseuille2d.xml"));
   c.params.boundary = BoundaryMethod::MDBC;
   const real dp = c.dp, L = real(1e-3), e = real(1e-12);
   const GeneratedCase offset = generateCase(c);

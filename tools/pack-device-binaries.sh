@@ -7,28 +7,41 @@
 # (the two scripts below add .device-bin/lib to LD_LIBRARY_PATH themselves):
 #   BUILD=.device-bin SKIP_BUILD=1 bash examples/cylinder2d/run-gpu-validation.sh 40 100 60
 #   BUILD=.device-bin SKIP_BUILD=1 bash bench/run-device-bench.sh
-# This should work (not yet tried there as of 2026-12-16): the GPU machine (Ubuntu 24.04, CUDA 13.0)
-# has a newer glibc and libstdc++ than Debian 12, the CUDA runtime travels along
-# (lib/libcudart.so.13), and TinyXML2 comes from .gpu-deps as for a build there. Check it there
-# with `.device-bin/vrsph info` ("built (sm_90), device: ...") before relying on it.
+# They run there (done on an H200, 2026-12-17): the GPU machine (Ubuntu 24.04, CUDA 13.0) has a newer
+# glibc and libstdc++ than Debian 12, the CUDA runtime travels along (lib/libcudart.so.13), and
+# TinyXML2 comes from .gpu-deps as for a build there. `.device-bin/vrsph info` says whether the
+# device was found.
+# PHYSICS_TESTS=1 adds the physics tests (tests/test_physics_*, for VRSPH_TEST_BACKEND=gpu):
+# .device-bin then outgrows what a command carries (64 MiB), so it is also packed as
+# .device-bin.tar.xz (about 20 MB) to carry instead; gpu/run-device-validation.sh unpacks it.
 set -euo pipefail
 root=$(git rev-parse --show-toplevel)
 src=$(realpath "${1:-$root}")
 build="$root/build-devicepack"
+# A build folder per source tree: CMake refuses a folder configured from another one.
+[ "$src" = "$root" ] || build="$root/build-devicepack-$(basename "$src")"
 dest="$root/.device-bin"
 nvcc_args=()
 command -v nvcc >/dev/null 2>&1 || nvcc_args+=(-DCMAKE_CUDA_COMPILER=/usr/local/cuda/bin/nvcc)
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_WITH_VTK=OFF \
   -DVRSPH_BUILD_BENCH=ON -DCMAKE_CUDA_ARCHITECTURES=90 "${nvcc_args[@]}" >/dev/null
-cmake --build "$build" -j"$(nproc)" --target vrsph vrsph-post vrsph-bench-gpu test_gpu_backend
-rm -rf "$dest"
+physics=()
+if [ "${PHYSICS_TESTS:-0}" = 1 ]; then
+  mapfile -t physics < <(cd "$src/tests" && ls test_physics_*.cpp | sed 's/\.cpp$//')
+fi
+cmake --build "$build" -j"$(nproc)" --target vrsph vrsph-post vrsph-bench-gpu test_gpu_backend "${physics[@]}"
+rm -rf "$dest" "$dest.tar.xz"
 mkdir -p "$dest/bench" "$dest/tests" "$dest/postprocessing" "$dest/lib"
 cp "$build/vrsph" "$dest/"
 cp "$build/postprocessing/vrsph-post" "$dest/postprocessing/"
 cp "$build/bench/vrsph-bench-gpu" "$dest/bench/"
-cp "$build/tests/test_gpu_backend" "$dest/tests/"
-strip "$dest/vrsph" "$dest/postprocessing/vrsph-post" "$dest/bench/vrsph-bench-gpu" "$dest/tests/test_gpu_backend"
+for t in test_gpu_backend "${physics[@]}"; do cp "$build/tests/$t" "$dest/tests/"; done
+strip "$dest/vrsph" "$dest/postprocessing/vrsph-post" "$dest/bench/vrsph-bench-gpu" "$dest"/tests/*
 cudart=$(ldd "$build/vrsph" | awk '/libcudart/ { print $3 }')
 [ -n "$cudart" ] && cp -L "$cudart" "$dest/lib/"
 if [ "$src" = "$root" ]; then git -C "$root" describe --always --dirty; else echo "$src"; fi >"$dest/SOURCE"
 du -sh "$dest"
+if [ ${#physics[@]} -gt 0 ]; then
+  tar -cJf "$dest.tar.xz" -C "$dest" .
+  ls -la "$dest.tar.xz"
+fi
