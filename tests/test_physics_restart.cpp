@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -121,9 +122,11 @@ TEST(Restart, SigintStopsAfterTheStepWithACheckpoint) {
   const std::string out = (tmp / "run").string();
   const double tmax = 5;  // minutes of work: the signal comes long before the end
   // Raise SIGINT once the run has put its handler in place (never against the default action,
-  // which would end the test binary).
-  std::thread sender([] {
-    for (int i = 0; i < 60000; ++i) {
+  // which would end the test binary). It gives up once the run has returned, e.g. when it failed
+  // before setting the handler.
+  std::atomic<bool> returned{false};
+  std::thread sender([&returned] {
+    for (int i = 0; i < 60000 && !returned; ++i) {
       struct sigaction now {};
       sigaction(SIGINT, nullptr, &now);
       if (now.sa_handler != SIG_DFL && now.sa_handler != SIG_IGN) {
@@ -134,6 +137,7 @@ TEST(Restart, SigintStopsAfterTheStepWithACheckpoint) {
     }
   });
   const int rc = runCommand(options(out, tmax));
+  returned = true;
   sender.join();
   ASSERT_EQ(rc, 128 + SIGINT);
   const auto summary = summaryOf(out);
