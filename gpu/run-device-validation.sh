@@ -36,6 +36,7 @@ if [ -z "${SKIP_PHYSICS:-}" ]; then
   else  # packed: no ctest files, the test programs one after another
     physics_rc=0
     for t in "$BUILD"/tests/test_physics_*; do
+      [ -x "$t" ] || { echo "no physics tests in $BUILD: pack with PHYSICS_TESTS=1"; physics_rc=1; continue; }
       VRSPH_TEST_BACKEND=gpu timeout 400 "$t" || physics_rc=1
     done >"$OUT/physics_gpu.log" 2>&1
   fi
