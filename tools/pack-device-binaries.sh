@@ -13,7 +13,7 @@
 # device was found.
 # PHYSICS_TESTS=1 adds the physics tests (tests/test_physics_*, for VRSPH_TEST_BACKEND=gpu):
 # .device-bin then outgrows what a command carries (64 MiB), so it is also packed as
-# .device-bin.tar.xz (about 20 MB) to carry instead; gpu/run-device-validation.sh unpacks it.
+# .device-bin.tar.xz (22 MB) to carry instead; gpu/run-device-validation.sh unpacks it.
 set -euo pipefail
 root=$(git rev-parse --show-toplevel)
 src=$(realpath "${1:-$root}")
