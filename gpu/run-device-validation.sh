@@ -55,7 +55,7 @@ fi
 echo "== GPU-vs-CPU tests (rc=$gpu_tests_rc):"
 grep -E "GPU - CPU|PASSED|FAILED" "$OUT/test_gpu_backend.log" | head -12
 echo "== physics tests on the GPU backend (rc=$physics_rc):"
-grep -E "hydrostatic:|poiseuille:|taylor-green|dam break:|tests passed|tests failed|Failed|^\[  (PASSED|FAILED) " "$OUT/physics_gpu.log" | sed 's/^[0-9]*: //'
+grep -E "no physics tests|hydrostatic:|poiseuille:|taylor-green|dam break:|tests passed|tests failed|Failed|^\[  (PASSED|FAILED) " "$OUT/physics_gpu.log" | sed 's/^[0-9]*: //'
 echo "== Taylor-Green resolution study (GPU):"
 grep -E "taylor-green" "$OUT/tg_resolution_gpu.log"
 echo "== ncu:"
