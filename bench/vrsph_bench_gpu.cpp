@@ -104,6 +104,7 @@ class TimedSubdomain : public Subdomain {
   SnapshotData snapshot(double time, std::int64_t step) const override { return s_.snapshot(time, step); }
   SubdomainState saveState() const override { return s_.saveState(); }
   void loadState(const SubdomainState& st) override { s_.loadState(st); }
+  void setIdAllocator(IdAllocator* ids) override { s_.setIdAllocator(ids); }
 
  private:
   void begin(Phase p) {
@@ -223,7 +224,7 @@ void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
   auto* gpuSd = dynamic_cast<vrsph::gpu::GpuSubdomain*>(solver.subdomains.front().get());
   if (!gpuSd) throw std::runtime_error("the GPU solver's subdomain is not a GpuSubdomain");
   TimedSubdomain timed(*gpuSd);
-  Driver driver({&timed}, nullptr, driverConfigFor(def, gen.params));
+  Driver driver({&timed}, nullptr, driverConfigFor(def, gen));
   solver.driver.reset();
   gen = GeneratedCase{};  // the host copy is no longer needed
   r.particles = timed.particleCount();
@@ -293,7 +294,7 @@ void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
 
   // The interaction kernels alone, on a copy of the current particles.
   std::size_t extra = 0;
-  r.interactionCall = g::timeInteraction(*gpuSd, solverOptionsFor(def, GeneratedCase{}), std::max(3, n / 2),
+  r.interactionCall = g::timeInteraction(*gpuSd, solverOptionsFor(def, SubdomainDef{}), std::max(3, n / 2),
                                          extra, &r.interactionCallFull);
   const std::size_t used = free0 > freeSolver ? free0 - freeSolver : 0;
   r.bytesPerParticle = double(used + extra) / double(std::max<std::size_t>(r.particles, 1));

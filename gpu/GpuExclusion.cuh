@@ -4,6 +4,7 @@
 #pragma once
 #include "physics/GridView.h"
 #include "physics/Integrator.h"
+#include "physics/ParticleFate.h"
 #include "physics/SimParams.h"
 
 namespace vrsph::gpu {
@@ -30,23 +31,8 @@ __device__ inline bool flagParticle(int i, const SimParams& p, bool checkFinite,
       return false;
     }
   }
-  int w = 0;
   bool moved = false;
-  for (int d = 0; d < 3; ++d) {
-    const real lo = component(p.domainMin, d), hi = component(p.domainMax, d);
-    const real c = component(x, d);
-    if (p.periodic[d]) {
-      const real len = hi - lo;
-      if (c < lo || c >= hi) {
-        setComponent(x, d, c - len * floor((c - lo) / len));
-        moved = true;
-      }
-    } else if (c < lo || c > hi) {
-      w = 1;
-    }
-  }
-  if (!w && rho < p.rhopOutMin) w = 2;
-  if (!w && rho > p.rhopOutMax) w = 3;
+  const int w = particleFate(p, x, rho, &moved);
   if (f.why) f.why[i] = w, f.keep[i] = w == 0;
   if (w) atomicAdd(&f.counts[1], 1);
   return moved;

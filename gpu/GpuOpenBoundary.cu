@@ -38,9 +38,10 @@ __global__ void bufferStateKernel(ZoneTable t, GridView g, SimParams p, int n, r
 
 /// keep[i] = not removed; spawn[i] = a new buffer particle of zone spawnZone[i] appears behind i;
 /// zone[i] becomes the particle's zone afterwards. counts: {removed, spawned}.
-__global__ void transitionKernel(ZoneTable t, int n, const Real3* __restrict__ pos, std::uint8_t* __restrict__ zone,
-                                 int* __restrict__ keep, int* __restrict__ spawn,
-                                 std::uint8_t* __restrict__ spawnZone, int* __restrict__ counts) {
+__global__ void transitionKernel(ZoneTable t, int n, const Real3* __restrict__ pos,
+                                 std::uint8_t* __restrict__ zone, int* __restrict__ keep,
+                                 int* __restrict__ spawn, std::uint8_t* __restrict__ spawnZone,
+                                 int* __restrict__ counts) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   int next = 0;
@@ -58,12 +59,12 @@ struct Born {
   Real3 *pos, *vel;
   real* rho;
   std::int32_t* mk;
-  std::uint32_t* id;
+  ParticleId* id;
   std::uint8_t* zone;
 };
 
 /// The new particle of rank rank[i]: behind its parent, with the parent's velocity, density and mk.
-__global__ void spawnKernel(ZoneTable t, int n, std::uint32_t firstId, const int* __restrict__ spawn,
+__global__ void spawnKernel(ZoneTable t, int n, ParticleId firstId, const int* __restrict__ spawn,
                             const int* __restrict__ rank, const std::uint8_t* __restrict__ spawnZone,
                             const Real3* __restrict__ pos, const Real3* __restrict__ vel,
                             const real* __restrict__ rho, const std::int32_t* __restrict__ mk, Born b) {
@@ -74,7 +75,7 @@ __global__ void spawnKernel(ZoneTable t, int n, std::uint32_t firstId, const int
   b.vel[k] = vel[i];
   b.rho[k] = rho[i];
   b.mk[k] = mk[i];
-  b.id[k] = firstId + static_cast<std::uint32_t>(k);
+  b.id[k] = firstId + static_cast<ParticleId>(k);
   b.zone[k] = spawnZone[i];
 }
 
@@ -120,9 +121,11 @@ void GpuSubdomain::applyZoneTransitions(double tEnd) {
     bornMk_.resize(nSpawn);
     bornId_.resize(nSpawn);
     bornZone_.resize(nSpawn);
-    const Born b{bornPos_.data(), bornVel_.data(), bornRho_.data(), bornMk_.data(), bornId_.data(), bornZone_.data()};
-    spawnKernel<<<blocksFor(nf), kBlock>>>(t, nf, nextId_, spawn_.data(), rank_.data(), spawnZone_.data(),
-                                           pos_.data(), vel_.data(), rho_.data(), mk_.data(), b);
+    const Born b{bornPos_.data(), bornVel_.data(), bornRho_.data(),
+                 bornMk_.data(),  bornId_.data(),  bornZone_.data()};
+    spawnKernel<<<blocksFor(nf), kBlock>>>(t, nf, ids().take(static_cast<std::uint64_t>(nSpawn)),
+                                           spawn_.data(), rank_.data(), spawnZone_.data(), pos_.data(),
+                                           vel_.data(), rho_.data(), mk_.data(), b);
     VRSPH_CUDA_LAUNCHED(spawnKernel);
   }
   if (nRemove > 0) {
@@ -140,7 +143,6 @@ void GpuSubdomain::applyZoneTransitions(double tEnd) {
       append(velM1_, bornVel_);
       append(rhoM1_, bornRho_);
     }
-    nextId_ += static_cast<std::uint32_t>(nSpawn);
     created_ += static_cast<std::uint64_t>(nSpawn);
   }
 }

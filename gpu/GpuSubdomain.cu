@@ -47,12 +47,12 @@ struct FluidGather {
   const Real3 *pos, *vel;
   const real* rho;
   const std::int32_t* mk;  // null when every fluid particle has the same mk (nothing to reorder)
-  const std::uint32_t* id;
+  const ParticleId* id;
   const std::uint8_t* zone;  // null without open boundaries
   Real3 *posOut, *velOut;
   real* rhoOut;
   std::int32_t* mkOut;
-  std::uint32_t* idOut;
+  ParticleId* idOut;
   std::uint8_t* zoneOut;
   PressureOut press;
 };
@@ -167,7 +167,9 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
         if (particles.mk[nb + i] == opt_.zones[k].mk) zone[i] = static_cast<std::uint8_t>(k + 1);
     zone_.upload(zone);
   }
-  for (std::uint32_t id : particles.id) nextId_ = std::max(nextId_, id + 1);
+  ParticleId next = 0;
+  for (ParticleId id : particles.id) next = std::max(next, id + 1);
+  ownIds_.setNext(next);
   mkUniform_ = uniformFluidMk(particles.mk.begin() + nb, particles.mk.end());
   bPress_.resize(nb);
   bDrho_.resize(nb);

@@ -49,6 +49,8 @@ class GpuSubdomain : public Subdomain {
   std::uint64_t openCreated() const override { return created_; }
   std::uint64_t openRemoved() const override { return removed_; }
 
+  void setIdAllocator(IdAllocator* ids) override { ids_ = ids; }
+
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;
   void loadState(const SubdomainState& s) override;
@@ -91,7 +93,7 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<Real3> bPos_, bVel_, bViscVel_;
   DeviceArray<real> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
   DeviceArray<std::int32_t> bMk_;
-  DeviceArray<std::uint32_t> bId_;
+  DeviceArray<ParticleId> bId_;
   DeviceArray<int> bCellStart_;
   DeviceArray<Real3> bGhost_;  // mDBC: offset to the ghost node
   // Body loads: the boundary particles of every body (cell order, ascending within a body),
@@ -109,14 +111,14 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<Real3> gradC_;  // shifting only
   DeviceArray<real> divR_;    // shifting only
   DeviceArray<std::int32_t> mk_;
-  DeviceArray<std::uint32_t> id_;
+  DeviceArray<ParticleId> id_;
   DeviceArray<std::uint8_t> zone_;  // open boundaries: 0 fluid, k buffer of zone k (empty without)
   std::vector<OpenZone> zones_;
   GpuCellSort sort_;
   DeviceArray<Real3> scratch3_, scratchV_;
   DeviceArray<real> scratchR_;
   DeviceArray<std::int32_t> scratchI_;
-  DeviceArray<std::uint32_t> scratchU_;
+  DeviceArray<ParticleId> scratchU_;
   DeviceArray<std::uint8_t> scratchZ_;
   // Zone transitions: the zone each particle's crossing leaves a new buffer particle of, the
   // spawn flags and their exclusive sum (the new particle's rank), the counts {removed, spawned},
@@ -126,7 +128,7 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<Real3> bornPos_, bornVel_;
   DeviceArray<real> bornRho_;
   DeviceArray<std::int32_t> bornMk_;
-  DeviceArray<std::uint32_t> bornId_;
+  DeviceArray<ParticleId> bornId_;
   DeviceArray<std::uint8_t> bornZone_;
 
   // Stability maxima since the last reset: the fluid pass's blocks fold theirs in atomically.
@@ -139,7 +141,10 @@ class GpuSubdomain : public Subdomain {
 
   std::vector<BodyLoad> loads_;
   Phase phase_ = Phase::IP;
-  std::uint32_t nextId_ = 0;
+  IdAllocator ownIds_;  // used until setIdAllocator
+  IdAllocator* ids_ = nullptr;
+  IdAllocator& ids() { return ids_ ? *ids_ : ownIds_; }
+  const IdAllocator& ids() const { return ids_ ? *ids_ : ownIds_; }
   double time_ = 0;  // end of the last step (open boundaries)
   std::uint64_t created_ = 0, removed_ = 0;
   std::int64_t stepCount_ = 0;

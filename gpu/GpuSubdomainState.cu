@@ -2,6 +2,7 @@
 // backend. One pass flags every particle (the symplectic corrector itself without open
 // boundaries); only two counts come back to the host, and particle data only when a particle
 // leaves (rare) or the state is not finite.
+#include <algorithm>
 #include <cmath>
 #include <cub/device/device_scan.cuh>
 #include <sstream>
@@ -62,7 +63,7 @@ void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck, bool fla
   const std::vector<Real3> pos = pos_.download(), vel = vel_.download();
   const std::vector<real> rho = rho_.download();
   const std::vector<std::int32_t> mk = mk_.download();
-  const std::vector<std::uint32_t> id = id_.download();
+  const std::vector<ParticleId> id = id_.download();
   for (int i = 0; i < nf; ++i) {
     if (!why[i]) continue;
     excluded_.push_back(
@@ -97,7 +98,7 @@ void GpuSubdomain::exclusiveSum(const int* in, int* out, int n) {
 void GpuSubdomain::reportNonFinite(const char* where) const {
   const std::vector<Real3> pos = pos_.download(), vel = vel_.download();
   const std::vector<real> rho = rho_.download();
-  const std::vector<std::uint32_t> id = id_.download();
+  const std::vector<ParticleId> id = id_.download();
   std::ostringstream s;
   s << "non-finite particle state after the " << where << " in subdomain " << index_ << " (local step "
     << stepCount_ << ", GPU); particles:";
@@ -139,7 +140,7 @@ SubdomainState GpuSubdomain::saveState() const {
   st.criteria = criteria();
   st.excludedCount = excludedCount_;
   st.zone = zone_.download();
-  st.nextId = nextId_;
+  st.nextId = ids().next();
   st.time = time_;
   st.created = created_;
   st.removed = removed_;
@@ -176,7 +177,7 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   if (st.zone.size() != (zones_.empty() ? 0 : pos_.size()))
     throw std::runtime_error("checkpoint: open-boundary zones do not match the case");
   zone_.upload(st.zone);
-  nextId_ = st.nextId;
+  ids().setNext(std::max(ids().next(), st.nextId));
   time_ = st.time;
   created_ = st.created;
   removed_ = st.removed;

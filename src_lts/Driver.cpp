@@ -3,13 +3,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "physics/TimeStep.h"
 
 namespace vrsph {
 
 Driver::Driver(std::vector<Subdomain*> subdomains, Coupler* coupler, DriverConfig config)
-    : sd_(std::move(subdomains)), coupler_(coupler), cfg_(config) {
+    : sd_(std::move(subdomains)), coupler_(coupler), cfg_(std::move(config)) {
+  if (sd_.empty()) throw std::invalid_argument("Driver: no subdomain");
+  stages_ = sd_.front()->stages();
+  for (const Subdomain* s : sd_)
+    if (s->stages() != stages_) throw std::invalid_argument("Driver: subdomains with different integrators");
+  cfg_.dtMinPer.resize(sd_.size(), cfg_.dtMinPer.empty() ? 0.0 : cfg_.dtMinPer.back());
   st_.localSteps.assign(sd_.size(), 0);
   levels_.assign(sd_.size(), 0);
 }
@@ -22,8 +28,8 @@ std::vector<double> Driver::stableSteps() {
       continue;
     }
     dt[i] = stableTimeStep(sd_[i]->params(), sd_[i]->criteria());
-    if (dt[i] < cfg_.dtMin) {
-      dt[i] = cfg_.dtMin;
+    if (dt[i] < cfg_.dtMinPer[i]) {
+      dt[i] = cfg_.dtMinPer[i];
       ++st_.dtMinHits;
     }
   }
@@ -40,9 +46,8 @@ double Driver::advance() {
   }
   const std::vector<double> dt = stableSteps();
   const double dtMin = *std::min_element(dt.begin(), dt.end());
-  const int stages = sd_.front()->stages();
-  levels_ = assignLevels(dt, cfg_.lts && stages == 2, cfg_.rule, cfg_.maxLevel);
-  const std::vector<Event> events = buildSchedule(levels_, stages, coupler_ != nullptr);
+  levels_ = assignLevels(dt, cfg_.lts && stages_ == 2, cfg_.rule, cfg_.maxLevel);
+  const std::vector<Event> events = buildSchedule(levels_, stages_, coupler_ != nullptr);
   for (Subdomain* s : sd_) s->resetCriteria();
 
   const double tickLen = 0.5 * dtMin;

@@ -17,8 +17,8 @@ struct DriverConfig {
   bool lts = false;
   LevelRule rule = LevelRule::Floor;
   int maxLevel = 8;
-  double dtFixed = 0;  // > 0: every step uses it
-  double dtMin = 0;    // lower bound on a subdomain's step (DualSPHysics DtMin)
+  double dtFixed = 0;            // > 0: every step uses it
+  std::vector<double> dtMinPer;  // lower bound on each subdomain's step (DualSPHysics DtMin)
 };
 
 /// What a checkpoint keeps of the driver.
@@ -58,6 +58,7 @@ class Driver {
   Coupler* coupler_;
   DriverConfig cfg_;
   DriverState st_;
+  int stages_ = 2;  // the same for every subdomain (checked)
   std::vector<int> levels_;
   std::array<double, kPhaseCount> phaseSeconds_{};
   double particleSteps_ = 0;

@@ -102,20 +102,20 @@ std::string tankSurfaceFile(int n) {
 /// Largest difference between the ghosts of two generations of the same particles, over the
 /// boundary particles of mk (all when mk < 0) at least minRadius from (0.2, 0.15).
 double maxGhostDifference(const GeneratedCase& a, const GeneratedCase& b, int mk, double minRadius) {
-  EXPECT_EQ(a.particles.nBound, b.particles.nBound);
+  EXPECT_EQ(a.root().particles.nBound, b.root().particles.nBound);
   double worst = 0;
-  for (std::size_t i = 0; i < a.particles.nBound; ++i) {
-    if (mk >= 0 && a.particles.mk[i] != mk) continue;
-    const Real3 x = a.particles.pos[i];
+  for (std::size_t i = 0; i < a.root().particles.nBound; ++i) {
+    if (mk >= 0 && a.root().particles.mk[i] != mk) continue;
+    const Real3 x = a.root().particles.pos[i];
     if (norm(x - Real3{0.2, x.y, 0.15}) < minRadius) continue;
-    worst = std::max(worst, double(norm(a.particles.ghost[i] - b.particles.ghost[i])));
+    worst = std::max(worst, double(norm(a.root().particles.ghost[i] - b.root().particles.ghost[i])));
   }
   return worst;
 }
 
 /// Ghost offset of the boundary particle at (x, z).
 Real3 ghostAt(const GeneratedCase& g, real x, real z) {
-  const ParticleSet& ps = g.particles;
+  const ParticleSet& ps = g.root().particles;
   for (std::size_t i = 0; i < ps.nBound; ++i)
     if (std::abs(ps.pos[i].x - x) < 1e-9 && std::abs(ps.pos[i].z - z) < 1e-9) return ps.ghost[i];
   ADD_FAILURE() << "no boundary particle at (" << x << ", " << z << ")";
@@ -132,7 +132,7 @@ bool hasWarning(const GeneratedCase& g, const std::string& part) {
 
 TEST(BoundaryGeometry, FaceWallsMirrorAcrossTheSurfaceHalfASpacingInside) {
   const GeneratedCase g = tank(0, false);  // walls at x = 0, -0.01 (left), z = 0, -0.01 (bottom)
-  ASSERT_EQ(g.particles.ghost.size(), g.particles.nBound);
+  ASSERT_EQ(g.root().particles.ghost.size(), g.root().particles.nBound);
   const double e = 1e-12;
   // Bottom: the surface is z = 0.005, so the ghost of the layer at z = 0 is at z = 0.01.
   EXPECT_NEAR(ghostAt(g, 0.2, 0).z, 0.01, e);
@@ -157,7 +157,7 @@ TEST(BoundaryGeometry, FourLayersDoNotWarnAndCylinderMirrorsRadially) {
   EXPECT_FALSE(hasWarning(g, "layers thick"));
   EXPECT_NEAR(ghostAt(g, 0.2, -0.03).z, 0.07, 1e-12);  // fourth layer: 2 (0.005 + 0.03)
   // Cylinder of radius 0.05 about (0.2, 0.15): a particle at radius r gets 2 (R - r) outwards.
-  const ParticleSet& ps = g.particles;
+  const ParticleSet& ps = g.root().particles;
   int checked = 0;
   for (std::size_t i = 0; i < ps.nBound; ++i) {
     if (ps.mk[i] != 10) continue;
@@ -177,7 +177,8 @@ TEST(BoundaryGeometry, GeometryFileOf2DSurfaceGivesTheDrawnGhosts) {
   const GeneratedCase drawn = tank(2, true);
   CaseDef c = tankDef(2, true);
   c.normals.geometryFile = tankSurfaceFile(720);
-  c.normals.distanceH = 0.06 / drawn.params.h;  // reaches the outer corner, 0.035 sqrt(2) from the surface
+  c.normals.distanceH =
+      0.06 / drawn.root().params.h;  // reaches the outer corner, 0.035 sqrt(2) from the surface
   const GeneratedCase fromFile = generateCase(c);
   // Straight walls, edges and corners: the closest point of the polyline is the drawn mirror point.
   EXPECT_LT(maxGhostDifference(drawn, fromFile, 0, 0), 1e-12);
@@ -197,7 +198,7 @@ TEST(BoundaryGeometry, GeometryFileOf2DSurfaceGivesTheDrawnGhosts) {
   EXPECT_FALSE(hasWarning(fromFile, "boundary particles have no normal"));
 
   // A shorter reach: the outer layers keep the drawn ghosts, and the log says how many.
-  c.normals.distanceH = 0.02 / drawn.params.h;
+  c.normals.distanceH = 0.02 / drawn.root().params.h;
   const GeneratedCase partly = generateCase(c);
   EXPECT_LT(maxGhostDifference(drawn, partly, 0, 0), 1e-12);
   EXPECT_TRUE(hasWarning(partly, "lie beyond distanceh * h of it and 12 on it"));
@@ -215,7 +216,7 @@ TEST(BoundaryGeometry, GeometryFileOf3DTankGivesTheDrawnGhosts) {
   c.normals.geometryFile =
       writeVtk("tank3d.vtk", pts,
                {{"POLYGONS", {{0, 1, 2, 3}, {0, 3, 7, 4}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 2, 6, 7}}}});
-  c.normals.distanceH = 0.06 / drawn.params.h;  // the outer corner is 0.03 sqrt(3) from the surface
+  c.normals.distanceH = 0.06 / drawn.root().params.h;  // the outer corner is 0.03 sqrt(3) from the surface
   const GeneratedCase fromFile = generateCase(c);
   EXPECT_FALSE(hasWarning(fromFile, "take their normals from")) << fromFile.warnings.back();  // all of them
   EXPECT_LT(maxGhostDifference(drawn, fromFile, -1, 0), 1e-12);  // faces, edges and corners alike

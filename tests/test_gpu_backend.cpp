@@ -318,14 +318,14 @@ TEST(RoundingGrowth, OneUlpStartStaysFarBelowTheGpuTolerance) {
   for (const CaseSpec& spec : cases()) {
     Prepared a = prepare(spec);
     Prepared b = prepare(spec);
-    for (std::size_t i = b.g.particles.nBound; i < b.g.particles.size(); ++i) {
-      Real3& x = b.g.particles.pos[i];
+    for (std::size_t i = b.g.root().particles.nBound; i < b.g.root().particles.size(); ++i) {
+      Real3& x = b.g.root().particles.pos[i];
       x.x = std::nextafter(x.x, real(1e30));
       x.z = std::nextafter(x.z, real(1e30));
     }
     Solver sa = makeCpuSolver(a.c, a.g), sb = makeCpuSolver(b.c, b.g);
     const Outcome oa = advance(sa, spec.steps), ob = advance(sb, spec.steps);
-    const Divergence d = compare(oa.snap, ob.snap, a.g.params);
+    const Divergence d = compare(oa.snap, ob.snap, a.g.root().params);
     std::printf("%-26s %4d steps, %6zu particles: one-ulp start -> pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
                 spec.name, spec.steps, oa.snap.size(), d.pos, d.vel, d.rho);
     EXPECT_LT(d.worst(), kTol / 1000) << spec.name << ": rounding grows faster than the GPU test assumes";
@@ -342,7 +342,7 @@ TEST_P(GpuVsCpu, SameParticlesAfterNSteps) {
   EXPECT_EQ(cpu.subdomains[0]->fluidCount(), gpu.subdomains[0]->fluidCount());
   EXPECT_EQ(oc.excluded, og.excluded);
   EXPECT_NEAR(og.time, oc.time, kTol * oc.time);  // the same time steps, to rounding
-  const Divergence d = compare(oc.snap, og.snap, p.g.params);
+  const Divergence d = compare(oc.snap, og.snap, p.g.root().params);
   std::printf(
       "%s: %d steps, %zu particles, %zu excluded: GPU - CPU = pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
       spec.name, spec.steps, oc.snap.size(), oc.excluded.size(), d.pos, d.vel, d.rho);
@@ -383,7 +383,7 @@ TEST_P(GpuVsCpu, ContinuesFromCpuState) {
   gpu.driver->setState(cpu.driver->state());
   const Outcome oc = advance(cpu, spec.steps - spec.steps / 2);
   const Outcome og = advance(gpu, spec.steps - spec.steps / 2);
-  const Divergence d = compare(oc.snap, og.snap, p.g.params);
+  const Divergence d = compare(oc.snap, og.snap, p.g.root().params);
   EXPECT_EQ(d.unmatched, 0u);
   EXPECT_LT(d.worst(), kTol);
 }
@@ -408,7 +408,7 @@ TEST_P(GpuVsCpu, FusedCorrectorEqualsTheSeparatePass) {
   const Outcome of = advance(fused, spec.steps), os = advance(separate, spec.steps);
   EXPECT_EQ(of.excluded, os.excluded);
   ASSERT_EQ(of.snap.size(), os.snap.size());
-  const Divergence d = compare(os.snap, of.snap, p.g.params);
+  const Divergence d = compare(os.snap, of.snap, p.g.root().params);
   std::printf("%s: %d steps, fused - separate corrector = pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
               spec.name, spec.steps, d.pos, d.vel, d.rho);
   EXPECT_EQ(d.unmatched, 0u);
@@ -470,7 +470,7 @@ TEST_F(GpuVsCpuFeature, SameBodyLoadsEveryStep) {
                                 100};
   for (const CaseSpec* spec : {&caseNamed("ChannelInout"), &verletDamBreak}) {
     Prepared p = prepare(*spec);
-    ASSERT_FALSE(p.g.bodies.empty()) << spec->name;
+    ASSERT_FALSE(p.g.root().bodies.empty()) << spec->name;
     Solver cpu = makeCpuSolver(p.c, p.g);
     Solver gpu = makeGpuSolver(p.c, p.g);
     double worst = 0;
@@ -478,8 +478,8 @@ TEST_F(GpuVsCpuFeature, SameBodyLoadsEveryStep) {
       cpu.driver->advance();
       gpu.driver->advance();
       const std::vector<BodyLoad> lc = cpu.subdomains[0]->bodyLoads(), lg = gpu.subdomains[0]->bodyLoads();
-      ASSERT_EQ(lc.size(), p.g.bodies.size()) << spec->name << " step " << k;
-      worst = std::max(worst, loadDivergence(lc, lg, p.g.params));
+      ASSERT_EQ(lc.size(), p.g.root().bodies.size()) << spec->name << " step " << k;
+      worst = std::max(worst, loadDivergence(lc, lg, p.g.root().params));
     }
     const BodyLoad last = cpu.subdomains[0]->bodyLoads().front();
     std::printf("%s: %d steps, body mk %d, F = (%.4e, %.4e, %.4e): GPU - CPU load %.2e relative\n",
@@ -521,9 +521,9 @@ TEST_F(GpuVsCpuFeature, SameOpenBoundaryCreationsAndRemovals) {
   EXPECT_EQ(sc.openCreated(), sg.openCreated());
   EXPECT_EQ(sc.openRemoved(), sg.openRemoved());
   EXPECT_EQ(sc.fluidCount(), sg.fluidCount());
-  EXPECT_EQ(std::set<std::uint32_t>(oc.snap.id.begin(), oc.snap.id.end()),
-            std::set<std::uint32_t>(og.snap.id.begin(), og.snap.id.end()));
-  const Divergence d = compare(oc.snap, og.snap, p.g.params);
+  EXPECT_EQ(std::set<ParticleId>(oc.snap.id.begin(), oc.snap.id.end()),
+            std::set<ParticleId>(og.snap.id.begin(), og.snap.id.end()));
+  const Divergence d = compare(oc.snap, og.snap, p.g.root().params);
   EXPECT_EQ(d.unmatched, 0u);
   EXPECT_LT(d.worst(), kTol);
 }

@@ -65,7 +65,7 @@ SnapshotData randomSnapshot(std::size_t n, unsigned seed) {
     s.rho.push_back(1000 + u(rng));
     s.press.push_back(u(rng) * 1e4);
     s.mk.push_back(static_cast<std::int32_t>(rng() % 20) - 5);
-    s.id.push_back(static_cast<std::uint32_t>(rng()));
+    s.id.push_back(static_cast<ParticleId>(rng()) << 20 | 7);
     s.type.push_back(static_cast<std::uint8_t>(rng() % 2));
   }
   return s;
@@ -82,7 +82,8 @@ void expectThrowContaining(const std::function<void()>& f, const std::vector<std
     f();
     ADD_FAILURE() << "expected an exception";
   } catch (const std::runtime_error& e) {
-    for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    for (const auto& p : parts)
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << "[" << p << "] " << e.what();
   }
 }
 
@@ -179,7 +180,7 @@ TEST_F(IoTest, WrongVersionNamesBothVersions) {
     w.header("VRSPHSNP", 99);
     w.close();
   }
-  expectThrowContaining([&] { readSnapshot(path); }, {path, "version 99", "expected version 1"});
+  expectThrowContaining([&] { readSnapshot(path); }, {path, "version 99", "expected version 2"});
 }
 
 TEST_F(IoTest, MissingFileNamesPath) {

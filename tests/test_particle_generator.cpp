@@ -103,10 +103,10 @@ TEST_F(GeneratorTest, SolidBoxHasNPlusOneNodesPerSide) {
   Spec s;
   s.mainlist = "<setmkfluid mk=\"2\"/>" + box("solid", 0, 0, 0, 0.5, 0.5, 0.5);
   const GeneratedCase g = gen(s);
-  EXPECT_EQ(g.particles.size(), 216u);  // 6^3
-  EXPECT_EQ(g.particles.nBound, 0u);
-  EXPECT_EQ(g.particles.mk[0], 2);
-  EXPECT_EQ(g.particles.id.back(), 215u);
+  EXPECT_EQ(g.root().particles.size(), 216u);  // 6^3
+  EXPECT_EQ(g.root().particles.nBound, 0u);
+  EXPECT_EQ(g.root().particles.mk[0], 2);
+  EXPECT_EQ(g.root().particles.id.back(), 215u);
 }
 
 TEST_F(GeneratorTest, FaceListBoxes) {
@@ -114,20 +114,20 @@ TEST_F(GeneratorTest, FaceListBoxes) {
   s.mainlist =
       "<setmkbound mk=\"1\"/>" + box("bottom | left | right | front | back", 0, 0, 0, 1, 1, 1) + kFluidCube;
   GeneratedCase g = gen(s);
-  EXPECT_EQ(g.particles.nBound, 1331u - 810u);  // 11^3 minus the open-topped interior 9 x 9 x 10
-  EXPECT_EQ(g.particles.nFluid(), 64u);
+  EXPECT_EQ(g.root().particles.nBound, 1331u - 810u);  // 11^3 minus the open-topped interior 9 x 9 x 10
+  EXPECT_EQ(g.root().particles.nFluid(), 64u);
   // Boundary first, then fluid, in lattice order with ids 0..N-1.
-  EXPECT_EQ(g.particles.mk[0], 1);
-  EXPECT_EQ(g.particles.mk.back(), 0);
-  EXPECT_DOUBLE_EQ(g.particles.pos[g.particles.nBound].x, 0.2);
-  EXPECT_EQ(g.particles.id[g.particles.nBound], g.particles.nBound);
+  EXPECT_EQ(g.root().particles.mk[0], 1);
+  EXPECT_EQ(g.root().particles.mk.back(), 0);
+  EXPECT_DOUBLE_EQ(g.root().particles.pos[g.root().particles.nBound].x, 0.2);
+  EXPECT_EQ(g.root().particles.id[g.root().particles.nBound], g.root().particles.nBound);
 
   s.pointMax = R"(x="1" y="0" z="1")";  // 2D: front/back do not apply
   s.mainlist = "<setmkbound mk=\"1\"/>" + box("bottom | left | right | front | back", 0, 0, 0, 1, 0, 1) +
                "<setmkfluid mk=\"0\"/>" + box("solid", 0.2, 0, 0.2, 0.3, 0, 0.3);
   g = gen(s);
-  EXPECT_EQ(g.particles.nBound, 31u);  // 11 + 10 + 10
-  EXPECT_EQ(g.particles.nFluid(), 16u);
+  EXPECT_EQ(g.root().particles.nBound, 31u);  // 11 + 10 + 10
+  EXPECT_EQ(g.root().particles.nFluid(), 16u);
 }
 
 TEST_F(GeneratorTest, LaterCommandsOverwriteEarlierOnes) {
@@ -136,8 +136,8 @@ TEST_F(GeneratorTest, LaterCommandsOverwriteEarlierOnes) {
                box("solid", 0, 0, 0, 0.5, 0.5, 0.2) + "<setmkbound mk=\"0\"/>" +
                box("top", 0, 0, 0, 0.5, 0.5, 0.5);
   const GeneratedCase g = gen(s);
-  EXPECT_EQ(g.particles.nBound, 36u);                  // top layer
-  EXPECT_EQ(g.particles.nFluid(), 216u - 108u - 36u);  // minus the voided 3 layers and the top
+  EXPECT_EQ(g.root().particles.nBound, 36u);                  // top layer
+  EXPECT_EQ(g.root().particles.nFluid(), 216u - 108u - 36u);  // minus the voided 3 layers and the top
 }
 
 TEST_F(GeneratorTest, FillBoxStaysInsideAClosedBox) {
@@ -150,26 +150,26 @@ TEST_F(GeneratorTest, FillBoxStaysInsideAClosedBox) {
   s.mainlist =
       "<setmkbound mk=\"0\"/>" + box("bottom | top | left | right | front | back", 0, 0, 0, 1, 1, 1) + fill;
   GeneratedCase g = gen(s);
-  EXPECT_EQ(g.particles.nFluid(), 729u);  // 9^3 interior
+  EXPECT_EQ(g.root().particles.nFluid(), 729u);  // 9^3 interior
   // Without a lid the fill leaks out and floods the whole definition box around the walls.
   s.mainlist =
       "<setmkbound mk=\"0\"/>" + box("bottom | left | right | front | back", 0, 0, 0, 1, 1, 1) + fill;
   g = gen(s);
-  EXPECT_EQ(g.particles.nFluid(), 15u * 15u * 15u - g.particles.nBound);
+  EXPECT_EQ(g.root().particles.nFluid(), 15u * 15u * 15u - g.root().particles.nBound);
 }
 
 TEST_F(GeneratorTest, SphereAndCylinderCounts) {
   Spec s;
   s.mainlist =
       "<setmkfluid mk=\"0\"/><drawsphere radius=\"0.2\"><point x=\"0.5\" y=\"0.5\" z=\"0.5\"/></drawsphere>";
-  EXPECT_EQ(gen(s).particles.size(), 33u);  // i^2 + j^2 + k^2 <= 4
+  EXPECT_EQ(gen(s).root().particles.size(), 33u);  // i^2 + j^2 + k^2 <= 4
   s.pointMax = R"(x="1" y="0" z="1")";
   const std::string cylinder =
       R"(<drawcylinder radius="0.2"><point x="0.5" y="-1" z="0.5"/><point x="0.5" y="1" z="0.5"/></drawcylinder>)";
   s.mainlist = "<setmkfluid mk=\"0\"/>" + cylinder;
-  EXPECT_EQ(gen(s).particles.size(), 13u);  // i^2 + k^2 <= 4
+  EXPECT_EQ(gen(s).root().particles.size(), 13u);  // i^2 + k^2 <= 4
   s.mainlist = "<setmkfluid mk=\"0\"/><setdrawmode mode=\"face\"/>" + cylinder;
-  EXPECT_EQ(gen(s).particles.size(), 8u);  // within dp of the surface (d > 0.1); no caps in 2D
+  EXPECT_EQ(gen(s).root().particles.size(), 8u);  // within dp of the surface (d > 0.1); no caps in 2D
 }
 
 TEST_F(GeneratorTest, HydrostaticDensity) {
@@ -179,10 +179,10 @@ TEST_F(GeneratorTest, HydrostaticDensity) {
   s.mainlist = "<setmkbound mk=\"0\"/>" + box("bottom", 0, 0, 0, 1, 0, 1) + "<setmkfluid mk=\"0\"/>" +
                box("solid", 0.05, 0, 0.05, 0.9, 0, 0.6) + box("solid", 0.05, 0, 0.05, 0.2, 0, 0.8);
   const GeneratedCase g = gen(s);
-  const SimParams& p = g.params;
+  const SimParams& p = g.root().params;
   const auto rho = [&](double depth) { return 1000 * std::pow(1 + 1000 * 9.81 * depth / p.B, 1 / 7.0); };
   EXPECT_NEAR(g.hswl, 0.8, 1e-12);
-  const ParticleSet& ps = g.particles;
+  const ParticleSet& ps = g.root().particles;
   // rhopgradient 2 (default): each column from its own top; boundary from the global fluid top.
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const Real3 x = ps.pos[i];
@@ -196,10 +196,10 @@ TEST_F(GeneratorTest, HydrostaticDensity) {
   }
   s.constants = "<rhopgradient value=\"3\"/>";
   const GeneratedCase g3 = gen(s);
-  for (std::size_t i = g3.particles.nBound; i < g3.particles.size(); ++i)
-    EXPECT_NEAR(g3.particles.rho[i], rho(0.85 - g3.particles.pos[i].z), 1e-9);
+  for (std::size_t i = g3.root().particles.nBound; i < g3.root().particles.size(); ++i)
+    EXPECT_NEAR(g3.root().particles.rho[i], rho(0.85 - g3.root().particles.pos[i].z), 1e-9);
   s.constants = "<rhopgradient value=\"1\"/>";
-  EXPECT_DOUBLE_EQ(gen(s).particles.rho[0], 1000);
+  EXPECT_DOUBLE_EQ(gen(s).root().particles.rho[0], 1000);
 }
 
 TEST_F(GeneratorTest, DerivedConstants) {
@@ -208,7 +208,7 @@ TEST_F(GeneratorTest, DerivedConstants) {
   s.params = R"(<parameter key="DensityDT" value="1" /><parameter key="DensityDTvalue" value="0.1" />
                 <parameter key="Shifting" value="3" /><parameter key="ShiftCoef" value="-2" />)";
   GeneratedCase g = gen(s);
-  const SimParams& p = g.params;
+  const SimParams& p = g.root().params;
   const double h = std::sqrt(3.0) * 0.1;  // coefh 1 in 3D
   const double c0 = 20 * std::sqrt(9.81 * 0.4);
   EXPECT_NEAR(p.h, h, 1e-12);
@@ -236,12 +236,12 @@ TEST_F(GeneratorTest, DerivedConstants) {
   s.params =
       R"(<parameter key="Kernel" value="1" /><simulationdomain><posmax z="default + 50%" /></simulationdomain>)";
   g = gen(s);
-  EXPECT_NEAR(g.params.h, 0.2, 1e-12);
-  EXPECT_NEAR(g.params.kernelNorm, 10 / (7 * kPi * 0.04), 1e-9);
-  EXPECT_DOUBLE_EQ(g.params.c0, 30);
-  EXPECT_DOUBLE_EQ(g.params.massFluid, 5);
-  EXPECT_NEAR(g.params.massBound, 1000 * 0.01, 1e-12);
-  EXPECT_NEAR(g.params.domainMax.z, 0.4 + 0.2 + 0.2, 1e-12);
+  EXPECT_NEAR(g.root().params.h, 0.2, 1e-12);
+  EXPECT_NEAR(g.root().params.kernelNorm, 10 / (7 * kPi * 0.04), 1e-9);
+  EXPECT_DOUBLE_EQ(g.root().params.c0, 30);
+  EXPECT_DOUBLE_EQ(g.root().params.massFluid, 5);
+  EXPECT_NEAR(g.root().params.massBound, 1000 * 0.01, 1e-12);
+  EXPECT_NEAR(g.root().params.domainMax.z, 0.4 + 0.2 + 0.2, 1e-12);
 }
 
 TEST_F(GeneratorTest, PeriodicDomainLengthIsExtentPlusDp) {
@@ -251,10 +251,10 @@ TEST_F(GeneratorTest, PeriodicDomainLengthIsExtentPlusDp) {
   s.constants = R"(<speedsound value="10" auto="false" />)";
   s.params = R"(<parameter key="XPeriodicIncZ" value="0" /><parameter key="ZPeriodicIncX" value="0" />)";
   const GeneratedCase g = gen(s);
-  EXPECT_EQ(g.params.periodic[0], 1);
-  EXPECT_EQ(g.params.periodic[2], 1);
-  EXPECT_NEAR(g.params.domainMax.x - g.params.domainMin.x, 1.1, 1e-12);
-  EXPECT_NEAR(g.params.domainMin.z, -0.05, 1e-12);
+  EXPECT_EQ(g.root().params.periodic[0], 1);
+  EXPECT_EQ(g.root().params.periodic[2], 1);
+  EXPECT_NEAR(g.root().params.domainMax.x - g.root().params.domainMin.x, 1.1, 1e-12);
+  EXPECT_NEAR(g.root().params.domainMin.z, -0.05, 1e-12);
   // Too short a period for the kernel: an error naming the axis.
   s.mainlist = "<setmkfluid mk=\"0\"/>" + box("solid", 0, 0, 0, 0.3, 0, 1);
   const std::string msg = errorOf(s);
@@ -270,12 +270,12 @@ TEST_F(GeneratorTest, TaylorGreenInitialField) {
   s.casedefExtra = R"(<initials><taylorgreen mkfluid="0" u0="1" length="1" /></initials>)";
   const GeneratedCase g = gen(s);
   const double B = 100 * 1000 / 7.0;
-  for (std::size_t i = 0; i < g.particles.size(); i += 7) {
-    const Real3 x = g.particles.pos[i];
-    EXPECT_NEAR(g.particles.vel[i].x, -std::cos(2 * kPi * x.x) * std::sin(2 * kPi * x.z), 1e-12);
-    EXPECT_NEAR(g.particles.vel[i].z, std::sin(2 * kPi * x.x) * std::cos(2 * kPi * x.z), 1e-12);
+  for (std::size_t i = 0; i < g.root().particles.size(); i += 7) {
+    const Real3 x = g.root().particles.pos[i];
+    EXPECT_NEAR(g.root().particles.vel[i].x, -std::cos(2 * kPi * x.x) * std::sin(2 * kPi * x.z), 1e-12);
+    EXPECT_NEAR(g.root().particles.vel[i].z, std::sin(2 * kPi * x.x) * std::cos(2 * kPi * x.z), 1e-12);
     const double press = -(1000 / 4.0) * (std::cos(4 * kPi * x.x) + std::cos(4 * kPi * x.z));
-    EXPECT_NEAR(g.particles.rho[i], 1000 * std::pow(1 + press / B, 1 / 7.0), 1e-9);
+    EXPECT_NEAR(g.root().particles.rho[i], 1000 * std::pow(1 + press / B, 1 / 7.0), 1e-9);
   }
 }
 
@@ -284,8 +284,8 @@ TEST_F(GeneratorTest, UniformInitialVelocityPerMk) {
   s.mainlist = kFluidCube + "<setmkfluid mk=\"1\"/>" + box("solid", 0.7, 0.7, 0.7, 0.1, 0.1, 0.1);
   s.casedefExtra = R"(<initials><velocity mkfluid="1" x="2" y="0" z="0" /></initials>)";
   const GeneratedCase g = gen(s);
-  for (std::size_t i = 0; i < g.particles.size(); ++i)
-    EXPECT_DOUBLE_EQ(g.particles.vel[i].x, g.particles.mk[i] == 1 ? 2.0 : 0.0);
+  for (std::size_t i = 0; i < g.root().particles.size(); ++i)
+    EXPECT_DOUBLE_EQ(g.root().particles.vel[i].x, g.root().particles.mk[i] == 1 ? 2.0 : 0.0);
   s.casedefExtra = R"(<initials><velocity mkfluid="5" x="2" y="0" z="0" /></initials>)";
   EXPECT_NE(errorOf(s).find("no fluid particles with mkfluid=5"), std::string::npos);
 }

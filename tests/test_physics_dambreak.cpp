@@ -58,5 +58,5 @@ TEST(DamBreak, SurgeFrontMatchesMartinMoyce) {
       EXPECT_GT(p.pos[i].x, 0.0);
       EXPECT_GT(p.pos[i].z, 0.0);
     }
-  EXPECT_EQ(s.sd().fluidCount(), s.g.particles.nFluid());
+  EXPECT_EQ(s.sd().fluidCount(), s.g.root().particles.nFluid());
 }

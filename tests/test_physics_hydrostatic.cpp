@@ -12,7 +12,7 @@ using namespace vrsph;
 
 TEST(Hydrostatic, BottomPressureAndRest) {
   test::Sim s = test::makeSim("examples/hydrostatic2d/hydrostatic2d.xml", [](CaseDef& c) { c.dp = 0.01; });
-  const double g = 9.81, rho0 = s.g.params.rho0;
+  const double g = 9.81, rho0 = s.g.root().params.rho0;
   const double dp = s.c.dp;
   s.runTo(1.0);
   const SnapshotData p = s.snap();
@@ -38,7 +38,7 @@ TEST(Hydrostatic, BottomPressureAndRest) {
       "hydrostatic: H = %.4f, bottom-layer pressure %.1f Pa vs rho0 g (H - z) %.1f Pa: error %.2f%%, "
       "max |v| %.4f m/s (sqrt(gH) = %.3f)\n",
       H, sumP / n, sumRef / n, 100 * err, vmax, std::sqrt(g * H));
-  EXPECT_LT(err, 0.03);                                    // the tolerance: 3% of rho0 g H
-  EXPECT_LT(vmax, 0.02 * std::sqrt(g * H));                // at rest: below 2% of the gravity wave speed
-  EXPECT_EQ(s.sd().fluidCount(), s.g.particles.nFluid());  // nothing leaked or was excluded
+  EXPECT_LT(err, 0.03);                      // the tolerance: 3% of rho0 g H
+  EXPECT_LT(vmax, 0.02 * std::sqrt(g * H));  // at rest: below 2% of the gravity wave speed
+  EXPECT_EQ(s.sd().fluidCount(), s.g.root().particles.nFluid());  // nothing leaked or was excluded
 }

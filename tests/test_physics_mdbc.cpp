@@ -43,7 +43,7 @@ double bottomGap(bool mdbc, double& wallPressureError, double& fluidPressureErro
     fourLayerWalls(c);
     if (mdbc) useMdbc(c);
   });
-  const double dp = s.c.dp, rho0 = s.g.params.rho0;
+  const double dp = s.c.dp, rho0 = s.g.root().params.rho0;
   s.runTo(1.0);
   const SnapshotData p = s.snap();
   double ztop = -1e9;
@@ -64,9 +64,10 @@ double bottomGap(bool mdbc, double& wallPressureError, double& fluidPressureErro
   wallPressureError = (pW - refW) / refW;
   fluidPressureError = (pF - refF) / refF;
   const double gap = zSum / nF - 0.5 * dp;
-  std::printf("%s still tank: bottom fluid layer %.3f dp above the wall surface; fluid pressure %+.2f%%, "
-              "wall-layer pressure %+.2f%% of rho0 g (H - z)\n",
-              mdbc ? "mDBC" : "DBC ", gap / dp, 100 * fluidPressureError, 100 * wallPressureError);
+  std::printf(
+      "%s still tank: bottom fluid layer %.3f dp above the wall surface; fluid pressure %+.2f%%, "
+      "wall-layer pressure %+.2f%% of rho0 g (H - z)\n",
+      mdbc ? "mDBC" : "DBC ", gap / dp, 100 * fluidPressureError, 100 * wallPressureError);
   return gap / dp;
 }
 }  // namespace
@@ -113,10 +114,11 @@ TEST(Mdbc, SubmergedCylinderBuoyancy) {
     fx += l.force.x, fz += l.force.z, ++n;
   });
   fx /= n, fz /= n;
-  const double ref = s.g.params.rho0 * kG * kPi * R * R;
-  std::printf("buoyancy of a cylinder R = %.2f (D/dp = %.0f): Fz %.3f N/m against rho0 g pi R^2 = %.3f (%+.2f%%), "
-              "Fx %.2e\n",
-              R, 2 * R / s.c.dp, fz, ref, 100 * (fz - ref) / ref, fx);
+  const double ref = s.g.root().params.rho0 * kG * kPi * R * R;
+  std::printf(
+      "buoyancy of a cylinder R = %.2f (D/dp = %.0f): Fz %.3f N/m against rho0 g pi R^2 = %.3f (%+.2f%%), "
+      "Fx %.2e\n",
+      R, 2 * R / s.c.dp, fz, ref, 100 * (fz - ref) / ref, fx);
   EXPECT_NEAR(fz, ref, 0.05 * ref);  // 5%: the SPH surface of a 10-dp disc lies within dp/10 of R
   EXPECT_LT(std::abs(fx), 0.01 * ref);
 }

@@ -52,7 +52,7 @@ TEST(Poiseuille, StartUpMatchesSeries) {
   test::Sim s = test::makeSim("examples/poiseuille2d/poiseuille2d.xml");
   EXPECT_LT(worstStartUpError(s, "poiseuille"),
             0.03);  // the tolerance: 3% L2 against the series solution
-  EXPECT_EQ(s.sd().fluidCount(), s.g.particles.nFluid());
+  EXPECT_EQ(s.sd().fluidCount(), s.g.root().particles.nFluid());
 }
 
 // The same start-up with mDBC no-slip walls (SlipMode 2: v_b = 2 v_wall - v_ghost) instead of DBC
@@ -75,5 +75,5 @@ TEST(Poiseuille, MdbcNoSlipWallsMatchSeries) {
   });
   EXPECT_TRUE(s.g.warnings.empty()) << s.g.warnings.front();
   EXPECT_LT(worstStartUpError(s, "poiseuille, mDBC no-slip"), 0.03);
-  EXPECT_EQ(s.sd().fluidCount(), s.g.particles.nFluid());
+  EXPECT_EQ(s.sd().fluidCount(), s.g.root().particles.nFluid());
 }

@@ -11,7 +11,7 @@ namespace vrsph {
 
 namespace {
 constexpr const char* kMagic = "VRSPHCKP";
-constexpr std::uint32_t kVersion = 2;  // 2: open-boundary state
+constexpr std::uint32_t kVersion = 3;  // 2: open-boundary state; 3: 64-bit particle ids
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c) {
@@ -78,7 +78,7 @@ CheckpointData readCheckpoint(const std::string& path) {
   const auto ne = r.pod<std::uint64_t>("excluded count");
   for (std::uint64_t i = 0; i < ne; ++i) {
     ExcludedParticle e;
-    e.id = r.pod<std::uint32_t>("excluded id");
+    e.id = r.pod<ParticleId>("excluded id");
     e.mk = r.pod<std::int32_t>("excluded mk");
     e.subdomain = r.pod<int>("excluded subdomain");
     e.time = r.pod<double>("excluded time");
@@ -98,7 +98,7 @@ CheckpointData readCheckpoint(const std::string& path) {
     s.criteria = r.pod<StabilityCriteria>("criteria");
     s.excludedCount = r.pod<std::uint64_t>("excluded count");
     s.zone = r.vector<std::uint8_t>("zone");
-    s.nextId = r.pod<std::uint32_t>("next id");
+    s.nextId = r.pod<ParticleId>("next id");
     s.time = r.pod<double>("time");
     s.created = r.pod<std::uint64_t>("created");
     s.removed = r.pod<std::uint64_t>("removed");

@@ -19,7 +19,7 @@ class ForceOutput {
   ForceOutput(const std::string& outDir, const CaseDef& c);
 
   bool active() const { return csv_ != nullptr; }
-  /// Appends the loads of the last step (summed over subdomains, per body).
+  /// Appends each body's load from the subdomain that holds it, when that subdomain has stepped.
   void record(const std::vector<Subdomain*>& sds);
   void resume(double t);
   void flush();
@@ -27,7 +27,7 @@ class ForceOutput {
  private:
   std::vector<BodyDef> bodies_;
   real rho0_ = 0;
-  double lastTime_ = -1;
+  std::vector<double> lastTime_;  // per body: the time of the last row written
   std::unique_ptr<CsvLog> csv_;
 };
 

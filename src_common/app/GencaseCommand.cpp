@@ -24,8 +24,8 @@ int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
     const GeneratedCase g = generateCase(c);
     for (const std::string& w : g.warnings) std::cerr << "warning: " << w << "\n";
     std::filesystem::create_directories(outDir);
-    const ParticleSet& ps = g.particles;
-    const SimParams& p = g.params;
+    const ParticleSet& ps = g.root().particles;
+    const SimParams& p = g.root().params;
     SnapshotData s;
     s.pos = ps.pos;
     s.vel = ps.vel;

@@ -114,12 +114,12 @@ void restore(RunContext& rc, FrameOutput& frames) {
 }
 
 void logCase(RunContext& rc) {
-  const SimParams& p = rc.g.params;
+  const SimParams& p = rc.g.root().params;
   std::ostringstream m;
   m << "case " << rc.c.name << ": " << rc.c.dim << "D, dp " << rc.c.dp << ", h " << p.h << ", particles "
-    << rc.g.particles.size() << " (" << rc.g.particles.nBound << " bound, " << rc.g.particles.nFluid()
-    << " fluid), c0 " << p.c0 << ", B " << p.B << ", TimeMax " << rc.c.params.timeMax << ", threads "
-    << omp_get_max_threads() << ", backend " << (rc.opt.gpu ? "GPU (CUDA)" : "CPU");
+    << rc.g.particleCount() << " (" << rc.g.boundCount() << " bound, " << rc.g.fluidCount() << " fluid), c0 "
+    << p.c0 << ", B " << p.B << ", TimeMax " << rc.c.params.timeMax << ", threads " << omp_get_max_threads()
+    << ", backend " << (rc.opt.gpu ? "GPU (CUDA)" : "CPU");
   rc.log.info(m.str());
   for (const std::string& w : rc.report.warnings) rc.log.warn(w);
 }
@@ -162,7 +162,7 @@ int loop(RunContext& rc) {
     forces.flush();
   };
   const double timeMax = rc.c.params.timeMax;
-  const std::size_t fluid0 = rc.g.particles.nFluid();
+  const std::size_t fluid0 = rc.g.fluidCount();
   auto lastProgress = Clock::now(), lastCheckpoint = Clock::now(), stepStart = Clock::now();
   const StopRequest stopRequest;
   std::string stopReason;

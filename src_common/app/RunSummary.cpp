@@ -5,7 +5,7 @@ namespace vrsph {
 nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const DriverState& d,
                               const std::vector<std::size_t>& particlesPerSubdomain, const RunReport& r) {
   using nlohmann::json;
-  const SimParams& p = g.params;
+  const SimParams& p = g.root().params;
   json j;
   j["vrsph_version"] = VRSPH_VERSION;
   j["status"] = r.status;
@@ -23,11 +23,24 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
                {"timeout", c.params.timeOut}};
   std::size_t total = 0;
   for (std::size_t n : particlesPerSubdomain) total += n;
-  j["particles"] = {{"initial_bound", g.particles.nBound},
-                    {"initial_fluid", g.particles.nFluid()},
+  j["particles"] = {{"initial_bound", g.boundCount()},
+                    {"initial_fluid", g.fluidCount()},
                     {"final_total", total},
                     {"per_subdomain", particlesPerSubdomain}};
   const double meanDt = d.globalSteps > 0 ? d.dtSum / static_cast<double>(d.globalSteps) : 0;
+  if (g.subdomains.size() > 1) {
+    json sds = json::array();
+    for (std::size_t i = 0; i < g.subdomains.size(); ++i) {
+      const SubdomainDef& s = g.subdomains[i];
+      sds.push_back({{"index", s.index},
+                     {"parent", s.parent},
+                     {"dp", s.params.dp},
+                     {"h", s.params.h},
+                     {"particles", i < particlesPerSubdomain.size() ? particlesPerSubdomain[i] : 0},
+                     {"local_steps", i < d.localSteps.size() ? d.localSteps[i] : 0}});
+    }
+    j["subdomains"] = sds;
+  }
   j["steps"] = {{"global", d.globalSteps}, {"per_subdomain", d.localSteps}, {"simulated_time", d.time}};
   j["dt"] = {{"min", d.globalSteps > 0 ? d.dtMinSeen : 0.0},
              {"max", d.dtMaxSeen},

@@ -11,7 +11,7 @@
 
 namespace vrsph {
 
-SolverOptions solverOptionsFor(const CaseDef& c, const GeneratedCase& g) {
+SolverOptions solverOptionsFor(const CaseDef& c, const SubdomainDef& sd) {
   const Parameters& p = c.params;
   SolverOptions o;
   o.kernel = p.kernel;
@@ -22,42 +22,50 @@ SolverOptions solverOptionsFor(const CaseDef& c, const GeneratedCase& g) {
   o.integrator = p.stepAlgorithm == StepAlgorithm::Verlet ? Integrator::Verlet : Integrator::Symplectic;
   o.verletSteps = p.verletSteps > 0 ? p.verletSteps : 40;
   o.mdbcSlip = p.boundary == BoundaryMethod::MDBC ? p.slipMode : 0;
-  o.bodies = g.bodies;
-  o.zones = g.zones;
+  o.bodies = sd.bodies;
+  o.zones = sd.zones;
   return o;
 }
 
-DriverConfig driverConfigFor(const CaseDef& c, const SimParams& p) {
+DriverConfig driverConfigFor(const CaseDef& c, const GeneratedCase& g) {
   DriverConfig d;
   d.dtFixed = c.params.dtFixed;
   // DualSPHysics' floor CoefDtMin * h / c0, taken against the viscous limit too where that is
   // the smaller one (low-Reynolds flows), so that the floor never overrides a stability bound.
-  double floorDt = p.h / p.c0;
-  if (p.nu > 0) floorDt = std::min(floorDt, 0.125 * p.h * p.h / p.nu);
-  d.dtMin = c.params.dtMin > 0 ? c.params.dtMin : c.params.coefDtMin * floorDt;
+  // Each subdomain's own h gives its own floor.
+  for (const SubdomainDef& sd : g.subdomains) {
+    const SimParams& p = sd.params;
+    double floorDt = p.h / p.c0;
+    if (p.nu > 0) floorDt = std::min(floorDt, 0.125 * p.h * p.h / p.nu);
+    d.dtMinPer.push_back(c.params.dtMin > 0 ? c.params.dtMin : c.params.coefDtMin * floorDt);
+  }
   return d;
 }
 
 namespace {
-Solver withDriver(Solver s, const CaseDef& c, const GeneratedCase& g) {
+/// One subdomain per resolution of the case, of backend Sd, sharing the run's id allocator.
+template <class Sd>
+Solver build(const CaseDef& c, const GeneratedCase& g) {
+  Solver s;
+  s.ids = std::make_unique<IdAllocator>(g.nextId);
   std::vector<Subdomain*> raw;
-  for (auto& sd : s.subdomains) raw.push_back(sd.get());
-  s.driver = std::make_unique<Driver>(raw, nullptr, driverConfigFor(c, g.params));
+  for (const SubdomainDef& sd : g.subdomains) {
+    s.subdomains.push_back(std::make_unique<Sd>(sd.index, sd.params, solverOptionsFor(c, sd), sd.particles));
+    s.subdomains.back()->setIdAllocator(s.ids.get());
+    raw.push_back(s.subdomains.back().get());
+  }
+  s.driver = std::make_unique<Driver>(raw, nullptr, driverConfigFor(c, g));
   return s;
 }
 }  // namespace
 
 Solver makeCpuSolver(const CaseDef& c, const GeneratedCase& g) {
-  Solver s;
-  s.subdomains.push_back(std::make_unique<CpuSubdomain>(0, g.params, solverOptionsFor(c, g), g.particles));
-  return withDriver(std::move(s), c, g);
+  return build<CpuSubdomain>(c, g);
 }
 
 Solver makeGpuSolver(const CaseDef& c, const GeneratedCase& g) {
 #ifdef VRSPH_HAVE_CUDA
-  Solver s;
-  s.subdomains.push_back(std::make_unique<gpu::GpuSubdomain>(0, g.params, solverOptionsFor(c, g), g.particles));
-  return withDriver(std::move(s), c, g);
+  return build<gpu::GpuSubdomain>(c, g);
 #else
   (void)c;
   (void)g;

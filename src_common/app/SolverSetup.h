@@ -12,15 +12,16 @@
 
 namespace vrsph {
 
-SolverOptions solverOptionsFor(const CaseDef& c, const GeneratedCase& g);
-DriverConfig driverConfigFor(const CaseDef& c, const SimParams& p);
+SolverOptions solverOptionsFor(const CaseDef& c, const SubdomainDef& sd);
+DriverConfig driverConfigFor(const CaseDef& c, const GeneratedCase& g);
 
 struct Solver {
+  std::unique_ptr<IdAllocator> ids;  // shared by the subdomains: ids unique across them
   std::vector<std::unique_ptr<Subdomain>> subdomains;
   std::unique_ptr<Driver> driver;
 };
 
-/// The CPU backend; one subdomain per resolution (one for now).
+/// The CPU backend; one subdomain per resolution.
 Solver makeCpuSolver(const CaseDef& c, const GeneratedCase& g);
 /// The CUDA backend (gpu/); throws std::runtime_error when it is not built or finds no usable device.
 Solver makeGpuSolver(const CaseDef& c, const GeneratedCase& g);

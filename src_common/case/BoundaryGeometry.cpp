@@ -75,7 +75,7 @@ struct SolidBlock {
 
 std::map<int, SolidBlock> solidBlocks(const CaseDef& def, const ParticleSet& ps,
                                       const std::vector<Shape>& shapes, const std::vector<int>& owner,
-                                      real support) {
+                                      real dp, real support) {
   constexpr real kBig = std::numeric_limits<real>::max();
   std::map<int, SolidBlock> out;
   for (std::size_t i = 0; i < ps.nBound; ++i) {
@@ -88,7 +88,7 @@ std::map<int, SolidBlock> solidBlocks(const CaseDef& def, const ParticleSet& ps,
       it->second.extent[2 * a + 1] = std::max(it->second.extent[2 * a + 1], component(ps.pos[i], a));
     }
   }
-  const real half = def.dp / 2;
+  const real half = dp / 2;
   for (auto& [s, b] : out) {
     for (std::size_t j = ps.nBound; j < ps.size(); ++j) {
       const Real3 x = ps.pos[j];
@@ -110,9 +110,9 @@ std::map<int, SolidBlock> solidBlocks(const CaseDef& def, const ParticleSet& ps,
 
 }  // namespace
 
-std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, real support,
+std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, const SimParams& p,
                                   std::vector<std::string>& warnings) {
-  const real dp = def.dp, tol = real(0.01) * def.dp;
+  const real dp = p.dp, tol = real(0.01) * p.dp, support = p.support;
   std::vector<Shape> shapes;
   int pen = -1;  // boundary mk of the pen, -1 for fluid or void
   for (const GeoCommand& c : def.commands) {
@@ -169,7 +169,7 @@ std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, rea
                          " dp): the fluid will stand off it; draw " +
                          std::to_string(static_cast<int>(std::ceil(support / dp - real(1e-6)))) + " layers");
   }
-  const std::map<int, SolidBlock> solids = solidBlocks(def, ps, shapes, owner, support);
+  const std::map<int, SolidBlock> solids = solidBlocks(def, ps, shapes, owner, dp, support);
   std::vector<Real3> ghost(nb);
   std::vector<char> explained(nb, 0);
   for (std::size_t i = 0; i < nb; ++i) {
@@ -270,17 +270,17 @@ std::vector<OpenZoneSpec> buildOpenZones(const CaseDef& def, const ParticleSet& 
       }
     }
     if (count == 0) throw CaseError(d.loc, "no fluid particles with mkfluid=" + std::to_string(d.mkFluid));
-    g.plane = pmax + def.dp / 2;
-    g.length = pmax - pmin + def.dp;
-    const int layers = static_cast<int>(std::lround(g.length / def.dp));
+    g.plane = pmax + p.dp / 2;
+    g.length = pmax - pmin + p.dp;
+    const int layers = static_cast<int>(std::lround(g.length / p.dp));
     if (d.layers > 0 && d.layers != layers)
       throw CaseError(d.loc, "<layers value=" + std::to_string(d.layers) + "> but the zone's particles are " +
                                  std::to_string(layers) + " layers deep");
-    if (g.length < p.support - real(1e-9) * def.dp)
+    if (g.length < p.support - real(1e-9) * p.dp)
       throw CaseError(d.loc, "the zone is " + std::to_string(layers) +
                                  " layers deep, less than the kernel support (" +
-                                 std::to_string(p.support / def.dp) + " dp): draw it deeper");
-    const Real3 half{def.dp / 2, def.dp / 2, def.dp / 2};
+                                 std::to_string(p.support / p.dp) + " dp): draw it deeper");
+    const Real3 half{p.dp / 2, p.dp / 2, p.dp / 2};
     g.lo = lo - half;
     g.hi = hi + half;
     g.velocityMode = d.velocityMode == 2 ? kOpenExtrapolated : kOpenImposed;

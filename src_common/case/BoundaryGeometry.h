@@ -22,7 +22,7 @@ namespace vrsph {
 /// it is within distanceh * h (case/GeometryFileNormals.h). Particles no command explains (fillbox walls) get
 /// no ghost (they keep rho0); their number is reported in `warnings`, as is every face-drawn wall thinner
 /// than the kernel support.
-std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, real support,
+std::vector<Real3> boundaryGhosts(const CaseDef& def, const ParticleSet& ps, const SimParams& p,
                                   std::vector<std::string>& warnings);
 
 /// The <inout> zones, from the fluid particles of each zone's mkfluid. Throws CaseError.

@@ -8,6 +8,7 @@
 #include "case/BoundaryDef.h"
 #include "case/ProbeDef.h"
 #include "case/SourceLoc.h"
+#include "case/VresDef.h"
 #include "physics/PhysicsOptions.h"
 #include "physics/Real3.h"
 
@@ -173,6 +174,7 @@ struct CaseDef {
   ProbesDef probes;                   // <special><probes>
   std::vector<BodyDef> bodies;        // <special><forces>
   std::vector<InoutZoneDef> inout;    // <special><inout>
+  VresDef vres;                       // <casedef><vres>
   std::vector<std::string> warnings;  // ignored DualSPHysics elements and keys
 };
 

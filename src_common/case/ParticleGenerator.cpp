@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "case/BoundaryGeometry.h"
+#include "case/ResolutionParams.h"
+#include "case/VresGeometry.h"
 #include "physics/Kernels.h"
 
 namespace vrsph {
@@ -73,17 +75,19 @@ class Generator {
  public:
   explicit Generator(const CaseDef& def) : def_(def), dp_(def.dp), origin_(def.pointMin) {}
 
-  GeneratedCase run() {
+  /// Paints the lattice and surveys it (counts, fluid extent, column tops).
+  void paint() {
     allocate();
     for (const GeoCommand& c : def_.commands) apply(c);
     survey();
-    derive();
-    emit();
-    domain();
-    out_.warnings = def_.warnings;
-    out_.warnings.insert(out_.warnings.end(), warnings_.begin(), warnings_.end());
-    return std::move(out_);
   }
+  /// Extent in z of the fluid particles (the automatic hswl).
+  real fluidHeight() const { return zMaxF_ - zMinF_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  /// Boundary particles then fluid particles (each in lattice order, x fastest, ids 0..N-1) with
+  /// their initial density and velocity from the constants p.
+  ParticleSet emit(const SimParams& p);
 
  private:
   // Refuses the case before allocating anything when the grid and particles cannot fit.
@@ -312,10 +316,6 @@ class Generator {
     if (nFluid_ == 0) throw CaseError(def_.definitionLoc, "case has no fluid particles");
   }
 
-  void derive();
-  void emit();
-  void domain();
-
   const CaseDef& def_;
   const real dp_;
   const Real3 origin_;
@@ -329,63 +329,10 @@ class Generator {
   std::vector<long> colTop_;
   real zMinF_ = 0, zMaxF_ = 0;
   std::vector<std::string> warnings_;
-  GeneratedCase out_;
 };
 
-void Generator::derive() {
+ParticleSet Generator::emit(const SimParams& p) {
   const Constants& c = def_.constants;
-  const Parameters& pr = def_.params;
-  SimParams& p = out_.params;
-  const int dim = def_.dim;
-  p.dim = dim;
-  p.dp = dp_;
-  p.h = !c.hAuto ? c.h : (c.hdp > 0 ? c.hdp * dp_ : c.coefh * std::sqrt(real(dim)) * dp_);
-  p.support = 2 * p.h;
-  const real h = p.h;
-  const bool wendland = pr.kernel == KernelType::Wendland;
-  p.kernelNorm =
-      wendland ? Kernel<KernelType::Wendland>::norm(dim, h) : Kernel<KernelType::Cubic>::norm(dim, h);
-  p.rho0 = c.rho0;
-  p.gamma = c.gamma;
-  p.gravity = c.gravity;
-  out_.hswl = c.hswlAuto ? zMaxF_ - zMinF_ : c.hswl;
-  out_.speedSystem = c.speedSystemAuto ? std::sqrt(norm(c.gravity) * out_.hswl) : c.speedSystem;
-  p.c0 = c.speedSoundAuto ? c.coefSound * out_.speedSystem : c.speedSound;
-  if (!(p.c0 > 0))
-    throw CaseError(
-        c.loc.line > 0 ? c.loc : def_.definitionLoc,
-        "the automatic speed of sound is zero (coefsound * sqrt(|g| * hswl) with no gravity or no "
-        "water height); set <speedsound value=\"...\" auto=\"false\"/> in <constantsdef>");
-  p.B = c.bAuto ? p.c0 * p.c0 * c.rho0 / c.gamma : c.b;
-  const real cellVolume = dim == 2 ? dp_ * dp_ : dp_ * dp_ * dp_;
-  p.massFluid = c.massFluidAuto ? c.rho0 * cellVolume : c.massFluid;
-  p.massBound = c.massBoundAuto ? c.rho0 * cellVolume : c.massBound;
-  p.cfl = c.cflNumber;
-  p.alpha = pr.viscoType == ViscoType::Artificial ? pr.visco : 0;
-  p.nu = pr.viscoType == ViscoType::Laminar ? pr.visco : 0;
-  p.viscoBoundFactor = pr.viscoBoundFactor;
-  p.wallNoSlip = pr.wallNoSlip ? 1 : 0;
-  p.pBackground = pr.backgroundPressure;
-  p.shiftModel = pr.shiftModel;
-  if (pr.shiftModel == 1) {  // PST (Sun et al. 2017): R = 0.2, n = 4, relative to W(dp)
-    p.shiftR = real(0.2);
-    p.shiftW0 = wendland ? Kernel<KernelType::Wendland>::w(dp_ / h, p.kernelNorm)
-                         : Kernel<KernelType::Cubic>::w(dp_ / h, p.kernelNorm);
-  }
-  p.eta2 = real(0.01) * h * h;
-  p = withReciprocals(p);
-  p.ddtCoef = pr.densityDT == DensityDiffusionType::None ? 0 : 2 * pr.densityDTValue * h * p.c0;
-  p.shiftA = pr.shifting == ShiftingMode::None ? 0 : std::abs(pr.shiftCoef);
-  p.shiftTFS = pr.shiftTFS > 0 ? pr.shiftTFS : (dim == 2 ? real(1.5) : real(2.75));
-  p.shiftCap = real(0.1) * dp_;
-  for (int a = 0; a < 3; ++a) p.periodic[a] = pr.periodic[a] ? 1 : 0;
-  p.rhopOutMin = pr.rhopOutMin;
-  p.rhopOutMax = pr.rhopOutMax;
-}
-
-void Generator::emit() {
-  const Constants& c = def_.constants;
-  const SimParams& p = out_.params;
   const real g = norm(c.gravity);
   const auto hydro = [&](real depth) {
     return c.rho0 * std::pow(1 + c.rho0 * g * std::max<real>(depth, 0) / p.B, 1 / c.gamma);
@@ -400,7 +347,7 @@ void Generator::emit() {
   if (tg.enabled && !fluidPerMk_.count(tg.mkFluid))
     throw CaseError(tg.loc, "no fluid particles with mkfluid=" + std::to_string(tg.mkFluid));
 
-  ParticleSet& ps = out_.particles;
+  ParticleSet ps;
   const std::size_t total = nBound_ + nFluid_;
   ps.pos.reserve(total), ps.vel.reserve(total), ps.rho.reserve(total), ps.mk.reserve(total),
       ps.id.reserve(total);
@@ -431,7 +378,7 @@ void Generator::emit() {
               rho = c.rho0 * std::pow(1 + press / p.B, 1 / c.gamma);
             }
           }
-          ps.id.push_back(static_cast<std::uint32_t>(ps.pos.size()));
+          ps.id.push_back(static_cast<ParticleId>(ps.pos.size()));
           ps.pos.push_back(x);
           ps.vel.push_back(v);
           ps.rho.push_back(rho);
@@ -440,13 +387,15 @@ void Generator::emit() {
     if (!fluid) ps.nBound = ps.pos.size();
   }
   std::vector<std::int32_t>().swap(code_);  // the grid is not needed any more
+  return ps;
 }
 
-void Generator::domain() {
-  const ParticleSet& ps = out_.particles;
-  SimParams& p = out_.params;
-  const DomainSpec& spec = def_.params.domain;
-  const SourceLoc& loc = spec.loc.line > 0 ? spec.loc : def_.definitionLoc;
+/// The case domain from the root's particles (DualSPHysics' default: their extent plus h, or
+/// half a dp on periodic axes, unless <simulationdomain> says otherwise); it is also the root's
+/// grid box.
+void setDomain(const CaseDef& def, const ParticleSet& ps, SimParams& p) {
+  const DomainSpec& spec = def.params.domain;
+  const SourceLoc& loc = spec.loc.line > 0 ? spec.loc : def.definitionLoc;
   for (int a = 0; a < 3; ++a) {
     real lo = std::numeric_limits<real>::max(), hi = std::numeric_limits<real>::lowest();
     for (const Real3& x : ps.pos) {
@@ -455,10 +404,10 @@ void Generator::domain() {
     }
     const real size = hi - lo;
     const bool periodic = p.periodic[a] != 0;
-    const real margin = periodic ? dp_ / 2 : p.h;  // periodic: the period is the extent plus dp
-    const auto bound = [&](const DomainBound& b, real def, real outward) {
+    const real margin = periodic ? p.dp / 2 : p.h;  // periodic: the period is the extent plus dp
+    const auto bound = [&](const DomainBound& b, real byDefault, real outward) {
       if (!b.useDefault) return b.value;
-      return def + outward * (b.percent ? b.value / 100 * size : b.value);
+      return byDefault + outward * (b.percent ? b.value / 100 * size : b.value);
     };
     const real dmin = bound(spec.posMin[a], lo - margin, -1);
     const real dmax = bound(spec.posMax[a], hi + margin, 1);
@@ -467,7 +416,7 @@ void Generator::domain() {
       throw CaseError(loc, std::string("periodic length on axis ") + kAxis[a] +
                                " is below 3 kernel supports (" + std::to_string(dmax - dmin) + " < " +
                                std::to_string(3 * p.support) + ")");
-    const real tol = kTol * dp_;
+    const real tol = kTol * p.dp;
     for (std::size_t i = ps.nBound; i < ps.size(); ++i) {
       const real x = component(ps.pos[i], a);
       if (x < dmin - tol || x > dmax + tol)
@@ -478,6 +427,8 @@ void Generator::domain() {
     setComponent(p.domainMin, a, dmin);
     setComponent(p.domainMax, a, dmax);
   }
+  p.gridMin = p.domainMin;
+  p.gridMax = p.domainMax;
 }
 
 }  // namespace
@@ -494,10 +445,31 @@ std::uint64_t latticeNodeCount(const CaseDef& def) {
 
 GeneratedCase generateCase(const CaseDef& def) {
   if (!(def.dp > 0)) throw CaseError(def.definitionLoc, "dp must be > 0");
-  GeneratedCase g = Generator(def).run();
-  if (def.params.boundary == BoundaryMethod::MDBC) g.particles.ghost = boundaryGhosts(def, g.particles, g.params.support, g.warnings);
-  g.zones = buildOpenZones(def, g.particles, g.params);
-  g.bodies = buildBodies(def, g.particles);
+  GeneratedCase g;
+  Generator root(def);
+  root.paint();
+  const SharedConstants shared = sharedConstants(def, root.fluidHeight());
+  g.hswl = shared.hswl;
+  g.speedSystem = shared.speedSystem;
+  SubdomainDef sd;
+  sd.params = resolutionParams(def, shared, def.dp);
+  sd.particles = root.emit(sd.params);
+  setDomain(def, sd.particles, sd.params);
+  g.warnings = def.warnings;
+  g.warnings.insert(g.warnings.end(), root.warnings().begin(), root.warnings().end());
+  if (def.vres.present) {
+    decomposeDomain(def, sd.params.h);  // the boxes' case errors (fit, overlap) come out here
+    g.warnings.push_back(
+        "vres: the refinement boxes are read and checked, but this version does not couple subdomains yet; "
+        "the case runs at the root's uniform resolution (dp " +
+        std::to_string(def.dp) + ")");
+  }
+  if (def.params.boundary == BoundaryMethod::MDBC)
+    sd.particles.ghost = boundaryGhosts(def, sd.particles, sd.params, g.warnings);
+  sd.zones = buildOpenZones(def, sd.particles, sd.params);
+  sd.bodies = buildBodies(def, sd.particles);
+  for (ParticleId id : sd.particles.id) g.nextId = std::max(g.nextId, id + 1);
+  g.subdomains.push_back(std::move(sd));
   return g;
 }
 

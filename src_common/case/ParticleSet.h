@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "physics/ParticleId.h"
 #include "physics/Real3.h"
 
 namespace vrsph {
@@ -17,7 +18,7 @@ struct ParticleSet {
   std::vector<Real3> vel;
   std::vector<real> rho;
   std::vector<std::int32_t> mk;
-  std::vector<std::uint32_t> id;
+  std::vector<ParticleId> id;
   std::vector<Real3> ghost;  // mDBC only: boundary particle -> its ghost node (nBound entries)
   std::size_t nBound = 0;    // particles [0, nBound) are boundary, [nBound, size) fluid
 

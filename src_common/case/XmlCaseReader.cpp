@@ -18,6 +18,7 @@
 
 #include "case/BoundaryXml.h"
 #include "case/ProbesXml.h"
+#include "case/VresXml.h"
 #include "case/XmlElementReader.h"
 
 namespace vrsph {
@@ -90,7 +91,7 @@ class CaseReader {
                               }},
                              {"initials", [&](const XMLElement* e) { readInitials(e); }},
                              {"normals", [&](const XMLElement* e) { readNormals(e); }},
-                             {"vres", r_.ignorer()},
+                             {"vres", [&](const XMLElement* e) { readVresXml(r_, e, def_.vres); }},
                              {"motion", r_.ignorer()},
                              {"floatings", r_.ignorer()},
                              {"properties", r_.ignorer()}});
@@ -523,6 +524,14 @@ void CaseReader::readParameter(const XMLElement* e) {
        [&] {
          p.domain.posMax[2] = DomainBound{true, nonNeg() * 100, true};
        }},
+      // VRSPH spellings of DualSPHysics's -vres_order, -vres_method, -vres_threshold options.
+      {"VResOrder",
+       [&] {
+         def_.vres.order = integer(0, 2);
+         if (def_.vres.order == 2) r_.fail(e, "VResOrder 2 (second order) is not supported; use 0 or 1");
+       }},
+      {"VResMethod", [&] { def_.vres.method = static_cast<VresMethod>(integer(0, 1)); }},
+      {"VResThreshold", [&] { def_.vres.threshold = positive(); }},
       {"DtFixedFile",
        [&] {
          if (lower(trim(r_.text(e, "value"))) != "none") r_.ignore(e, "parameter DtFixedFile");
@@ -550,7 +559,9 @@ void CaseReader::readParameter(const XMLElement* e) {
     return std::any_of(std::begin(list), std::end(list), [&](const char* k) { return key == k; });
   };
   if (in(kHarmless)) return;
-  if (in(kIgnored) || key.rfind("VRes", 0) == 0) {  // VRes options belong to <vres>, read elsewhere
+  // VResFast (-vres_fast, single or double interpolation) does not apply: precision follows the
+  // build. Other VRes keys only warn, in case a DualSPHysics version has them.
+  if (in(kIgnored) || key.rfind("VRes", 0) == 0) {
     r_.ignore(e, "parameter " + key);
     return;
   }

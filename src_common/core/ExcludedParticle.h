@@ -3,12 +3,13 @@
 #include <cstdint>
 #include <string>
 
+#include "physics/ParticleId.h"
 #include "physics/Real3.h"
 
 namespace vrsph {
 
 struct ExcludedParticle {
-  std::uint32_t id = 0;
+  ParticleId id = 0;
   std::int32_t mk = 0;
   int subdomain = 0;
   double time = 0;

@@ -17,7 +17,7 @@ struct ParticleArraysRef {
   const std::vector<Real3>& vel;
   const std::vector<real>& rho;
   const std::vector<std::int32_t>& mk;
-  const std::vector<std::uint32_t>& id;
+  const std::vector<ParticleId>& id;
 };
 
 inline SnapshotData assembleSnapshot(int subdomain, double time, std::int64_t step, const SimParams& p,

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "physics/ParticleId.h"
 #include "physics/Real3.h"
 
 namespace vrsph {
@@ -14,7 +15,7 @@ struct SnapshotData {
   std::vector<Real3> pos, vel;
   std::vector<real> rho, press;
   std::vector<std::int32_t> mk;
-  std::vector<std::uint32_t> id;
+  std::vector<ParticleId> id;
   std::vector<std::uint8_t> type;  // ParticleType: 0 bound, 1 fluid, 2 open-boundary buffer
 
   std::size_t size() const { return pos.size(); }

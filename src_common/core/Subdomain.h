@@ -6,6 +6,7 @@
 
 #include "core/BodyLoad.h"
 #include "core/ExcludedParticle.h"
+#include "core/IdAllocator.h"
 #include "core/Phase.h"
 #include "core/SubdomainState.h"
 #include "physics/SimParams.h"
@@ -44,6 +45,10 @@ class Subdomain {
   /// Particles created and removed by the open boundaries so far.
   virtual std::uint64_t openCreated() const = 0;
   virtual std::uint64_t openRemoved() const = 0;
+
+  /// Where the ids of created particles come from: one allocator per run, so that they stay
+  /// unique across subdomains. Without one, a subdomain counts on from its own largest id.
+  virtual void setIdAllocator(IdAllocator* ids) = 0;
 
   virtual SnapshotData snapshot(double time, std::int64_t step) const = 0;
   virtual SubdomainState saveState() const = 0;

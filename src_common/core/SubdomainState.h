@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/SnapshotData.h"
+#include "physics/ParticleId.h"
 #include "physics/TimeStep.h"
 
 namespace vrsph {
@@ -17,8 +18,9 @@ struct SubdomainState {
   std::uint64_t excludedCount = 0;
   // Open boundaries: zone of each fluid-array particle (empty without zones), the next new id,
   // the time of the last step and the particles created and removed by the zones so far.
+  // nextId: the run's id allocator when the state was saved (the same for every subdomain).
   std::vector<std::uint8_t> zone;
-  std::uint32_t nextId = 0;
+  ParticleId nextId = 0;
   double time = 0;
   std::uint64_t created = 0, removed = 0;
 };

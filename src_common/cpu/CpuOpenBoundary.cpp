@@ -18,8 +18,8 @@ void CpuSubdomain::updateBuffers() {
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinLight)
     for (int i = 0; i < nf; ++i) {
       if (zone_[i] == 0) continue;  // reads fluid (zone 0) only, writes buffers only
-      openBufferState<K>(zones_[zone_[i] - 1], g, rho_.data(), vel_.data(), zone_.data(), p_, pos_[i], vel_[i],
-                         rho_[i]);
+      openBufferState<K>(zones_[zone_[i] - 1], g, rho_.data(), vel_.data(), zone_.data(), p_, pos_[i],
+                         vel_[i], rho_[i]);
     }
   });
 }
@@ -58,12 +58,13 @@ void CpuSubdomain::applyZoneTransitions(double tEnd) {
     compactFluid(remove);
     removed_ += static_cast<std::uint64_t>(nRemove);
   }
+  const ParticleId firstId = ids().take(parents.size());
   for (std::size_t k = 0; k < parents.size(); ++k) {
     pos_.push_back(bornPos[k]);
     vel_.push_back(bornVel[k]);
     rho_.push_back(bornRho[k]);
     mk_.push_back(bornMk[k]);
-    id_.push_back(nextId_++);
+    id_.push_back(firstId + k);
     zone_.push_back(bornZone[k]);
     if (opt_.integrator == Integrator::Verlet) velM1_.push_back(bornVel[k]), rhoM1_.push_back(bornRho[k]);
   }

@@ -56,7 +56,9 @@ CpuSubdomain::CpuSubdomain(int index, const SimParams& params, const SolverOptio
       for (std::size_t k = 0; k < opt_.zones.size(); ++k)
         if (mk_[i] == opt_.zones[k].mk) zone_[i] = static_cast<std::uint8_t>(k + 1);
   }
-  for (std::uint32_t id : particles.id) nextId_ = std::max(nextId_, id + 1);
+  ParticleId next = 0;
+  for (ParticleId id : particles.id) next = std::max(next, id + 1);
+  ownIds_.setNext(next);
   bPress_.resize(nb);
   bDrho_.assign(nb, 0);
   bRho0_.resize(nb);

@@ -36,6 +36,8 @@ class CpuSubdomain : public Subdomain {
   std::uint64_t openCreated() const override { return created_; }
   std::uint64_t openRemoved() const override { return removed_; }
 
+  void setIdAllocator(IdAllocator* ids) override { ids_ = ids; }
+
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;
   void loadState(const SubdomainState& s) override;
@@ -72,7 +74,7 @@ class CpuSubdomain : public Subdomain {
   std::vector<Real3> bPos_, bVel_, bViscVel_;
   std::vector<real> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
   std::vector<std::int32_t> bMk_;
-  std::vector<std::uint32_t> bId_;
+  std::vector<ParticleId> bId_;
   std::vector<int> bCellStart_;
   std::vector<Real3> bGhost_;              // mDBC: offset to the ghost node
   std::vector<std::vector<int>> bodyIdx_;  // boundary particles of each body (cell order)
@@ -84,20 +86,23 @@ class CpuSubdomain : public Subdomain {
   std::vector<Real3> gradC_;  // shifting only
   std::vector<real> divR_;    // shifting only
   std::vector<std::int32_t> mk_;
-  std::vector<std::uint32_t> id_;
+  std::vector<ParticleId> id_;
   std::vector<std::uint8_t> zone_;  // open boundaries: 0 fluid, k buffer of zone k (empty without)
   std::vector<OpenZone> zones_;
   CellSort sort_;
   std::vector<Real3> scratch3_;
   std::vector<real> scratchR_;
   std::vector<std::int32_t> scratchI_;
-  std::vector<std::uint32_t> scratchU_;
+  std::vector<ParticleId> scratchU_;
 
   std::vector<std::uint8_t> scratchZ_;
 
   StabilityCriteria crit_;
   Phase phase_ = Phase::IP;
-  std::uint32_t nextId_ = 0;
+  IdAllocator ownIds_;  // used until setIdAllocator
+  IdAllocator* ids_ = nullptr;
+  IdAllocator& ids() { return ids_ ? *ids_ : ownIds_; }
+  const IdAllocator& ids() const { return ids_ ? *ids_ : ownIds_; }
   double time_ = 0;  // end of the last step
   std::uint64_t created_ = 0, removed_ = 0;
   std::int64_t stepCount_ = 0;

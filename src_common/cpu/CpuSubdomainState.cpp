@@ -1,4 +1,5 @@
 // Exclusion, periodic wrap, snapshots and checkpoint state of the CPU backend.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,6 +8,7 @@
 #include "cpu/CpuSubdomain.h"
 #include "cpu/OmpPolicy.h"
 #include "physics/Eos.h"
+#include "physics/ParticleFate.h"
 
 namespace vrsph {
 
@@ -16,22 +18,10 @@ void CpuSubdomain::excludeAndWrap(double tEnd) {
   int nOut = 0;
 #pragma omp parallel for reduction(+ : nOut) schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i) {
-    Real3& x = pos_[i];
-    char why = 0;
-    for (int d = 0; d < 3; ++d) {
-      const real lo = component(p_.domainMin, d), hi = component(p_.domainMax, d);
-      real c = component(x, d);
-      if (p_.periodic[d]) {
-        const real len = hi - lo;
-        if (c < lo || c >= hi) setComponent(x, d, c - len * std::floor((c - lo) / len));
-      } else if (c < lo || c > hi) {
-        why = 1;
-      }
-    }
-    if (!why && rho_[i] < p_.rhopOutMin) why = 2;
-    if (!why && rho_[i] > p_.rhopOutMax) why = 3;
-    out[i] = why;
-    nOut += why != 0;
+    bool moved = false;
+    const int why = particleFate(p_, pos_[i], rho_[i], &moved);
+    out[i] = static_cast<char>(why);
+    nOut += why != kKept;
   }
   if (nOut == 0) return;
   static const char* kReason[] = {"", "position", "rhopmin", "rhopmax"};
@@ -86,7 +76,7 @@ SubdomainState CpuSubdomain::saveState() const {
   st.criteria = crit_;
   st.excludedCount = excludedCount_;
   st.zone = zone_;
-  st.nextId = nextId_;
+  st.nextId = ids().next();
   st.time = time_;
   st.created = created_;
   st.removed = removed_;
@@ -119,7 +109,7 @@ void CpuSubdomain::loadState(const SubdomainState& st) {
   if (st.zone.size() != (zones_.empty() ? 0 : pos_.size()))
     throw std::runtime_error("checkpoint: open-boundary zones do not match the case");
   zone_ = st.zone;
-  nextId_ = st.nextId;
+  ids().setNext(std::max(ids().next(), st.nextId));
   time_ = st.time;
   created_ = st.created;
   removed_ = st.removed;

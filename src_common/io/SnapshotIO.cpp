@@ -71,7 +71,7 @@ void readSnapshotArrays(BinaryReader& in, SnapshotData& data) {
   data.rho = readArray<real>(in, n, "rho");
   data.press = readArray<real>(in, n, "press");
   data.mk = readArray<std::int32_t>(in, n, "mk");
-  data.id = readArray<std::uint32_t>(in, n, "id");
+  data.id = readArray<ParticleId>(in, n, "id");
   data.type = readArray<std::uint8_t>(in, n, "type");
 }
 

@@ -11,7 +11,7 @@ class BinaryWriter;
 class BinaryReader;
 
 inline constexpr char kSnapshotMagic[] = "VRSPHSNP";
-inline constexpr std::uint32_t kSnapshotVersion = 1;
+inline constexpr std::uint32_t kSnapshotVersion = 2;  // 2: 64-bit particle ids
 
 // Header, then the block of writeSnapshotArrays; written atomically.
 void writeSnapshot(const std::string& path, const SnapshotData& data);

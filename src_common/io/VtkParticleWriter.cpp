@@ -14,8 +14,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkTypeUInt64Array.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkUnsignedIntArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cerrno>
@@ -119,7 +119,7 @@ void writeVtkParticles(const std::string& path, const SnapshotData& data) {
   addPointArray<vtkAOSDataArrayTemplate<real>>(pd, "Press", data.press);
   addPointArray<vtkUnsignedCharArray>(pd, "Type", data.type);
   addPointArray<vtkIntArray>(pd, "Mk", data.mk);
-  addPointArray<vtkUnsignedIntArray>(pd, "Idp", data.id);
+  addPointArray<vtkTypeUInt64Array>(pd, "Idp", data.id);
   addPointArray<vtkIntArray>(pd, "Subdomain", std::vector<int>(n, data.subdomain));
 
   vtkNew<vtkDoubleArray> time;

@@ -40,7 +40,11 @@ struct SimParams {
   real shiftW0 = 0;           // W at r = dp (PST)
   real shiftBoundFactor = 0;  // 1: boundary particles enter grad C (Shifting=3, full)
   int periodic[3] = {0, 0, 0};
-  Real3 domainMin, domainMax;  // outside: excluded (periodic axes wrap instead)
+  Real3 domainMin, domainMax;  // the case domain: outside, excluded (periodic axes wrap instead)
+  // The cell grid's box: the subdomain's region with its buffer and margin (the case domain for
+  // a single resolution). Leaving it inside the domain is a transfer, not an exclusion. Left
+  // empty (gridMin == gridMax), it is the case domain.
+  Real3 gridMin, gridMax;
   real rhopOutMin = 0, rhopOutMax = 0;
   // Set by withReciprocals, for the hydrostatic term of Fourtakas' density diffusion (PairTerms.h):
   // x = dot(hydroX, r_ab) = (p^H_b - p^H_a) / B, and rho0 ((1 + x)^(1/gamma) - 1) as the Taylor

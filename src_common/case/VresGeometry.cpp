@@ -1,0 +1,182 @@
+#include "case/VresGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "case/CaseError.h"
+
+namespace vrsph {
+
+namespace {
+
+// Lattice arithmetic is done in double, in units of the spacing, so that a value meant to lie on a
+// node or a multiple of dp is not pushed one spacing further by rounding.
+constexpr double kTol = 1e-9;
+
+real roundUp(real x, real dp) {
+  return static_cast<real>(std::max(0.0, std::ceil(double(x) / dp - kTol)) * dp);
+}
+// Outward to the nearest half node origin + (k + 1/2) dp: no particle of the lattice sits on it.
+real halfNodeBelow(real x, real origin, real dp) {
+  return static_cast<real>(origin + (std::floor((double(x) - origin) / dp - 0.5 + kTol) + 0.5) * dp);
+}
+real halfNodeAbove(real x, real origin, real dp) {
+  return static_cast<real>(origin + (std::ceil((double(x) - origin) / dp - 0.5 - kTol) + 0.5) * dp);
+}
+
+std::string num(real v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", static_cast<double>(v));
+  return s;
+}
+std::string range(const Real3& lo, const Real3& hi, int a) {
+  return "[" + num(component(lo, a)) + ", " + num(component(hi, a)) + "]";
+}
+
+class Decomposer {
+ public:
+  Decomposer(const CaseDef& def, real hRoot) : def_(def), hRoot_(hRoot) {}
+
+  std::vector<SubdomainGeometry> run() {
+    SubdomainGeometry root;
+    root.dp = def_.dp;
+    root.h = hRoot_;
+    root.boxLo = root.gridMin = def_.pointMin;
+    root.boxHi = root.gridMax = def_.pointMax;
+    root.loc = def_.definitionLoc;
+    out_.push_back(root);
+    if (def_.vres.present) addChildren(0, def_.vres.boxes, def_.vres.buffSizeH);
+    return std::move(out_);
+  }
+
+ private:
+  bool flat(int a) const { return def_.dim == 2 && a == 1; }
+
+  void addChildren(int parent, const std::vector<VresBoxDef>& boxes, real parentBuffSizeH) {
+    std::vector<int> siblings;
+    for (const VresBoxDef& b : boxes) {
+      const int i = addBox(parent, b, parentBuffSizeH);
+      for (int s : siblings) checkApart(out_[s], out_[i]);
+      siblings.push_back(i);
+      addChildren(i, b.children, b.buffSizeH);
+    }
+  }
+
+  // Subdomain of box b inside out_[parent]; also cuts b's hole into the parent.
+  int addBox(int parent, const VresBoxDef& b, real parentBuffSizeH) {
+    const auto fail = [&](const std::string& what) { throw CaseError(b.loc, what); };
+    if (!(b.dpRatio > 1))
+      fail("dpratio must be > 1 (dp of the box = parent dp / dpratio), got " + num(b.dpRatio));
+    SubdomainGeometry g;
+    {
+      const SubdomainGeometry& p = out_[parent];
+      g.index = static_cast<int>(out_.size());
+      g.parent = parent;
+      g.depth = p.depth + 1;
+      g.dp = p.dp / b.dpRatio;
+      g.root = false;
+    }
+    g.h = hRoot_ * g.dp / def_.dp;
+    g.loc = b.loc;
+    const real width = roundUp(b.buffSizeH * g.h, g.dp), margin = roundUp(2 * g.h, g.dp);
+    const real overlap = roundUp(b.overlappingH * g.h, g.dp);  // keeps the hole on half nodes
+    Real3 hole[2];
+    for (int a = 0; a < 3; ++a) {
+      if (flat(a)) {
+        for (Real3* v : {&g.boxLo, &g.boxHi, &g.gridMin, &g.gridMax, &hole[0], &hole[1]})
+          setComponent(*v, a, component(def_.pointMin, a));
+        continue;
+      }
+      const char axis = "xyz"[a];
+      const real lo = component(b.point, a), size = component(b.size, a);
+      if (!(size > 0)) fail(std::string("the box has no extent on ") + axis + " (size " + num(size) + ")");
+      const real o = component(def_.pointMin, a);
+      setComponent(g.boxLo, a, halfNodeBelow(lo, o, g.dp));
+      setComponent(g.boxHi, a, halfNodeAbove(lo + size, o, g.dp));
+      setComponent(g.gridMin, a, component(g.boxLo, a) - width - margin);
+      setComponent(g.gridMax, a, component(g.boxHi, a) + width + margin);
+      setComponent(hole[0], a, component(g.boxLo, a) + overlap);
+      setComponent(hole[1], a, component(g.boxHi, a) - overlap);
+    }
+    SubdomainGeometry& p = out_[parent];
+    const real pWidth = roundUp(parentBuffSizeH * p.h, p.dp), pMargin = roundUp(2 * p.h, p.dp);
+    const real tol = static_cast<real>(1e-6) * g.dp;
+    const std::string parentName = p.root
+                                       ? "the case domain (pointmin..pointmax)"
+                                       : "its parent <bufferbox> (line " + std::to_string(p.loc.line) + ")";
+    // Checked in this order, each on every axis: the most basic misfit is the one reported.
+    for (int a = 0; a < 3; ++a) {
+      if (flat(a)) continue;
+      const char axis = "xyz"[a];
+      const real out = std::max(component(p.boxLo, a) - component(g.gridMin, a),
+                                component(g.gridMax, a) - component(p.boxHi, a));
+      if (out > tol)
+        fail(std::string("the box grown by its buffer (") + num(width) + ") and margin (" + num(margin) +
+             "), " + range(g.gridMin, g.gridMax, a) + " on " + axis + ", leaves the box " +
+             range(p.boxLo, p.boxHi, a) + " of " + parentName + " by " + num(out));
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (flat(a)) continue;
+      const char axis = "xyz"[a];
+      const real holeSize = component(hole[1], a) - component(hole[0], a);
+      if (holeSize <= tol)
+        fail(std::string("overlappingh ") + num(b.overlappingH) + " (" + num(overlap) +
+             " after rounding up to dp " + num(g.dp) + ") leaves no hole in the parent on " + axis +
+             ": the snapped box is " + num(component(g.boxHi, a) - component(g.boxLo, a)) + " wide");
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (flat(a)) continue;
+      const char axis = "xyz"[a];
+      const real holeSize = component(hole[1], a) - component(hole[0], a);
+      const real need = 2 * (pWidth + pMargin);
+      if (holeSize - need < -tol)
+        fail(std::string("the parent's buffer (") + num(pWidth) + ") and margin (" + num(pMargin) +
+             ") do not fit in the hole on " + axis + ": the hole is " + num(holeSize) + " wide, needs " +
+             num(need) + " (short by " + num(need - holeSize) + ")");
+    }
+    p.interfaces.push_back(VresBox{hole[0], hole[1], -1, pWidth, pMargin, g.index});
+    if (p.interfaces.size() > static_cast<std::size_t>(kMaxVresInterfaces))
+      fail("subdomain " + std::to_string(parent) + " would have " + std::to_string(p.interfaces.size()) +
+           " interfaces (its own box and the holes of its boxes); at most " +
+           std::to_string(kMaxVresInterfaces));
+    g.interfaces.push_back(VresBox{g.boxLo, g.boxHi, 1, width, margin, parent});
+    out_.push_back(std::move(g));
+    return static_cast<int>(out_.size()) - 1;
+  }
+
+  // Sibling subdomains must not share particles: their grown extents may touch, not overlap.
+  void checkApart(const SubdomainGeometry& s, const SubdomainGeometry& g) const {
+    real apart = 0;  // the least move on one axis that separates them
+    std::string axis;
+    const real tol = static_cast<real>(1e-6) * std::min(s.dp, g.dp);
+    for (int a = 0; a < 3; ++a) {
+      if (flat(a)) continue;
+      const real o = std::min(component(s.gridMax, a), component(g.gridMax, a)) -
+                     std::max(component(s.gridMin, a), component(g.gridMin, a));
+      if (o <= tol) return;
+      if (axis.empty() || o < apart) {
+        apart = o;
+        axis = std::string(1, "xyz"[a]);
+      }
+    }
+    throw CaseError(
+        g.loc, "the box grown by its buffer and margin overlaps that of the <bufferbox> at line " +
+                   std::to_string(s.loc.line) + " (they need to be " + num(apart) + " further apart on " +
+                   axis + ")");
+  }
+
+  const CaseDef& def_;
+  real hRoot_;
+  std::vector<SubdomainGeometry> out_;
+};
+
+}  // namespace
+
+std::vector<SubdomainGeometry> decomposeDomain(const CaseDef& def, real hRoot) {
+  if (!(def.dp > 0) || !(hRoot > 0)) throw CaseError("decomposeDomain: dp and h must be > 0");
+  return Decomposer(def, hRoot).run();
+}
+
+}  // namespace vrsph

@@ -1,0 +1,109 @@
+// Where a particle lies relative to the variable-resolution interfaces of its subdomain (fluid,
+// buffer, fixed margin, out), the interface normal, and the mass-flux rule that creates buffer
+// particles at the buffer's far edge (docs/design.md, variable resolution). Written once for both
+// backends.
+#pragma once
+#include "physics/HostDevice.h"
+#include "physics/Real3.h"
+#include "physics/VresBox.h"
+
+namespace vrsph {
+
+/// Signed L-infinity distance of x from the boundary of b, positive on the side away from the
+/// subdomain's fluid: 0 < beyond <= width is the buffer, width < beyond <= width + margin the fixed
+/// margin, beyond > width + margin outside the subdomain. The flat axis (y) of 2D is ignored.
+VRSPH_HD real vresBeyond(const VresBox& b, Real3 x, int dim) {
+  real m = b.lo.x - x.x;  // axis 0 is never flat
+  for (int a = 0; a < 3; ++a) {
+    if (dim == 2 && a == 1) continue;
+    const real xa = component(x, a);
+    const real lo = component(b.lo, a) - xa, hi = xa - component(b.hi, a);
+    m = lo > m ? lo : m;
+    m = hi > m ? hi : m;
+  }
+  return b.inside > 0 ? m : -m;
+}
+
+enum VresKind : int { kVresFluid = 0, kVresBuffer = 1, kVresFixed = 2, kVresOut = 3 };
+
+struct VresPlace {
+  int kind = kVresFluid;
+  int iface = -1;   // the deciding interface (-1 for fluid)
+  real beyond = 0;  // its vresBeyond (fluid: the largest over the interfaces, <= 0; 0 when none)
+};
+
+/// Place of x among the n interfaces b: fluid when no interface has it beyond its boundary, else
+/// the interface with the largest beyond decides (ties: the lowest index).
+VRSPH_HD VresPlace vresClassify(const VresBox* b, int n, Real3 x, int dim) {
+  VresPlace s;
+  for (int i = 0; i < n; ++i) {
+    const real d = vresBeyond(b[i], x, dim);
+    if (i == 0 || d > s.beyond) s.beyond = d, s.iface = i;
+  }
+  if (n == 0 || s.beyond <= 0) {
+    s.iface = -1;
+    return s;
+  }
+  const VresBox& w = b[s.iface];
+  s.kind = s.beyond <= w.width ? kVresBuffer : (s.beyond <= w.width + w.margin ? kVresFixed : kVresOut);
+  return s;
+}
+
+/// Unit normal of the face of b nearest to x in the L-infinity sense (the face whose signed
+/// distance decides vresBeyond), pointing from the buffer toward the fluid: into a child's box,
+/// out of a hole. Faces are tried in the order x lo, x hi, y lo, ... and the first of equals wins,
+/// so corners are deterministic (lowest axis, then its lower face).
+VRSPH_HD Real3 vresNormal(const VresBox& b, Real3 x, int dim) {
+  real m = b.lo.x - x.x;  // the x lo face first
+  int axis = 0;
+  real sign = 1;
+  for (int a = 0; a < 3; ++a) {
+    if (dim == 2 && a == 1) continue;
+    const real xa = component(x, a);
+    const real lo = component(b.lo, a) - xa, hi = xa - component(b.hi, a);
+    if (lo > m) m = lo, axis = a, sign = 1;   // the lower face: into the box is +axis
+    if (hi > m) m = hi, axis = a, sign = -1;  // the upper face: into the box is -axis
+  }
+  Real3 n;
+  setComponent(n, axis, b.inside > 0 ? sign : -sign);
+  return n;
+}
+
+/// shift without its component along the unit normal n: buffer particles move along the
+/// interface only, so shifting neither pushes them into the fluid nor out through the far edge.
+VRSPH_HD Real3 vresTangential(Real3 shift, Real3 n) {
+  return shift - dot(shift, n) * n;
+}
+
+/// Mass that crosses an interface point's area in dt into the buffer. Sign convention: n points
+/// from the buffer's far edge into the buffer (toward the subdomain's fluid, as vresNormal), so the
+/// result is positive for inflow (the partner's fluid moving, relative to the point, toward the
+/// fluid region) and negative for outflow. (Written with an outward normal n_out = -n this is the
+/// -rho (v - v_point) . n_out form.)
+VRSPH_HD real interfaceMassFlux(real rho, Real3 vel, Real3 vPoint, Real3 n, real area, real dt) {
+  return rho * dot(vel - vPoint, n) * area * dt;
+}
+
+/// The creation rule at one interface point: returns 1 and takes particleMass off the accumulated
+/// mass when it has reached particleMass (at most one particle per call, so a large step spawns
+/// over the following calls rather than stacking particles at one position), else 0. Outflow debt
+/// is clamped at -particleMass: the outflowing particles leave through the far edge and are removed
+/// there, so the accumulator only has to remember the one particle that straddles the edge at a
+/// point spaced dp; an unbounded debt would hold back creation for as long as the flow had been
+/// leaving once it turns back, and leave a void in the buffer.
+VRSPH_HD int interfaceSpawn(real& mass, real particleMass) {
+  if (mass >= particleMass) {
+    mass -= particleMass;
+    return 1;
+  }
+  if (mass < -particleMass) mass = -particleMass;
+  return 0;
+}
+
+/// Where the particle spawned at interface point x (normal n) appears: half a dp inside the
+/// buffer, at the centre of the layer the accumulated mass fills.
+VRSPH_HD Real3 interfaceSpawnPosition(Real3 x, Real3 n, real dp) {
+  return x + real(0.5) * dp * n;
+}
+
+}  // namespace vrsph
