@@ -24,38 +24,59 @@ int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
     const GeneratedCase g = generateCase(c);
     for (const std::string& w : g.warnings) std::cerr << "warning: " << w << "\n";
     std::filesystem::create_directories(outDir);
-    const ParticleSet& ps = g.root().particles;
-    const SimParams& p = g.root().params;
-    SnapshotData s;
-    s.pos = ps.pos;
-    s.vel = ps.vel;
-    s.rho = ps.rho;
-    s.mk = ps.mk;
-    s.id = ps.id;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      s.type.push_back(static_cast<std::uint8_t>(ps.type(i)));
-      s.press.push_back(taitPressure(ps.rho[i], p.rho0, p.B, p.gamma));
+    nlohmann::json subdomains = nlohmann::json::array();
+    std::vector<std::string> files;
+    for (const SubdomainDef& sd : g.subdomains) {
+      const ParticleSet& ps = sd.particles;
+      const SimParams& p = sd.params;
+      SnapshotData s;
+      s.subdomain = sd.index;
+      s.pos = ps.pos;
+      s.vel = ps.vel;
+      s.rho = ps.rho;
+      s.mk = ps.mk;
+      s.id = ps.id;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        s.type.push_back(static_cast<std::uint8_t>(ps.type(i)));
+        s.press.push_back(taitPressure(ps.rho[i], p.rho0, p.B, p.gamma));
+      }
+      // One file per subdomain; the root keeps the single-resolution name.
+      const std::string stem =
+          outDir + "/" + c.name + "_gencase" + (sd.index > 0 ? "_sd" + std::to_string(sd.index) : "");
+      const std::string file = stem + (vtkAvailable() ? ".vtp" : ".vrs");
+      if (vtkAvailable())
+        writeVtkParticles(file, s);
+      else
+        writeSnapshot(file, s);
+      files.push_back(file);
+      subdomains.push_back(
+          {{"index", sd.index},
+           {"parent", sd.parent},
+           {"dp", p.dp},
+           {"h", p.h},
+           {"particles", {{"bound", ps.nBound}, {"fluid", ps.nFluid()}, {"total", ps.size()}}},
+           {"grid_min", {p.gridMin.x, p.gridMin.y, p.gridMin.z}},
+           {"grid_max", {p.gridMax.x, p.gridMax.y, p.gridMax.z}},
+           {"file", file}});
     }
-    const std::string file = outDir + "/" + c.name + (vtkAvailable() ? "_gencase.vtp" : "_gencase.vrs");
-    if (vtkAvailable())
-      writeVtkParticles(file, s);
-    else
-      writeSnapshot(file, s);
-    nlohmann::json j = {{"case", c.name},
-                        {"dim", c.dim},
-                        {"dp", c.dp},
-                        {"particles", {{"bound", ps.nBound}, {"fluid", ps.nFluid()}, {"total", ps.size()}}},
-                        {"h", p.h},
-                        {"speedsound", p.c0},
-                        {"speedsystem", g.speedSystem},
-                        {"hswl", g.hswl},
-                        {"b", p.B},
-                        {"massfluid", p.massFluid},
-                        {"massbound", p.massBound},
-                        {"domain_min", {p.domainMin.x, p.domainMin.y, p.domainMin.z}},
-                        {"domain_max", {p.domainMax.x, p.domainMax.y, p.domainMax.z}},
-                        {"periodic", {p.periodic[0] != 0, p.periodic[1] != 0, p.periodic[2] != 0}},
-                        {"file", file}};
+    const SimParams& p = g.root().params;
+    nlohmann::json j = {
+        {"case", c.name},
+        {"dim", c.dim},
+        {"dp", c.dp},
+        {"particles", {{"bound", g.boundCount()}, {"fluid", g.fluidCount()}, {"total", g.particleCount()}}},
+        {"h", p.h},
+        {"speedsound", p.c0},
+        {"speedsystem", g.speedSystem},
+        {"hswl", g.hswl},
+        {"b", p.B},
+        {"massfluid", p.massFluid},
+        {"massbound", p.massBound},
+        {"domain_min", {p.domainMin.x, p.domainMin.y, p.domainMin.z}},
+        {"domain_max", {p.domainMax.x, p.domainMax.y, p.domainMax.z}},
+        {"periodic", {p.periodic[0] != 0, p.periodic[1] != 0, p.periodic[2] != 0}},
+        {"file", files.front()}};
+    if (g.subdomains.size() > 1) j["subdomains"] = subdomains;
     writeTextAtomically(outDir + "/gencase.json", j.dump(2) + "\n");
     std::cout << j.dump(2) << "\n";
     return 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "case/CaseError.h"
 #include "cpu/CpuSubdomain.h"
 #ifdef VRSPH_HAVE_CUDA
 #include "gpu/GpuDevice.h"
@@ -46,6 +47,11 @@ namespace {
 /// One subdomain per resolution of the case, of backend Sd, sharing the run's id allocator.
 template <class Sd>
 Solver build(const CaseDef& c, const GeneratedCase& g) {
+  if (g.subdomains.size() > 1)
+    throw CaseError(c.vres.loc,
+                    "variable resolution: this version generates the subdomains of <vres> (vrsph gencase "
+                    "writes them) but does not couple them in a run yet; remove <vres> or set "
+                    "active=\"false\" to run at uniform resolution");
   Solver s;
   s.ids = std::make_unique<IdAllocator>(g.nextId);
   std::vector<Subdomain*> raw;

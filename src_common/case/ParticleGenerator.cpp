@@ -16,6 +16,7 @@
 #include "case/ResolutionParams.h"
 #include "case/VresGeometry.h"
 #include "physics/Kernels.h"
+#include "physics/VresZone.h"
 
 namespace vrsph {
 namespace {
@@ -58,22 +59,40 @@ std::string gib(double bytes) {
   return s.str();
 }
 
-std::array<long, 3> latticeDims(const CaseDef& def, std::array<double, 3>* exact = nullptr) {
+/// Nodes lo + i dp within [lo, hi] per axis (the flat y of 2D has one).
+std::array<long, 3> latticeDims(int dim, Real3 lo, Real3 hi, real dp,
+                                std::array<double, 3>* exact = nullptr) {
   std::array<long, 3> n{1, 1, 1};
   for (int a = 0; a < 3; ++a) {
-    if (a == 1 && def.dim == 2) continue;
-    const double cells =
-        std::floor((component(def.pointMax, a) - component(def.pointMin, a)) / def.dp + kTol);
+    if (a == 1 && dim == 2) continue;
+    const double cells = std::floor((component(hi, a) - component(lo, a)) / dp + kTol);
     if (exact) (*exact)[a] = cells + 1;
     n[a] = static_cast<long>(std::min(cells + 1, 1e15));  // the memory check refuses anything this big
   }
-  if (exact && def.dim == 2) (*exact)[1] = 1;
+  if (exact && dim == 2) (*exact)[1] = 1;
   return n;
+}
+
+/// The first node of the case's lattice of spacing dp (nodes pointmin + i dp) at or above lo.
+Real3 latticeStart(const CaseDef& def, real dp, Real3 lo) {
+  Real3 o = def.pointMin;
+  for (int a = 0; a < 3; ++a) {
+    if (a == 1 && def.dim == 2) continue;
+    const real i0 = std::ceil((component(lo, a) - component(def.pointMin, a)) / dp - kTol);
+    if (i0 > 0) setComponent(o, a, component(def.pointMin, a) + i0 * dp);
+  }
+  return o;
 }
 
 class Generator {
  public:
-  explicit Generator(const CaseDef& def) : def_(def), dp_(def.dp), origin_(def.pointMin) {}
+  /// The root: the case's lattice over the definition box.
+  explicit Generator(const CaseDef& def)
+      : def_(def), dp_(def.dp), origin_(def.pointMin), end_(def.pointMax) {}
+  /// A refinement subdomain: the lattice of spacing dp over [lo, hi]; the root's painted grid
+  /// answers what this lattice cannot see (a fillbox seed outside it, water column tops).
+  Generator(const CaseDef& def, real dp, Real3 lo, Real3 hi, const Generator* root)
+      : def_(def), dp_(dp), origin_(latticeStart(def, dp, lo)), end_(hi), root_(root) {}
 
   /// Paints the lattice and surveys it (counts, fluid extent, column tops).
   void paint() {
@@ -85,15 +104,16 @@ class Generator {
   real fluidHeight() const { return zMaxF_ - zMinF_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
-  /// Boundary particles then fluid particles (each in lattice order, x fastest, ids 0..N-1) with
-  /// their initial density and velocity from the constants p.
-  ParticleSet emit(const SimParams& p);
+  /// Boundary particles then fluid particles (each in lattice order, x fastest, ids firstId on)
+  /// with their initial density and velocity from the constants p; with region set, only the
+  /// nodes that lie in that subdomain's fluid, buffer or margin (physics/VresZone.h).
+  ParticleSet emit(const SimParams& p, const std::vector<VresBox>& region = {}, ParticleId firstId = 0);
 
  private:
   // Refuses the case before allocating anything when the grid and particles cannot fit.
   void allocate() {
     std::array<double, 3> exact{};
-    n_ = latticeDims(def_, &exact);
+    n_ = latticeDims(def_.dim, origin_, end_, dp_, &exact);
     const double nodes = exact[0] * exact[1] * exact[2];
     std::ostringstream num, count;
     num.precision(16);
@@ -222,6 +242,10 @@ class Generator {
       r[a].hi = std::min(r[a].hi, n_[a] - 1);
       s[a] = std::lround((component(c.seed, a) - component(origin_, a)) / dp_);
       if (a == 1 && def_.dim == 2) s[a] = 0;
+      if (root_ && (s[a] < 0 || s[a] >= n_[a])) {
+        fillFromRoot(r);  // the seed lies outside this lattice: the root's fill decides
+        return;
+      }
       if (s[a] < r[a].lo || s[a] > r[a].hi)
         throw CaseError(c.loc, "the seed point (x, y, z attributes) lies outside the fillbox box on axis " +
                                    std::string(kAxis[a]));
@@ -251,6 +275,38 @@ class Generator {
     }
   }
 
+  /// A fillbox of a refinement lattice whose seed it cannot see: its void nodes in the box take the
+  /// pen where the root's nearest node holds the pen's code (the root's fill reached there).
+  void fillFromRoot(const IndexRange* r) {
+    if (pen_ == 0) return;
+    for (long k = r[2].lo; k <= r[2].hi; ++k)
+      for (long j = r[1].lo; j <= r[1].hi; ++j)
+        for (long i = r[0].lo; i <= r[0].hi; ++i) {
+          const std::size_t idx = index(i, j, k);
+          if (code_[idx] == 0 && root_->codeNear(node(i, j, k)) == pen_) code_[idx] = pen_;
+        }
+  }
+
+ public:
+  /// The code of this lattice's node nearest to x (clamped to the lattice).
+  std::int32_t codeNear(Real3 x) const {
+    long q[3];
+    for (int a = 0; a < 3; ++a)
+      q[a] = std::clamp<long>(std::lround((component(x, a) - component(origin_, a)) / dp_), 0, n_[a] - 1);
+    return code_[index(q[0], q[1], q[2])];
+  }
+  /// z of the top fluid node of the lattice column nearest to x, or lowest() for an empty column.
+  real columnTopNear(Real3 x) const {
+    const long i = std::clamp<long>(std::lround((x.x - origin_.x) / dp_), 0, n_[0] - 1);
+    const long j = std::clamp<long>(std::lround((x.y - origin_.y) / dp_), 0, n_[1] - 1);
+    const long k = colTop_[static_cast<std::size_t>(j * n_[0] + i)];
+    return k < 0 ? std::numeric_limits<real>::lowest() : node(i, j, k).z;
+  }
+  real fluidTop() const { return zMaxF_; }
+  /// Frees the painted grid once no refinement lattice needs it.
+  void release() { std::vector<std::int32_t>().swap(code_); }
+
+ private:
   bool surfaceOnly() const { return mode_ == DrawMode::Face || mode_ == DrawMode::Wire; }
 
   void drawCylinder(const GeoCommand& c) {
@@ -313,12 +369,13 @@ class Generator {
           zMaxF_ = std::max(zMaxF_, z);
           colTop_[static_cast<std::size_t>(j * n_[0] + i)] = k;  // k grows: the last one is the top
         }
-    if (nFluid_ == 0) throw CaseError(def_.definitionLoc, "case has no fluid particles");
+    if (nFluid_ == 0 && !root_) throw CaseError(def_.definitionLoc, "case has no fluid particles");
   }
 
   const CaseDef& def_;
   const real dp_;
-  const Real3 origin_;
+  const Real3 origin_, end_;
+  const Generator* root_ = nullptr;  // set for a refinement lattice
   std::array<long, 3> n_{1, 1, 1};
   std::vector<std::int32_t> code_;
   std::int32_t pen_ = 0;
@@ -331,7 +388,7 @@ class Generator {
   std::vector<std::string> warnings_;
 };
 
-ParticleSet Generator::emit(const SimParams& p) {
+ParticleSet Generator::emit(const SimParams& p, const std::vector<VresBox>& region, ParticleId firstId) {
   const Constants& c = def_.constants;
   const real g = norm(c.gravity);
   const auto hydro = [&](real depth) {
@@ -339,12 +396,12 @@ ParticleSet Generator::emit(const SimParams& p) {
   };
   std::map<int, Real3> velocity;
   for (const VelocityInit& v : def_.initials.velocities) {
-    if (!fluidPerMk_.count(v.mkFluid))
+    if (!root_ && !fluidPerMk_.count(v.mkFluid))
       throw CaseError(v.loc, "no fluid particles with mkfluid=" + std::to_string(v.mkFluid));
     velocity[v.mkFluid] = v.velocity;
   }
   const TaylorGreenInit& tg = def_.initials.taylorGreen;
-  if (tg.enabled && !fluidPerMk_.count(tg.mkFluid))
+  if (!root_ && tg.enabled && !fluidPerMk_.count(tg.mkFluid))
     throw CaseError(tg.loc, "no fluid particles with mkfluid=" + std::to_string(tg.mkFluid));
 
   ParticleSet ps;
@@ -359,13 +416,18 @@ ParticleSet Generator::emit(const SimParams& p) {
           const std::int32_t cd = code_[index(i, j, k)];
           if (cd == 0 || isFluidCode(cd) != fluid) continue;
           const Real3 x = node(i, j, k);
+          if (!region.empty() &&
+              vresClassify(region.data(), static_cast<int>(region.size()), x, def_.dim).kind == kVresOut)
+            continue;  // beyond this subdomain's buffer and margin: another subdomain's
           const int mk = mkOf(cd);
           real rho = c.rho0;
           Real3 v;
+          // A refinement lattice takes the water surface from the root: its own columns are cut.
           if (c.rhopGradient == 3 || (c.rhopGradient == 2 && !fluid)) {
-            rho = hydro(zMaxF_ - x.z);
+            rho = hydro((root_ ? root_->fluidTop() : zMaxF_) - x.z);
           } else if (c.rhopGradient == 2) {
-            rho = hydro(dp_ * real(colTop_[static_cast<std::size_t>(j * n_[0] + i)] - k));
+            rho = root_ ? hydro(root_->columnTopNear(x) - x.z)
+                        : hydro(dp_ * real(colTop_[static_cast<std::size_t>(j * n_[0] + i)] - k));
           }
           if (fluid) {
             if (const auto it = velocity.find(mk); it != velocity.end()) v = it->second;
@@ -378,7 +440,7 @@ ParticleSet Generator::emit(const SimParams& p) {
               rho = c.rho0 * std::pow(1 + press / p.B, 1 / c.gamma);
             }
           }
-          ps.id.push_back(static_cast<ParticleId>(ps.pos.size()));
+          ps.id.push_back(firstId + static_cast<ParticleId>(ps.pos.size()));
           ps.pos.push_back(x);
           ps.vel.push_back(v);
           ps.rho.push_back(rho);
@@ -386,7 +448,6 @@ ParticleSet Generator::emit(const SimParams& p) {
         }
     if (!fluid) ps.nBound = ps.pos.size();
   }
-  std::vector<std::int32_t>().swap(code_);  // the grid is not needed any more
   return ps;
 }
 
@@ -438,10 +499,60 @@ std::size_t estimateBytesPerParticle() {
 }
 
 std::uint64_t latticeNodeCount(const CaseDef& def) {
-  const auto n = latticeDims(def);
+  const auto n = latticeDims(def.dim, def.pointMin, def.pointMax, def.dp);
   return static_cast<std::uint64_t>(n[0]) * static_cast<std::uint64_t>(n[1]) *
          static_cast<std::uint64_t>(n[2]);
 }
+
+namespace {
+
+/// Whether every boundary particle of mk in ps lies in the fluid region of a subdomain whose
+/// interfaces are region (false when ps has none of them).
+bool bodyInFluid(const ParticleSet& ps, int mk, const std::vector<VresBox>& region, int dim) {
+  bool any = false;
+  for (std::size_t i = 0; i < ps.nBound; ++i) {
+    if (ps.mk[i] != mk) continue;
+    any = true;
+    if (vresClassify(region.data(), static_cast<int>(region.size()), ps.pos[i], dim).kind != kVresFluid)
+      return false;
+  }
+  return any;
+}
+
+/// Bodies, open-boundary zones and mDBC ghosts of each subdomain. A body belongs to the one
+/// subdomain whose fluid region holds all its particles; open boundaries stay in the root.
+void boundarySetup(const CaseDef& def, GeneratedCase& g) {
+  const bool vres = g.subdomains.size() > 1;
+  CaseDef local = def;
+  for (std::size_t s = 0; s < g.subdomains.size(); ++s) {
+    SubdomainDef& sd = g.subdomains[s];
+    if (def.params.boundary == BoundaryMethod::MDBC)
+      sd.particles.ghost = boundaryGhosts(def, sd.particles, sd.params, g.warnings);
+    local.bodies.clear();
+    for (const BodyDef& b : def.bodies)
+      if (!vres || bodyInFluid(sd.particles, b.mkBound, sd.interfaces, def.dim)) local.bodies.push_back(b);
+    sd.bodies = buildBodies(local, sd.particles);
+    if (s == 0) sd.zones = buildOpenZones(def, sd.particles, sd.params);
+  }
+  for (const BodyDef& b : def.bodies) {
+    int owners = 0;
+    for (const SubdomainDef& sd : g.subdomains)
+      for (const BodySpec& spec : sd.bodies) owners += spec.mk == b.mkBound;
+    if (owners != 1)
+      throw CaseError(b.loc, "body mkbound=" + std::to_string(b.mkBound) +
+                                 " crosses a refinement interface: a body must lie inside one subdomain's "
+                                 "fluid region (move or grow the <bufferbox>)");
+  }
+  for (std::size_t s = 1; s < g.subdomains.size(); ++s)
+    for (const InoutZoneDef& z : def.inout)
+      for (std::size_t i = g.subdomains[s].particles.nBound; i < g.subdomains[s].particles.size(); ++i)
+        if (g.subdomains[s].particles.mk[i] == z.mkFluid)
+          throw CaseError(z.loc, "the open-boundary zone of mkfluid=" + std::to_string(z.mkFluid) +
+                                     " reaches into a refinement box: open boundaries must lie in the root "
+                                     "subdomain");
+}
+
+}  // namespace
 
 GeneratedCase generateCase(const CaseDef& def) {
   if (!(def.dp > 0)) throw CaseError(def.definitionLoc, "dp must be > 0");
@@ -451,25 +562,38 @@ GeneratedCase generateCase(const CaseDef& def) {
   const SharedConstants shared = sharedConstants(def, root.fluidHeight());
   g.hswl = shared.hswl;
   g.speedSystem = shared.speedSystem;
-  SubdomainDef sd;
-  sd.params = resolutionParams(def, shared, def.dp);
-  sd.particles = root.emit(sd.params);
-  setDomain(def, sd.particles, sd.params);
   g.warnings = def.warnings;
   g.warnings.insert(g.warnings.end(), root.warnings().begin(), root.warnings().end());
-  if (def.vres.present) {
-    decomposeDomain(def, sd.params.h);  // the boxes' case errors (fit, overlap) come out here
-    g.warnings.push_back(
-        "vres: the refinement boxes are read and checked, but this version does not couple subdomains yet; "
-        "the case runs at the root's uniform resolution (dp " +
-        std::to_string(def.dp) + ")");
+  SubdomainDef top;
+  top.params = resolutionParams(def, shared, def.dp);
+  const std::vector<SubdomainGeometry> geo =
+      def.vres.present ? decomposeDomain(def, top.params.h) : std::vector<SubdomainGeometry>(1);
+  top.interfaces = geo[0].interfaces;
+  top.particles = root.emit(top.params, top.interfaces);
+  setDomain(def, top.particles, top.params);
+  g.subdomains.push_back(std::move(top));
+  ParticleId next = g.root().particles.size();
+  for (std::size_t s = 1; s < geo.size(); ++s) {
+    SubdomainDef sd;
+    sd.index = geo[s].index;
+    sd.parent = geo[s].parent;
+    sd.interfaces = geo[s].interfaces;
+    sd.params = resolutionParams(def, shared, geo[s].dp);
+    sd.params.domainMin = g.root().params.domainMin;
+    sd.params.domainMax = g.root().params.domainMax;
+    sd.params.gridMin = geo[s].gridMin;
+    sd.params.gridMax = geo[s].gridMax;
+    for (int a = 0; a < 3; ++a) sd.params.periodic[a] = 0;  // a box inside the domain never wraps
+    Generator lattice(def, geo[s].dp, geo[s].gridMin, geo[s].gridMax, &root);
+    lattice.paint();
+    g.warnings.insert(g.warnings.end(), lattice.warnings().begin(), lattice.warnings().end());
+    sd.particles = lattice.emit(sd.params, sd.interfaces, next);
+    next += sd.particles.size();
+    g.subdomains.push_back(std::move(sd));
   }
-  if (def.params.boundary == BoundaryMethod::MDBC)
-    sd.particles.ghost = boundaryGhosts(def, sd.particles, sd.params, g.warnings);
-  sd.zones = buildOpenZones(def, sd.particles, sd.params);
-  sd.bodies = buildBodies(def, sd.particles);
-  for (ParticleId id : sd.particles.id) g.nextId = std::max(g.nextId, id + 1);
-  g.subdomains.push_back(std::move(sd));
+  root.release();
+  boundarySetup(def, g);
+  g.nextId = next;
   return g;
 }
 
