@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "TestFiles.h"
 #include "case/XmlCaseReader.h"
 
 namespace vrsph {
@@ -54,18 +55,10 @@ std::string caseXml(const std::string& vres, const std::string& params = "") {
 )XML";
 }
 
-int lineOf(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  EXPECT_NE(pos, std::string::npos) << needle;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
-
 class VresXmlTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("vrsph_vres_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
+    dir_ = test::testTempDir("vrsph_vres_");
     path_ = (dir_ / "Case_Def.xml").string();
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -82,7 +75,8 @@ class VresXmlTest : public ::testing::Test {
       ADD_FAILURE() << "no CaseError for " << what;
     } catch (const CaseError& e) {
       const std::string msg = e.what();
-      EXPECT_NE(msg.find(path_ + ":" + std::to_string(lineOf(text, needle)) + ":"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(path_ + ":" + std::to_string(test::lineOf(text, needle)) + ":"), std::string::npos)
+          << msg;
       EXPECT_NE(msg.find(what), std::string::npos) << msg;
     }
   }
@@ -117,7 +111,7 @@ TEST_F(VresXmlTest, ReadsTheDualSphysicsTemplate) {
   const CaseDef def = read(text);
   const VresDef& v = def.vres;
   EXPECT_TRUE(v.present);
-  EXPECT_EQ(v.loc.line, lineOf(text, "<vres"));
+  EXPECT_EQ(v.loc.line, test::lineOf(text, "<vres"));
   EXPECT_DOUBLE_EQ(v.buffSizeH, 2.5);
   ASSERT_EQ(v.boxes.size(), 2u);
   const VresBoxDef& a = v.boxes[0];
@@ -126,7 +120,7 @@ TEST_F(VresXmlTest, ReadsTheDualSphysicsTemplate) {
   EXPECT_DOUBLE_EQ(a.point.z, -0.25);
   EXPECT_DOUBLE_EQ(a.size.x, 1.5);
   EXPECT_DOUBLE_EQ(a.size.z, 0.75);
-  EXPECT_EQ(a.loc.line, lineOf(text, "<bufferbox active"));
+  EXPECT_EQ(a.loc.line, test::lineOf(text, "<bufferbox active"));
   EXPECT_EQ(a.loc.file, path_);
   const VresBoxDef& b = v.boxes[1];
   EXPECT_DOUBLE_EQ(b.dpRatio, 4);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "TestFiles.h"
 #include "case/XmlCaseReader.h"
 
 namespace vrsph {
@@ -76,20 +77,9 @@ std::string caseXml(const std::string& mainlist = "", const std::string& params 
 )XML";
 }
 
-// 1-based line of the first occurrence of needle in text.
-int lineOf(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  EXPECT_NE(pos, std::string::npos) << needle;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
-
 class XmlReaderTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("vrsph_xml_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::testTempDir("vrsph_xml_"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   std::string write(const std::string& text, const std::string& name = "Case_Def.xml") {
@@ -112,7 +102,8 @@ class XmlReaderTest : public ::testing::Test {
 
   // Asserts that the error names the file and the line of needle.
   void expectAt(const std::string& msg, const std::string& text, const std::string& needle) {
-    EXPECT_NE(msg.find(path_ + ":" + std::to_string(lineOf(text, needle)) + ":"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(path_ + ":" + std::to_string(test::lineOf(text, needle)) + ":"), std::string::npos)
+        << msg;
   }
 
   fs::path dir_;
