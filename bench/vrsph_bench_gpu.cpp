@@ -105,6 +105,16 @@ class TimedSubdomain : public Subdomain {
   SubdomainState saveState() const override { return s_.saveState(); }
   void loadState(const SubdomainState& st) override { s_.loadState(st); }
   void setIdAllocator(IdAllocator* ids) override { s_.setIdAllocator(ids); }
+  CouplingSource couplingSource() override { return s_.couplingSource(); }
+  std::vector<PointSample> sampleFluid(const std::vector<Real3>& x) override { return s_.sampleFluid(x); }
+  void addBufferParticles(const std::vector<Real3>& x, int iface) override {
+    s_.addBufferParticles(x, iface);
+  }
+  std::uint64_t fillBuffer(const CouplingSource& partner, int iface) override {
+    return s_.fillBuffer(partner, iface);
+  }
+  std::vector<InterfaceEvents> takeInterfaceEvents() override { return s_.takeInterfaceEvents(); }
+  void couplingWritten() override { s_.couplingWritten(); }
 
  private:
   void begin(Phase p) {

@@ -151,6 +151,8 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
   mk_.upload(slice(particles.mk, nb, n));
   id_.upload(slice(particles.id, nb, n));
   p_.shiftBoundFactor = opt_.shiftWithBound ? 1 : 0;
+  if (!opt_.interfaces.empty())
+    throw std::runtime_error("variable resolution is not on the GPU backend yet: run the case on the CPU");
   if (opt_.mdbcSlip > 0) {
     if (particles.ghost.size() != nb)
       throw std::invalid_argument("mDBC needs a ghost offset per boundary particle");

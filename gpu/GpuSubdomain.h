@@ -51,6 +51,15 @@ class GpuSubdomain : public Subdomain {
 
   void setIdAllocator(IdAllocator* ids) override { ids_ = ids; }
 
+  // Variable resolution is not on this backend yet: the constructor refuses a subdomain with
+  // interfaces, and these throw.
+  CouplingSource couplingSource() override;
+  std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) override;
+  void addBufferParticles(const std::vector<Real3>& points, int iface) override;
+  std::uint64_t fillBuffer(const CouplingSource& partner, int iface) override;
+  std::vector<InterfaceEvents> takeInterfaceEvents() override { return {}; }
+  void couplingWritten() override {}
+
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;
   void loadState(const SubdomainState& s) override;

@@ -186,4 +186,23 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   sortBoundary(false);
 }
 
+namespace {
+[[noreturn]] void noVres() {
+  throw std::runtime_error("variable resolution is not on the GPU backend yet: run the case on the CPU");
+}
+}  // namespace
+
+CouplingSource GpuSubdomain::couplingSource() {
+  noVres();
+}
+std::vector<PointSample> GpuSubdomain::sampleFluid(const std::vector<Real3>&) {
+  noVres();
+}
+void GpuSubdomain::addBufferParticles(const std::vector<Real3>&, int) {
+  noVres();
+}
+std::uint64_t GpuSubdomain::fillBuffer(const CouplingSource&, int) {
+  noVres();
+}
+
 }  // namespace vrsph::gpu

@@ -36,6 +36,21 @@ std::vector<double> Driver::stableSteps() {
   return dt;
 }
 
+CouplingEvent Driver::couplingEvent(std::int64_t tick, double tickLen) const {
+  // Level k has completed a corrector at multiples of 2^(k+1) ticks and a predictor at the odd
+  // multiples of 2^k; the schedule emits VR after both, so these are the states at the tick.
+  CouplingEvent ev;
+  ev.tick = tick;
+  ev.time = st_.time + tickLen * static_cast<double>(tick);
+  ev.tickLength = tickLen;
+  for (int k : levels_) {
+    const std::int64_t half = std::int64_t(1) << k;
+    ev.atTick.push_back(tick % half == 0);
+    ev.predicted.push_back(tick % (2 * half) != 0);
+  }
+  return ev;
+}
+
 double Driver::advance() {
   using Clock = std::chrono::steady_clock;
   if (!st_.primed) {
@@ -69,7 +84,7 @@ double Driver::advance() {
         ++st_.localSteps[e.subdomain];
         break;
       case Phase::VR:
-        coupler_->couple(e.tick);
+        coupler_->couple(couplingEvent(e.tick, tickLen));
         break;
     }
     phaseSeconds_[static_cast<int>(e.phase)] += std::chrono::duration<double>(Clock::now() - t0).count();

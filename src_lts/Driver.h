@@ -53,6 +53,7 @@ class Driver {
 
  private:
   std::vector<double> stableSteps();
+  CouplingEvent couplingEvent(std::int64_t tick, double tickLen) const;
 
   std::vector<Subdomain*> sd_;
   Coupler* coupler_;

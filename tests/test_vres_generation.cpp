@@ -8,8 +8,8 @@
 #include <set>
 
 #include "SimHarness.h"
-#include "app/SolverSetup.h"
 #include "case/CaseError.h"
+#include "case/VresGeometry.h"
 #include "physics/VresZone.h"
 
 using namespace vrsph;
@@ -50,23 +50,33 @@ TEST(VresGeneration, OneParticleSetPerSubdomainAtItsOwnDp) {
   // One equation of state for all.
   EXPECT_EQ(box.params.c0, root.params.c0);
   EXPECT_EQ(box.params.B, root.params.B);
-  // Every particle lies in its subdomain's fluid, buffer or margin, and on its own lattice.
+  // Every particle lies in its subdomain's fluid, buffer or margin, and on its own lattice: the
+  // fine one is half a fine dp off the coarse one (it refines the coarse cells).
+  CaseDef c = readCaseXml(test::sourcePath(kCase));
+  const std::vector<SubdomainGeometry> geo = decomposeDomain(c, root.params.h);
+  EXPECT_NEAR(geo[1].origin.x - geo[0].origin.x, box.params.dp / 2, 1e-12);
   for (const SubdomainDef& sd : g.subdomains) {
     const ParticleSet& ps = sd.particles;
     ASSERT_GT(ps.nFluid(), 0u);
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const VresPlace at = vresClassify(sd.interfaces.data(), int(sd.interfaces.size()), ps.pos[i], 2);
       ASSERT_NE(at.kind, kVresOut) << "subdomain " << sd.index << " particle " << i;
-      const double ix = (ps.pos[i].x - (-0.04)) / sd.params.dp;
-      ASSERT_NEAR(ix, std::round(ix), 1e-6);
+      for (int a : {0, 2}) {
+        const double ix = (component(ps.pos[i], a) - component(geo[sd.index].origin, a)) / sd.params.dp;
+        ASSERT_NEAR(ix, std::round(ix), 1e-6);
+      }
     }
   }
   // The root keeps a buffer and margin inside the box, and nothing deeper.
   std::size_t rootBuffer = 0, boxBuffer = 0;
   for (std::size_t i = root.particles.nBound; i < root.particles.size(); ++i)
-    rootBuffer += vresClassify(root.interfaces.data(), 1, root.particles.pos[i], 2).kind == kVresBuffer;
+    rootBuffer +=
+        vresClassify(root.interfaces.data(), int(root.interfaces.size()), root.particles.pos[i], 2).kind ==
+        kVresBuffer;
   for (std::size_t i = box.particles.nBound; i < box.particles.size(); ++i)
-    boxBuffer += vresClassify(box.interfaces.data(), 2, box.particles.pos[i], 2).kind == kVresBuffer;
+    boxBuffer +=
+        vresClassify(box.interfaces.data(), int(box.interfaces.size()), box.particles.pos[i], 2).kind ==
+        kVresBuffer;
   EXPECT_GT(rootBuffer, 0u);
   EXPECT_GT(boxBuffer, 0u);
 }
@@ -80,19 +90,16 @@ TEST(VresGeneration, IdsAreUniqueAcrossSubdomains) {
   EXPECT_EQ(g.nextId, *ids.rbegin() + 1);
 }
 
-// The box's fluid and the root's fluid outside it partition the water: the fluid mass equals the
-// uniform case's up to the coarse cells the box boundary cuts (it lies on half nodes of the fine
-// lattice, a quarter of a coarse cell from the coarse cell faces): at most rho0 * perimeter * dp / 4.
-// Here the coarse nodes inside the box cover 0.42 m a side against the box's 0.41 m: 0.1 kg.
+// The box's fluid and the root's fluid outside it tile the water: the box lies on coarse cell
+// faces, which the fine cells end on too, so the fluid mass is the uniform case's to rounding.
 TEST(VresGeneration, FluidRegionsPartitionTheWater) {
   const GeneratedCase vres = generated();
   const GeneratedCase uniform = generated([](CaseDef& c) { c.vres = VresDef{}; });
   ASSERT_EQ(uniform.subdomains.size(), 1u);
   const double m0 = double(uniform.root().particles.nFluid()) * uniform.root().params.massFluid;
   const double m = fluidRegionMass(vres);
-  const double perimeter = 4 * 0.41, bound = 1000 * perimeter * 0.02 / 4;
-  std::printf("fluid mass: uniform %.6f, vres fluid regions %.6f (difference %.3g, bound %.3g)\n", m0, m,
-              m - m0, bound);
+  const double bound = 1e-9 * m0;
+  std::printf("fluid mass: uniform %.6f, vres fluid regions %.6f (difference %.3g)\n", m0, m, m - m0);
   EXPECT_LE(std::abs(m - m0), bound);
 }
 
@@ -102,7 +109,7 @@ TEST(VresGeneration, HydrostaticDensityFromTheWholeColumn) {
   const GeneratedCase g = generated();
   const SimParams& p = g.subdomains[1].params;
   const ParticleSet& ps = g.subdomains[1].particles;
-  const double zTop = 0.5;  // top fluid node of the coarse lattice: 0 .. 0.5 by 0.02
+  const double zTop = 0.8;  // top fluid node of the coarse lattice: 0 .. 0.8 by 0.02
   double worst = 0;
   for (std::size_t i = ps.nBound; i < ps.size(); ++i) {
     const double depth = std::max(0.0, zTop - double(ps.pos[i].z));
@@ -112,18 +119,6 @@ TEST(VresGeneration, HydrostaticDensityFromTheWholeColumn) {
   EXPECT_LT(worst, 1e-9);
 }
 
-TEST(VresGeneration, RunRefusesUncoupledSubdomains) {
-  const CaseDef c = readCaseXml(test::sourcePath(kCase));
-  const GeneratedCase g = generateCase(c);
-  try {
-    makeCpuSolver(c, g);
-    ADD_FAILURE() << "expected a CaseError";
-  } catch (const CaseError& e) {
-    EXPECT_NE(std::string(e.what()).find("vres_tank2d.xml:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("does not couple"), std::string::npos) << e.what();
-  }
-}
-
 TEST(VresGeneration, BoxWhoseBufferDoesNotFitIsACaseError) {
-  EXPECT_THROW(generated([](CaseDef& c) { c.vres.boxes[0].size.z = real(0.3); }), CaseError);
+  EXPECT_THROW(generated([](CaseDef& c) { c.vres.boxes[0].size.z = real(0.25); }), CaseError);
 }

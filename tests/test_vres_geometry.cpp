@@ -1,5 +1,5 @@
-// decomposeDomain: boxes snapped outward to half nodes, rounded buffers and margins, the holes cut
-// in the parents, depth-first numbering, and the case errors for what does not fit.
+// decomposeDomain: boxes snapped outward to the parent's half nodes, rounded buffers and margins, the holes
+// cut in the parents, depth-first numbering, and the case errors for what does not fit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,22 +83,27 @@ TEST(VresGeometry, SnapsOutwardToHalfNodesIn2D) {
   EXPECT_EQ(c.depth, 1);
   EXPECT_DOUBLE_EQ(c.dp, 0.01);
   EXPECT_DOUBLE_EQ(c.h, 0.02);
-  EXPECT_NEAR(c.boxLo.x, 0.495, kEps);
-  EXPECT_NEAR(c.boxHi.x, 0.905, kEps);
-  EXPECT_NEAR(c.boxLo.z, 0.195, kEps);  // 0.2 lies on a node: half a spacing out
-  EXPECT_NEAR(c.boxHi.z, 0.555, kEps);
-  EXPECT_EQ(c.boxLo.y, 0);  // the flat axis is left alone
+  // Outward to the parent's half nodes (0.01 + k 0.02), which are the child's too: its lattice
+  // is half a child dp off the parent's.
+  EXPECT_NEAR(c.origin.x, 0.005, kEps);
+  EXPECT_NEAR(c.origin.z, 0.005, kEps);
+  EXPECT_NEAR(c.boxLo.x, 0.49, kEps);
+  EXPECT_NEAR(c.boxHi.x, 0.91, kEps);
+  EXPECT_NEAR(c.boxLo.z, 0.19, kEps);  // 0.2 lies on a parent node: half a spacing out
+  EXPECT_NEAR(c.boxHi.z, 0.55, kEps);  // already a half node
+  EXPECT_EQ(c.boxLo.y, 0);             // the flat axis is left alone
   EXPECT_EQ(c.boxHi.y, 0);
   EXPECT_EQ(c.gridMin.y, 0);
   EXPECT_EQ(c.gridMax.y, 0);
   for (real v : {c.boxLo.x, c.boxHi.x, c.boxLo.z, c.boxHi.z}) {
-    EXPECT_TRUE(onHalfNode(v, 0, c.dp)) << v;
+    EXPECT_TRUE(onHalfNode(v, 0.005, c.dp)) << v;
+    EXPECT_TRUE(onHalfNode(v, 0, g[0].dp)) << v;
     EXPECT_GT(std::abs(std::remainder(v, g[0].dp)), 1e-9) << v << ": a parent particle would sit on it";
   }
   // A corner already on a half node stays.
-  const auto again = decomposeDomain(with(case2D(), {box({0.495, 0, 0.195}, {0.41, 0, 0.36})}), kH2D);
-  EXPECT_NEAR(again[1].boxLo.x, 0.495, kEps);
-  EXPECT_NEAR(again[1].boxHi.z, 0.555, kEps);
+  const auto again = decomposeDomain(with(case2D(), {box({0.49, 0, 0.19}, {0.42, 0, 0.36})}), kH2D);
+  EXPECT_NEAR(again[1].boxLo.x, 0.49, kEps);
+  EXPECT_NEAR(again[1].boxHi.z, 0.55, kEps);
 }
 
 TEST(VresGeometry, SnapsOutwardToHalfNodesIn3DFromPointMin) {
@@ -109,19 +114,20 @@ TEST(VresGeometry, SnapsOutwardToHalfNodesIn3DFromPointMin) {
   def.pointMax = {2, 2, 2};
   const auto g = decomposeDomain(with(def, {box({-0.5, -0.52, -0.4}, {1.3, 1.3, 1.3})}), 0.13);
   const SubdomainGeometry& c = g[1];
-  EXPECT_NEAR(c.boxLo.x, -0.525, kEps);  // -0.5 lies on a node
-  EXPECT_NEAR(c.boxHi.x, 0.825, kEps);
-  EXPECT_NEAR(c.boxLo.y, -0.525, kEps);
-  EXPECT_NEAR(c.boxHi.y, 0.825, kEps);
-  EXPECT_NEAR(c.boxLo.z, -0.425, kEps);
-  EXPECT_NEAR(c.boxHi.z, 0.925, kEps);
+  EXPECT_NEAR(c.boxLo.x, -0.55, kEps);  // -0.5 lies on a parent node
+  EXPECT_NEAR(c.boxHi.x, 0.85, kEps);
+  EXPECT_NEAR(c.boxLo.y, -0.55, kEps);
+  EXPECT_NEAR(c.boxHi.y, 0.85, kEps);
+  EXPECT_NEAR(c.boxLo.z, -0.45, kEps);
+  EXPECT_NEAR(c.boxHi.z, 0.95, kEps);
+  EXPECT_NEAR(c.origin.y, -0.975, kEps);
   EXPECT_NEAR(c.h, 0.065, kEps);
   // Buffer 2 h = 0.13 and margin 2 h both round up to 0.15 (3 dp of 0.05).
   ASSERT_EQ(c.interfaces.size(), 1u);
   EXPECT_NEAR(c.interfaces[0].width, 0.15, kEps);
   EXPECT_NEAR(c.interfaces[0].margin, 0.15, kEps);
-  EXPECT_NEAR(c.gridMin.y, -0.825, kEps);
-  EXPECT_NEAR(c.gridMax.z, 1.225, kEps);
+  EXPECT_NEAR(c.gridMin.y, -0.85, kEps);
+  EXPECT_NEAR(c.gridMax.z, 1.25, kEps);
   // The hole: parent buffer 2 * 0.13 and margin round up to 0.3 (3 parent dp).
   ASSERT_EQ(g[0].interfaces.size(), 1u);
   EXPECT_NEAR(g[0].interfaces[0].width, 0.3, kEps);
@@ -132,7 +138,7 @@ TEST(VresGeometry, InterfacesOfChildAndHole) {
   CaseDef def = with(case2D(), {box({0.5, 0, 0.2}, {0.6, 0, 0.5})});
   def.vres.buffSizeH = 2.2;              // root buffer 0.088 -> 0.1 (5 root dp)
   def.vres.boxes[0].buffSizeH = 2.6;     // child buffer 0.052 -> 0.06 (6 child dp)
-  def.vres.boxes[0].overlappingH = 1.2;  // 0.024 -> 0.03 (3 child dp)
+  def.vres.boxes[0].overlappingH = 1.2;  // 0.024, then out to the parent's half nodes
   const auto g = decomposeDomain(def, kH2D);
   const VresBox& own = g[1].interfaces.at(0);
   EXPECT_EQ(own.inside, 1);
@@ -148,9 +154,22 @@ TEST(VresGeometry, InterfacesOfChildAndHole) {
   EXPECT_EQ(hole.partner, 1);
   EXPECT_NEAR(hole.width, 0.1, kEps);
   EXPECT_NEAR(hole.margin, 0.08, kEps);
-  EXPECT_NEAR(hole.lo.x, g[1].boxLo.x + 0.03, kEps);
-  EXPECT_NEAR(hole.hi.x, g[1].boxHi.x - 0.03, kEps);
-  EXPECT_NEAR(hole.lo.z, g[1].boxLo.z + 0.03, kEps);
+  // The box shrunk by the overlap, snapped outward to the parent's half nodes (spacing 0.02).
+  const auto onParentHalfNode = [&](double x, int a) {
+    const double k = (x - component(def.pointMin, a)) / 0.02 - 0.5;
+    return std::abs(k - std::round(k)) < 1e-6;
+  };
+  for (int a : {0, 2}) {
+    const double lo = component(g[1].boxLo, a) + 0.024, hi = component(g[1].boxHi, a) - 0.024;
+    EXPECT_TRUE(onParentHalfNode(component(hole.lo, a), a)) << a;
+    EXPECT_TRUE(onParentHalfNode(component(hole.hi, a), a)) << a;
+    EXPECT_LE(component(hole.lo, a), lo + kEps);
+    EXPECT_GT(component(hole.lo, a), lo - 0.02);
+    EXPECT_GE(component(hole.hi, a), hi - kEps);
+    EXPECT_LT(component(hole.hi, a), hi + 0.02);
+  }
+  EXPECT_NEAR(hole.lo.x, 0.51, kEps);  // the box from 0.495: 0.519 out to 0.51
+  EXPECT_NEAR(hole.hi.x, 1.09, kEps);
   EXPECT_EQ(hole.lo.y, 0);
   EXPECT_EQ(hole.hi.y, 0);
 }
@@ -169,8 +188,10 @@ TEST(VresGeometry, TwoLevelsDepthFirst) {
   EXPECT_EQ(g[2].loc.line, 11);
   EXPECT_DOUBLE_EQ(g[2].dp, 0.005);
   EXPECT_DOUBLE_EQ(g[2].h, 0.01);
-  EXPECT_NEAR(g[2].boxLo.x, 0.4975, kEps);
-  EXPECT_NEAR(g[2].boxHi.z, 0.6525, kEps);
+  // On A's half nodes (A's lattice is 0.005 off the root's: its half nodes are k 0.01).
+  EXPECT_NEAR(g[2].boxLo.x, 0.5, kEps);
+  EXPECT_NEAR(g[2].boxHi.z, 0.65, kEps);
+  EXPECT_NEAR(g[2].origin.x, 0.0075, kEps);
   ASSERT_EQ(g[0].interfaces.size(), 2u);  // the holes of A and B
   EXPECT_EQ(g[0].interfaces[0].partner, 1);
   EXPECT_EQ(g[0].interfaces[1].partner, 3);
@@ -197,11 +218,11 @@ TEST(VresGeometry, BoxWithoutExtentIsAnError) {
 }
 
 TEST(VresGeometry, GrownBoxMustStayInsideItsParent) {
-  // Box from 0.045: grown by 0.04 + 0.04 it starts at -0.035, 0.035 below pointmin.x.
+  // Box from 0.05 (a root half node): grown by 0.04 + 0.04 it starts at -0.03, 0.03 below pointmin.x.
   std::string msg = errorOf(with(case2D(), {box({0.05, 0, 0.2}, {0.6, 0, 0.5}, 2, 12)}), kH2D, 12);
   EXPECT_NE(msg.find("on x"), std::string::npos) << msg;
   EXPECT_NE(msg.find("the case domain"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("by 0.035"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("by 0.03"), std::string::npos) << msg;
   // A nested box that reaches out of its parent's box on z.
   VresBoxDef a = box({0.3, 0, 0.2}, {1.0, 0, 0.6}, 2, 10);
   a.children.push_back(box({0.5, 0, 0.55}, {0.3, 0, 0.25}, 2, 11));
@@ -211,12 +232,12 @@ TEST(VresGeometry, GrownBoxMustStayInsideItsParent) {
 }
 
 TEST(VresGeometry, SiblingsMustNotOverlap) {
-  // Snapped 0.09 apart, each grown by 0.08: the extents overlap by 0.07 on x.
+  // Snapped 0.08 apart (0.81 and 0.89), each grown by 0.08: the extents overlap by 0.08 on x.
   const std::string msg = errorOf(
       with(case2D(), {box({0.3, 0, 0.2}, {0.5, 0, 0.5}, 2, 10), box({0.9, 0, 0.2}, {0.5, 0, 0.5}, 2, 14)}),
       kH2D, 14);
   EXPECT_NE(msg.find("<bufferbox> at line 10"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("0.07 further apart on x"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("0.08 further apart on x"), std::string::npos) << msg;
   // Touching extents are fine: the second box grown starts where the first grown ends.
   EXPECT_NO_THROW(decomposeDomain(
       with(case2D(), {box({0.3, 0, 0.2}, {0.5, 0, 0.5}, 2, 10), box({0.97, 0, 0.2}, {0.5, 0, 0.5}, 2, 14)}),
@@ -224,10 +245,11 @@ TEST(VresGeometry, SiblingsMustNotOverlap) {
 }
 
 TEST(VresGeometry, ParentBufferMustFitInTheHole) {
-  // Snapped, the box is 0.21 wide on x; the root's buffer 0.08 and margin 0.08 need 0.32.
+  // Snapped, the box is 0.21 wide on x and its hole 0.22 (on the root's half nodes); the root's
+  // buffer 0.08 and margin 0.08 need 0.32.
   const std::string msg = errorOf(with(case2D(), {box({0.5, 0, 0.2}, {0.2, 0, 0.5}, 2, 12)}), kH2D, 12);
   EXPECT_NE(msg.find("do not fit in the hole on x"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("short by 0.11"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("short by 0.1)"), std::string::npos) << msg;
 }
 
 TEST(VresGeometry, OverlappingTooLargeLeavesNoHole) {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "case/CaseError.h"
 #include "cpu/CpuSubdomain.h"
+#include "src_mr/VresCoupler.h"
 #ifdef VRSPH_HAVE_CUDA
 #include "gpu/GpuDevice.h"
 #include "gpu/GpuSubdomain.h"
@@ -25,6 +25,7 @@ SolverOptions solverOptionsFor(const CaseDef& c, const SubdomainDef& sd) {
   o.mdbcSlip = p.boundary == BoundaryMethod::MDBC ? p.slipMode : 0;
   o.bodies = sd.bodies;
   o.zones = sd.zones;
+  o.interfaces = sd.interfaces;
   return o;
 }
 
@@ -47,11 +48,6 @@ namespace {
 /// One subdomain per resolution of the case, of backend Sd, sharing the run's id allocator.
 template <class Sd>
 Solver build(const CaseDef& c, const GeneratedCase& g) {
-  if (g.subdomains.size() > 1)
-    throw CaseError(c.vres.loc,
-                    "variable resolution: this version generates the subdomains of <vres> (vrsph gencase "
-                    "writes them) but does not couple them in a run yet; remove <vres> or set "
-                    "active=\"false\" to run at uniform resolution");
   Solver s;
   s.ids = std::make_unique<IdAllocator>(g.nextId);
   std::vector<Subdomain*> raw;
@@ -60,7 +56,12 @@ Solver build(const CaseDef& c, const GeneratedCase& g) {
     s.subdomains.back()->setIdAllocator(s.ids.get());
     raw.push_back(s.subdomains.back().get());
   }
-  s.driver = std::make_unique<Driver>(raw, nullptr, driverConfigFor(c, g));
+  if (g.subdomains.size() > 1) {
+    auto coupler = std::make_unique<VresCoupler>(raw, g);
+    coupler->prime(0);
+    s.coupler = std::move(coupler);
+  }
+  s.driver = std::make_unique<Driver>(raw, s.coupler.get(), driverConfigFor(c, g));
   return s;
 }
 }  // namespace

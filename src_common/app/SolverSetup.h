@@ -18,6 +18,7 @@ DriverConfig driverConfigFor(const CaseDef& c, const GeneratedCase& g);
 struct Solver {
   std::unique_ptr<IdAllocator> ids;  // shared by the subdomains: ids unique across them
   std::vector<std::unique_ptr<Subdomain>> subdomains;
+  std::unique_ptr<Coupler> coupler;  // variable resolution only
   std::unique_ptr<Driver> driver;
 };
 

@@ -73,13 +73,13 @@ std::array<long, 3> latticeDims(int dim, Real3 lo, Real3 hi, real dp,
   return n;
 }
 
-/// The first node of the case's lattice of spacing dp (nodes pointmin + i dp) at or above lo.
-Real3 latticeStart(const CaseDef& def, real dp, Real3 lo) {
-  Real3 o = def.pointMin;
+/// The first node of the lattice through origin of spacing dp at or above lo.
+Real3 latticeStart(int dim, Real3 origin, real dp, Real3 lo) {
+  Real3 o = origin;
   for (int a = 0; a < 3; ++a) {
-    if (a == 1 && def.dim == 2) continue;
-    const real i0 = std::ceil((component(lo, a) - component(def.pointMin, a)) / dp - kTol);
-    if (i0 > 0) setComponent(o, a, component(def.pointMin, a) + i0 * dp);
+    if (a == 1 && dim == 2) continue;
+    const real i0 = std::ceil((component(lo, a) - component(origin, a)) / dp - kTol);
+    setComponent(o, a, component(origin, a) + i0 * dp);
   }
   return o;
 }
@@ -89,10 +89,10 @@ class Generator {
   /// The root: the case's lattice over the definition box.
   explicit Generator(const CaseDef& def)
       : def_(def), dp_(def.dp), origin_(def.pointMin), end_(def.pointMax) {}
-  /// A refinement subdomain: the lattice of spacing dp over [lo, hi]; the root's painted grid
-  /// answers what this lattice cannot see (a fillbox seed outside it, water column tops).
-  Generator(const CaseDef& def, real dp, Real3 lo, Real3 hi, const Generator* root)
-      : def_(def), dp_(dp), origin_(latticeStart(def, dp, lo)), end_(hi), root_(root) {}
+  /// A refinement subdomain: the lattice through origin of spacing dp over [lo, hi]; the root's
+  /// painted grid answers what this lattice cannot see (a fillbox seed outside it, column tops).
+  Generator(const CaseDef& def, real dp, Real3 origin, Real3 lo, Real3 hi, const Generator* root)
+      : def_(def), dp_(dp), origin_(latticeStart(def.dim, origin, dp, lo)), end_(hi), root_(root) {}
 
   /// Paints the lattice and surveys it (counts, fluid extent, column tops).
   void paint() {
@@ -584,7 +584,7 @@ GeneratedCase generateCase(const CaseDef& def) {
     sd.params.gridMin = geo[s].gridMin;
     sd.params.gridMax = geo[s].gridMax;
     for (int a = 0; a < 3; ++a) sd.params.periodic[a] = 0;  // a box inside the domain never wraps
-    Generator lattice(def, geo[s].dp, geo[s].gridMin, geo[s].gridMax, &root);
+    Generator lattice(def, geo[s].dp, geo[s].origin, geo[s].gridMin, geo[s].gridMax, &root);
     lattice.paint();
     g.warnings.insert(g.warnings.end(), lattice.warnings().begin(), lattice.warnings().end());
     sd.particles = lattice.emit(sd.params, sd.interfaces, next);

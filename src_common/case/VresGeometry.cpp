@@ -43,7 +43,7 @@ class Decomposer {
     SubdomainGeometry root;
     root.dp = def_.dp;
     root.h = hRoot_;
-    root.boxLo = root.gridMin = def_.pointMin;
+    root.origin = root.boxLo = root.gridMin = def_.pointMin;
     root.boxHi = root.gridMax = def_.pointMax;
     root.loc = def_.definitionLoc;
     out_.push_back(root);
@@ -77,11 +77,20 @@ class Decomposer {
       g.depth = p.depth + 1;
       g.dp = p.dp / b.dpRatio;
       g.root = false;
+      // The child's lattice refines the parent's cells: with an even integer dpratio its nodes
+      // are half a child dp off the parent's (2x2 fine particles centred in a coarse cell), with
+      // an odd one on them. Either way the parent's half nodes, where the box and the hole lie,
+      // are the child's half nodes too, so both lattices' cells end exactly on the interface.
+      const double r = b.dpRatio;
+      const bool oddInteger = std::abs(r - std::round(r)) < 1e-9 && std::lround(r) % 2 == 1;
+      g.origin = p.origin;
+      for (int a = 0; a < 3; ++a)
+        if (!flat(a) && !oddInteger) setComponent(g.origin, a, component(p.origin, a) + g.dp / 2);
     }
     g.h = hRoot_ * g.dp / def_.dp;
     g.loc = b.loc;
     const real width = roundUp(b.buffSizeH * g.h, g.dp), margin = roundUp(2 * g.h, g.dp);
-    const real overlap = roundUp(b.overlappingH * g.h, g.dp);  // keeps the hole on half nodes
+    const real overlap = b.overlappingH * g.h;
     Real3 hole[2];
     for (int a = 0; a < 3; ++a) {
       if (flat(a)) {
@@ -92,15 +101,23 @@ class Decomposer {
       const char axis = "xyz"[a];
       const real lo = component(b.point, a), size = component(b.size, a);
       if (!(size > 0)) fail(std::string("the box has no extent on ") + axis + " (size " + num(size) + ")");
-      const real o = component(def_.pointMin, a);
-      setComponent(g.boxLo, a, halfNodeBelow(lo, o, g.dp));
-      setComponent(g.boxHi, a, halfNodeAbove(lo + size, o, g.dp));
+      const real o = component(out_[parent].origin, a);
+      setComponent(g.boxLo, a, halfNodeBelow(lo, o, out_[parent].dp));
+      setComponent(g.boxHi, a, halfNodeAbove(lo + size, o, out_[parent].dp));
       setComponent(g.gridMin, a, component(g.boxLo, a) - width - margin);
       setComponent(g.gridMax, a, component(g.boxHi, a) + width + margin);
-      setComponent(hole[0], a, component(g.boxLo, a) + overlap);
-      setComponent(hole[1], a, component(g.boxHi, a) - overlap);
     }
     SubdomainGeometry& p = out_[parent];
+    // The hole lies on the parent's half nodes, snapped outward from the box shrunk by the
+    // overlap: the parent's buffer rows and its interface points then agree (a far edge between
+    // nodes cuts a row, and the buffer removed more particles than its points created). With no
+    // overlap it is the box itself, and the two fluid regions tile the domain.
+    for (int a = 0; a < 3; ++a) {
+      if (flat(a)) continue;
+      const real o = component(p.origin, a);
+      setComponent(hole[0], a, halfNodeBelow(component(g.boxLo, a) + overlap, o, p.dp));
+      setComponent(hole[1], a, halfNodeAbove(component(g.boxHi, a) - overlap, o, p.dp));
+    }
     const real pWidth = roundUp(parentBuffSizeH * p.h, p.dp), pMargin = roundUp(2 * p.h, p.dp);
     const real tol = static_cast<real>(1e-6) * g.dp;
     const std::string parentName = p.root
@@ -123,8 +140,8 @@ class Decomposer {
       const real holeSize = component(hole[1], a) - component(hole[0], a);
       if (holeSize <= tol)
         fail(std::string("overlappingh ") + num(b.overlappingH) + " (" + num(overlap) +
-             " after rounding up to dp " + num(g.dp) + ") leaves no hole in the parent on " + axis +
-             ": the snapped box is " + num(component(g.boxHi, a) - component(g.boxLo, a)) + " wide");
+             ") leaves no hole in the parent on " + axis + ": the snapped box is " +
+             num(component(g.boxHi, a) - component(g.boxLo, a)) + " wide");
     }
     for (int a = 0; a < 3; ++a) {
       if (flat(a)) continue;

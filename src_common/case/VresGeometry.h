@@ -15,7 +15,8 @@ struct SubdomainGeometry {
   int depth = 0;
   real dp = 0, h = 0;  // h = hRoot * dp / dpRoot, so any h rule of the case scales with dp
   bool root = true;
-  Real3 boxLo, boxHi;               // the snapped box (root: pointmin..pointmax)
+  Real3 origin;                     // a node of this subdomain's lattice (root: pointmin)
+  Real3 boxLo, boxHi;               // the box on the parent's half nodes (root: pointmin..pointmax)
   std::vector<VresBox> interfaces;  // own box first (not for the root), then each child's hole
   Real3 gridMin, gridMax;           // child: box grown by width + margin; root: pointmin..pointmax
   SourceLoc loc;                    // the <bufferbox> (root: <definition>)

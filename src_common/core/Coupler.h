@@ -1,15 +1,25 @@
-// The VR phase as the driver sees it: buffer creation/deletion and interpolation between
-// subdomains once they hold states at the same time. A single-resolution run has none.
+// The VR phase as the driver sees it: buffer creation and interpolation between subdomains once
+// they hold states at the same time. A single-resolution run has none.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 namespace vrsph {
+
+/// One VR event of the schedule.
+struct CouplingEvent {
+  std::int64_t tick = 0;       // within the global step, in ticks of dt_min / 2
+  double time = 0;             // absolute time at that tick
+  double tickLength = 0;       // dt_min / 2 of this global step
+  std::vector<int> atTick;     // per subdomain: 1 when its state is at this tick
+  std::vector<int> predicted;  // per subdomain: 1 when that state is a predictor's (mid-step)
+};
 
 class Coupler {
  public:
   virtual ~Coupler() = default;
-  /// Subdomains listed in the event are synchronised at tick (units of dt_min / 2).
-  virtual void couple(std::int64_t tick) = 0;
+  /// Exchanges across the interfaces whose two sides are both at the event's tick.
+  virtual void couple(const CouplingEvent& e) = 0;
 };
 
 }  // namespace vrsph

@@ -4,6 +4,7 @@
 
 #include "core/BoundarySetup.h"
 #include "physics/PhysicsOptions.h"
+#include "physics/VresBox.h"
 
 namespace vrsph {
 
@@ -20,6 +21,7 @@ struct SolverOptions {
   int mdbcSlip = 0;  // 0: DBC; 1..3: mDBC with that SlipMode (the particles carry ghost offsets)
   std::vector<BodySpec> bodies;
   std::vector<OpenZoneSpec> zones;
+  std::vector<VresBox> interfaces;  // variable resolution: the subdomain's region (empty: none)
 };
 
 }  // namespace vrsph

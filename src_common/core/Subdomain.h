@@ -5,10 +5,12 @@
 #include <vector>
 
 #include "core/BodyLoad.h"
+#include "core/CouplingSource.h"
 #include "core/ExcludedParticle.h"
 #include "core/IdAllocator.h"
 #include "core/Phase.h"
 #include "core/SubdomainState.h"
+#include "physics/PointInterpolation.h"
 #include "physics/SimParams.h"
 #include "physics/TimeStep.h"
 
@@ -49,6 +51,29 @@ class Subdomain {
   /// Where the ids of created particles come from: one allocator per run, so that they stay
   /// unique across subdomains. Without one, a subdomain counts on from its own largest id.
   virtual void setIdAllocator(IdAllocator* ids) = 0;
+
+  // Variable-resolution coupling surface (src_mr/VresCoupler): what a coupler reads of a partner
+  // and writes into its own buffers. Positions are never written, so a source stays current
+  // until its subdomain steps or gains particles.
+  /// The fluid as a partner reads it, with a cell grid current for the present positions (the
+  /// backend re-sorts when its particles moved or changed since the last sort).
+  virtual CouplingSource couplingSource() = 0;
+  /// The fluid (role 0 donors) sampled at a few host points: the interface points.
+  virtual std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) = 0;
+  /// Appends buffer particles of interface iface at the given points (values from the next fill).
+  virtual void addBufferParticles(const std::vector<Real3>& points, int iface) = 0;
+  /// Sets velocity and density of the buffer particles of interface iface by corrected
+  /// interpolation of partner's fluid at their positions; removes those whose Shepard sum is
+  /// below 0.05. Returns how many it removed.
+  virtual std::uint64_t fillBuffer(const CouplingSource& partner, int iface) = 0;
+  /// What the last step ends did at each interface: conversions and removals (then reset).
+  struct InterfaceEvents {
+    std::uint64_t toBuffer = 0, toFluid = 0, removed = 0;
+  };
+  virtual std::vector<InterfaceEvents> takeInterfaceEvents() = 0;
+  /// Called once after a VR phase wrote buffers or added particles: drops whatever the backend
+  /// cached from the state before (sort order, pressures).
+  virtual void couplingWritten() = 0;
 
   virtual SnapshotData snapshot(double time, std::int64_t step) const = 0;
   virtual SubdomainState saveState() const = 0;

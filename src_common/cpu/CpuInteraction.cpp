@@ -119,7 +119,8 @@ void CpuSubdomain::interact(Phase phase) {
   phase_ = phase;
   if (phase == Phase::IP) {
     sortFluid();
-    if (!zone_.empty()) updateBuffers();
+    sortStale_ = false;
+    if (!zones_.empty()) updateBuffers();
   }
   computePressure();
   (this->*interactFn_)();

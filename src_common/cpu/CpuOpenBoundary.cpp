@@ -4,6 +4,7 @@
 #include "core/FeatureDispatch.h"
 #include "cpu/CpuSubdomain.h"
 #include "cpu/OmpPolicy.h"
+#include "physics/BufferRole.h"
 
 namespace vrsph {
 
@@ -17,7 +18,7 @@ void CpuSubdomain::updateBuffers() {
     constexpr KernelType K = decltype(kernelTag)::value;
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinLight)
     for (int i = 0; i < nf; ++i) {
-      if (zone_[i] == 0) continue;  // reads fluid (zone 0) only, writes buffers only
+      if (!isOpenRole(zone_[i])) continue;  // reads fluid (role 0) only, writes its buffers only
       openBufferState<K>(zones_[zone_[i] - 1], g, rho_.data(), vel_.data(), zone_.data(), p_, pos_[i],
                          vel_[i], rho_[i]);
     }
@@ -33,6 +34,7 @@ void CpuSubdomain::applyZoneTransitions(double tEnd) {
   int nRemove = 0;
 #pragma omp parallel for reduction(+ : nRemove) schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i) {
+    if (isVresRole(zone_[i])) continue;  // an interface's buffer: the coupling's rules
     int next = 0;
     const int ev = zoneTransition(zones_.data(), nz, zone_[i], pos_[i], &next);
     if (ev == kZoneToFluid) spawn[i] = zone_[i];

@@ -50,8 +50,8 @@ CpuSubdomain::CpuSubdomain(int index, const SimParams& params, const SolverOptio
       if (bMk_[i] == b.mk) bodyIdx_.back().push_back(static_cast<int>(i));
   }
   for (const OpenZoneSpec& z : opt_.zones) zones_.push_back(z.zone);
+  if (!zones_.empty() || !opt_.interfaces.empty()) zone_.assign(pos_.size(), 0);
   if (!zones_.empty()) {
-    zone_.assign(pos_.size(), 0);
     for (std::size_t i = 0; i < pos_.size(); ++i)
       for (std::size_t k = 0; k < opt_.zones.size(); ++k)
         if (mk_[i] == opt_.zones[k].mk) zone_[i] = static_cast<std::uint8_t>(k + 1);
@@ -67,6 +67,7 @@ CpuSubdomain::CpuSubdomain(int index, const SimParams& params, const SolverOptio
     rhoM1_ = rho_;
     bRhoM1_ = bRho_;
   }
+  assignVresRoles();
   selectInteraction();
 }
 
@@ -117,6 +118,7 @@ void CpuSubdomain::computePressure() {
 }
 
 void CpuSubdomain::predict(real dt) {
+  sortStale_ = true;
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
   const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
@@ -149,9 +151,11 @@ void CpuSubdomain::predict(real dt) {
 }
 
 void CpuSubdomain::correct(real dt, double tEnd) {
+  sortStale_ = true;
   for (BodyLoad& l : loads_) l.time = opt_.integrator == Integrator::Verlet ? tEnd - dt : tEnd - dt / 2;
   if (opt_.integrator == Integrator::Verlet) {  // one-stage integrator: the step ended in PRE
     if (!zones_.empty()) applyZoneTransitions(tEnd);
+    if (!opt_.interfaces.empty()) applyVresTransitions();
     excludeAndWrap(tEnd);
     return;
   }
@@ -175,6 +179,7 @@ void CpuSubdomain::correct(real dt, double tEnd) {
   ++stepCount_;
   checkFinite("symplectic corrector");
   if (!zones_.empty()) applyZoneTransitions(tEnd);
+  if (!opt_.interfaces.empty()) applyVresTransitions();
   excludeAndWrap(tEnd);
 }
 

@@ -38,6 +38,13 @@ class CpuSubdomain : public Subdomain {
 
   void setIdAllocator(IdAllocator* ids) override { ids_ = ids; }
 
+  CouplingSource couplingSource() override;
+  std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) override;
+  void addBufferParticles(const std::vector<Real3>& points, int iface) override;
+  std::uint64_t fillBuffer(const CouplingSource& partner, int iface) override;
+  std::vector<InterfaceEvents> takeInterfaceEvents() override;
+  void couplingWritten() override { sortStale_ = true; }
+
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;
   void loadState(const SubdomainState& s) override;
@@ -60,6 +67,9 @@ class CpuSubdomain : public Subdomain {
   void sumBodyLoads(const InteractionView& v);
   void updateBuffers();
   void applyZoneTransitions(double tEnd);
+  void assignVresRoles();
+  void applyVresTransitions();
+  void sortIfStale();
   void compactFluid(const std::vector<char>& out);
   void checkFinite(const char* where) const;
   InteractionView view() const;
@@ -87,7 +97,12 @@ class CpuSubdomain : public Subdomain {
   std::vector<real> divR_;    // shifting only
   std::vector<std::int32_t> mk_;
   std::vector<ParticleId> id_;
-  std::vector<std::uint8_t> zone_;  // open boundaries: 0 fluid, k buffer of zone k (empty without)
+  // Role of each fluid-array particle (physics/BufferRole.h): open-boundary and variable-resolution
+  // buffers; empty without either.
+  std::vector<std::uint8_t> zone_;
+  std::vector<InterfaceEvents> ifaceEvents_;  // per interface, since the last take
+  std::int32_t vresMk_ = 0;                   // mk given to particles created at interfaces
+  bool sortStale_ = true;                     // positions or particles changed since the last sort
   std::vector<OpenZone> zones_;
   CellSort sort_;
   std::vector<Real3> scratch3_;

@@ -106,9 +106,10 @@ void CpuSubdomain::loadState(const SubdomainState& st) {
   stepCount_ = st.stepCount;
   crit_ = st.criteria;
   excludedCount_ = st.excludedCount;
-  if (st.zone.size() != (zones_.empty() ? 0 : pos_.size()))
+  if (st.zone.size() != (zone_.empty() ? 0 : pos_.size()))
     throw std::runtime_error("checkpoint: open-boundary zones do not match the case");
   zone_ = st.zone;
+  sortStale_ = true;
   ids().setNext(std::max(ids().next(), st.nextId));
   time_ = st.time;
   created_ = st.created;

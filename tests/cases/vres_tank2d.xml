@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Test case: a 2D tank of still water, 1.0 m x 0.5 m at dp 0.02, with one refinement box
+<!-- Test case: a 2D tank of still water, 1.0 m x 0.8 m at dp 0.02, with one refinement box
      (dpratio 2) in the interior, in DualSPHysics's <vres> syntax. Used by test_vres_generation. -->
 <case>
   <casedef>
@@ -24,7 +24,7 @@
     <geometry>
       <definition dp="0.02" units_comment="metres (m)">
         <pointmin x="-0.04" y="0" z="-0.2" />
-        <pointmax x="1.04" y="0" z="0.7" />
+        <pointmax x="1.04" y="0" z="1.0" />
       </definition>
       <commands>
         <mainlist>
@@ -34,18 +34,18 @@
           <drawbox>
             <boxfill>solid</boxfill>
             <point x="0" y="0" z="0" />
-            <size x="1.0" y="0" z="0.5" />
+            <size x="1.0" y="0" z="0.8" />
           </drawbox>
           <setmkbound mk="0" />
           <drawbox>
             <boxfill>bottom | left | right</boxfill>
             <point x="0" y="0" z="0" />
-            <size x="1.0" y="0" z="0.6" />
+            <size x="1.0" y="0" z="0.9" />
           </drawbox>
           <drawbox>
             <boxfill>bottom | left | right</boxfill>
             <point x="-0.02" y="0" z="-0.02" />
-            <size x="1.04" y="0" z="0.62" />
+            <size x="1.04" y="0" z="0.92" />
           </drawbox>
         </mainlist>
       </commands>
@@ -54,7 +54,7 @@
       <buffsizeh v="2.0" />
       <bufferbox>
         <dpratio v="2" />
-        <point x="0.3" y="0" z="0.05" />
+        <point x="0.3" y="0" z="0.2" />
         <size x="0.4" y="0" z="0.4" />
         <buffsizeh v="2.0" />
         <overlappingh v="0" />

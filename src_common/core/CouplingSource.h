@@ -1,0 +1,22 @@
+// A subdomain's fluid as a partner reads it for variable-resolution coupling: the cell grid
+// current for its positions and the fields, on the backend where they live (host pointers on the
+// CPU, device pointers on the GPU), with the partner's own constants (h, mass, kernel).
+#pragma once
+#include <cstdint>
+
+#include "physics/GridView.h"
+#include "physics/PhysicsOptions.h"
+#include "physics/SimParams.h"
+
+namespace vrsph {
+
+struct CouplingSource {
+  GridView grid;  // fluid-array particles in cell order (buffers included, filtered by role)
+  const real* rho = nullptr;
+  const Real3* vel = nullptr;
+  const std::uint8_t* role = nullptr;  // physics/BufferRole.h; only role 0 particles are donors
+  SimParams params;
+  KernelType kernel = KernelType::Wendland;
+};
+
+}  // namespace vrsph

@@ -1,0 +1,147 @@
+// Variable resolution on the CPU backend: the roles of the particles against the subdomain's
+// interfaces (physics/VresZone.h) at its step ends, and the coupling surface the coupler
+// (src_mr/VresCoupler) drives: a partner's read view, sampling at interface points, new buffer
+// particles and the corrected interpolation of the buffers.
+#include <algorithm>
+
+#include "core/FeatureDispatch.h"
+#include "cpu/CpuSubdomain.h"
+#include "cpu/OmpPolicy.h"
+#include "physics/BufferRole.h"
+#include "physics/VresZone.h"
+
+namespace vrsph {
+
+namespace {
+/// Below this Shepard sum a buffer particle has left its partner's fluid (DualSPHysics' 0.05).
+constexpr real kVresMinShepard = real(0.05);
+}  // namespace
+
+void CpuSubdomain::assignVresRoles() {
+  if (opt_.interfaces.empty()) return;
+  ifaceEvents_.assign(opt_.interfaces.size(), InterfaceEvents{});
+  if (!mk_.empty()) vresMk_ = mk_.front();
+  const int n = static_cast<int>(opt_.interfaces.size());
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    if (isOpenRole(zone_[i])) continue;
+    const VresPlace at = vresClassify(opt_.interfaces.data(), n, pos_[i], p_.dim);
+    zone_[i] = at.kind == kVresFluid ? 0 : static_cast<std::uint8_t>(kVresRole + at.iface);
+  }
+}
+
+void CpuSubdomain::applyVresTransitions() {
+  const int nf = static_cast<int>(pos_.size());
+  const int n = static_cast<int>(opt_.interfaces.size());
+  std::vector<char> out(nf, 0);
+  std::vector<int> iface(nf, -1);
+  int nOut = 0;
+#pragma omp parallel for reduction(+ : nOut) schedule(static) if (nf >= kOmpMinLight)
+  for (int i = 0; i < nf; ++i) {
+    const int role = zone_[i];
+    if (isOpenRole(role)) continue;
+    const VresPlace at = vresClassify(opt_.interfaces.data(), n, pos_[i], p_.dim);
+    if (at.kind == kVresOut) {
+      out[i] = 1, ++nOut;
+      iface[i] = at.iface;
+      continue;
+    }
+    const int next = at.kind == kVresFluid ? 0 : kVresRole + at.iface;
+    if (next != role) iface[i] = role == 0 ? at.iface : role - kVresRole;
+    zone_[i] = static_cast<std::uint8_t>(next);
+  }
+  for (int i = 0; i < nf; ++i) {  // counts in index order: the same on every run
+    if (iface[i] < 0) continue;
+    InterfaceEvents& e = ifaceEvents_[static_cast<std::size_t>(iface[i])];
+    if (out[i])
+      ++e.removed;
+    else if (zone_[i] == 0)
+      ++e.toFluid;
+    else
+      ++e.toBuffer;
+  }
+  if (nOut > 0) compactFluid(out);
+}
+
+void CpuSubdomain::sortIfStale() {
+  if (!sortStale_) return;
+  sortFluid();
+  sortStale_ = false;
+}
+
+CouplingSource CpuSubdomain::couplingSource() {
+  sortIfStale();
+  CouplingSource s;
+  s.grid = grid_;
+  s.grid.cellStart = sort_.cellStart().data();
+  s.grid.pos = pos_.data();
+  s.rho = rho_.data();
+  s.vel = vel_.data();
+  s.role = zone_.empty() ? nullptr : zone_.data();
+  s.params = p_;
+  s.kernel = opt_.kernel;
+  return s;
+}
+
+std::vector<PointSample> CpuSubdomain::sampleFluid(const std::vector<Real3>& points) {
+  const CouplingSource s = couplingSource();
+  std::vector<PointSample> out(points.size());
+  const int n = static_cast<int>(points.size());
+  dispatchKernel(opt_.kernel, [&](auto kernelTag) {
+    constexpr KernelType K = decltype(kernelTag)::value;
+#pragma omp parallel for schedule(static) if (n >= kOmpMinLight)
+    for (int k = 0; k < n; ++k) out[k] = samplePoint<K>(s.grid, s.rho, s.vel, s.params, points[k], s.role);
+  });
+  return out;
+}
+
+void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int iface) {
+  if (points.empty()) return;
+  const ParticleId first = ids().take(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    pos_.push_back(points[k]);
+    vel_.push_back(Real3{});
+    rho_.push_back(p_.rho0);
+    mk_.push_back(vresMk_);
+    id_.push_back(first + k);
+    zone_.push_back(static_cast<std::uint8_t>(kVresRole + iface));
+    if (opt_.integrator == Integrator::Verlet) velM1_.push_back(Real3{}), rhoM1_.push_back(p_.rho0);
+  }
+  created_ += points.size();
+  sortStale_ = true;
+}
+
+std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface) {
+  const int nf = static_cast<int>(pos_.size());
+  const std::uint8_t role = static_cast<std::uint8_t>(kVresRole + iface);
+  std::vector<char> out(nf, 0);
+  int nOut = 0;
+  dispatchKernel(partner.kernel, [&](auto kernelTag) {
+    constexpr KernelType K = decltype(kernelTag)::value;
+#pragma omp parallel for reduction(+ : nOut) schedule(dynamic, 256) if (nf >= kOmpMinLight)
+    for (int i = 0; i < nf; ++i) {
+      if (zone_[i] != role) continue;
+      const PointSample s =
+          samplePoint<K>(partner.grid, partner.rho, partner.vel, partner.params, pos_[i], partner.role);
+      if (s.order < 0 || s.shepard < kVresMinShepard) {
+        out[i] = 1, ++nOut;
+        continue;
+      }
+      vel_[i] = s.vel();
+      rho_[i] = s.value[0];
+    }
+  });
+  if (nOut > 0) {
+    compactFluid(out);
+    removed_ += static_cast<std::uint64_t>(nOut);
+    sortStale_ = true;
+  }
+  return static_cast<std::uint64_t>(nOut);
+}
+
+std::vector<Subdomain::InterfaceEvents> CpuSubdomain::takeInterfaceEvents() {
+  std::vector<InterfaceEvents> e = ifaceEvents_;
+  std::fill(ifaceEvents_.begin(), ifaceEvents_.end(), InterfaceEvents{});
+  return e;
+}
+
+}  // namespace vrsph

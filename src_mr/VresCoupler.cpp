@@ -1,0 +1,83 @@
+#include "src_mr/VresCoupler.h"
+
+#include "physics/VresZone.h"
+
+namespace vrsph {
+
+namespace {
+constexpr real kMinShepard = real(0.05);  // no inflow is counted where the partner has no fluid
+}  // namespace
+
+VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g)
+    : sd_(std::move(subdomains)), lastTime_(sd_.size(), 0.0) {
+  for (std::size_t s = 0; s < g.subdomains.size(); ++s) {
+    const SubdomainDef& d = g.subdomains[s];
+    for (std::size_t j = 0; j < d.interfaces.size(); ++j) {
+      Interface f;
+      f.sd = static_cast<int>(s);
+      f.j = static_cast<int>(j);
+      f.partner = d.interfaces[j].partner;
+      f.dp = d.params.dp;
+      f.particleMass = d.params.massFluid;
+      // New particles enter where the buffer's outer layer (the fixed margin) ends.
+      VresBox outer = d.interfaces[j];
+      outer.width += outer.margin;
+      f.points = interfacePoints(outer, f.j, f.dp, d.params.dim, d.params.domainMin, d.params.domainMax);
+      for (const InterfacePoint& p : f.points) f.pos.push_back(p.pos);
+      f.mass.assign(f.points.size(), 0);
+      stats_.push_back(InterfaceStats{f.sd, f.j, f.partner});
+      ifaces_.push_back(std::move(f));
+    }
+  }
+}
+
+void VresCoupler::prime(double t0) {
+  lastTime_.assign(sd_.size(), t0);
+  fill(std::vector<int>(sd_.size(), 1));
+}
+
+void VresCoupler::fill(const std::vector<int>& atTick) {
+  for (std::size_t k = 0; k < ifaces_.size(); ++k) {
+    const Interface& f = ifaces_[k];
+    if (!atTick[f.sd] || !atTick[f.partner]) continue;
+    stats_[k].removed += sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j);
+  }
+  for (std::size_t s = 0; s < sd_.size(); ++s) {
+    if (!atTick[s]) continue;
+    const std::vector<Subdomain::InterfaceEvents> ev = sd_[s]->takeInterfaceEvents();
+    for (std::size_t k = 0; k < ifaces_.size(); ++k) {
+      if (ifaces_[k].sd != static_cast<int>(s) || ifaces_[k].j >= static_cast<int>(ev.size())) continue;
+      const Subdomain::InterfaceEvents& e = ev[static_cast<std::size_t>(ifaces_[k].j)];
+      stats_[k].toBuffer += e.toBuffer, stats_[k].toFluid += e.toFluid, stats_[k].removed += e.removed;
+    }
+    sd_[s]->couplingWritten();
+  }
+}
+
+void VresCoupler::couple(const CouplingEvent& e) {
+  for (std::size_t k = 0; k < ifaces_.size(); ++k) {
+    Interface& f = ifaces_[k];
+    if (!e.atTick[f.sd] || e.predicted[f.sd] || !e.atTick[f.partner]) continue;
+    const double dt = e.time - lastTime_[f.sd];
+    const std::vector<PointSample> at = sd_[f.partner]->sampleFluid(f.pos);
+    std::vector<Real3> born;
+    for (std::size_t q = 0; q < f.points.size(); ++q) {
+      const PointSample& s = at[q];
+      if (s.order < 0 || s.shepard < kMinShepard) continue;
+      const InterfacePoint& p = f.points[q];
+      const real dm =
+          interfaceMassFlux(s.value[0], s.vel(), Real3{}, p.normal, p.area, static_cast<real>(dt));
+      stats_[k].massFlux += dm;
+      f.mass[q] += dm;
+      if (interfaceSpawn(f.mass[q], f.particleMass))
+        born.push_back(interfaceSpawnPosition(p.pos, p.normal, f.dp));
+    }
+    stats_[k].created += born.size();
+    sd_[f.sd]->addBufferParticles(born, f.j);
+  }
+  for (std::size_t s = 0; s < sd_.size(); ++s)
+    if (e.atTick[s] && !e.predicted[s]) lastTime_[s] = e.time;
+  fill(e.atTick);
+}
+
+}  // namespace vrsph

@@ -1,0 +1,54 @@
+// The VR phase of variable resolution (docs/design.md): at each VR event, across every interface
+// whose two subdomains are at the event's tick, (1) at the subdomain's own step end, the mass
+// that flowed into its buffer since its last VR accumulates on the interface points and makes new
+// buffer particles, then (2) the buffers take velocity and density from the partner's fluid by
+// corrected interpolation. Conversions and removals at the interfaces happen in each subdomain's
+// own corrector (physics/VresZone.h). The coupler only orders calls to the Subdomain coupling
+// surface, so it runs unchanged on any backend that implements it.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "case/GeneratedCase.h"
+#include "core/Coupler.h"
+#include "core/Subdomain.h"
+#include "src_mr/InterfacePoints.h"
+
+namespace vrsph {
+
+class VresCoupler : public Coupler {
+ public:
+  /// What happened at one interface (subdomain's side) since the start of the run.
+  struct InterfaceStats {
+    int subdomain = 0, iface = 0, partner = 0;
+    std::uint64_t created = 0;  // from the accumulated inflow
+    std::uint64_t removed = 0;  // past the far edge, or left the partner's fluid (Shepard)
+    std::uint64_t toBuffer = 0, toFluid = 0;
+    double massFlux = 0;  // net mass that flowed into the buffer through the far edge
+  };
+
+  VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g);
+
+  /// Fills every buffer from its partner at the present state, the run's start time t0.
+  void prime(double t0);
+  void couple(const CouplingEvent& e) override;
+
+  const std::vector<InterfaceStats>& stats() const { return stats_; }
+
+ private:
+  struct Interface {
+    int sd = 0, j = 0, partner = 0;
+    real dp = 0, particleMass = 0;
+    std::vector<InterfacePoint> points;  // on the far edge of buffer and margin
+    std::vector<Real3> pos;              // their positions, as sampleFluid takes them
+    std::vector<real> mass;              // accumulated inflow per point
+  };
+  void fill(const std::vector<int>& atTick);
+
+  std::vector<Subdomain*> sd_;
+  std::vector<Interface> ifaces_;
+  std::vector<InterfaceStats> stats_;  // one per interface, in ifaces_ order
+  std::vector<double> lastTime_;       // per subdomain: its last VR at a step end
+};
+
+}  // namespace vrsph

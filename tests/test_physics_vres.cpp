@@ -1,0 +1,129 @@
+// Variable resolution on the CPU: two subdomains (dpratio 2) coupled through their buffers by the
+// VR phase (src_mr/VresCoupler). tests/cases/vres_tank2d.xml is still water, 0.8 m deep, with a
+// refinement box in the interior: the coupling must keep it still and hydrostatic, conserve the
+// fluid mass, and neither create nor lose particles.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "SimHarness.h"
+#include "physics/BufferRole.h"
+#include "physics/VresZone.h"
+#include "src_mr/VresCoupler.h"
+
+using namespace vrsph;
+
+namespace {
+
+const char* kTank = "tests/cases/vres_tank2d.xml";
+constexpr double kG = 9.81, kDepth = 0.8, kDpRoot = 0.02;
+
+/// Over the fluid (role 0) particles of every subdomain: mass, the largest speed and the largest
+/// pressure error against rho0 g (H - z), the latter away from the free surface (z < H - 0.1).
+struct FluidState {
+  double mass = 0, maxSpeed = 0, maxPressErr = 0;
+  Real3 worstAt;  // where the pressure error is largest
+  int worstSd = 0;
+  std::size_t particles = 0;
+};
+
+FluidState fluidState(test::Sim& s) {
+  FluidState f;
+  for (std::size_t k = 0; k < s.solver.subdomains.size(); ++k) {
+    Subdomain& sd = *s.solver.subdomains[k];
+    const SnapshotData d = sd.snapshot(s.time(), 0);
+    f.particles += d.size();
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (d.type[i] != 1) continue;  // boundary (0) and buffer (2) particles left out
+      f.mass += sd.params().massFluid;
+      f.maxSpeed = std::max(f.maxSpeed, double(norm(d.vel[i])));
+      if (d.pos[i].z < kDepth - 0.1) {
+        // The free surface is the root's: half a coarse dp above the top coarse particles.
+        const double p = sd.params().rho0 * kG * (kDepth + kDpRoot / 2 - d.pos[i].z);
+        const double err = std::abs(double(d.press[i]) - p);
+        if (err > f.maxPressErr) f.maxPressErr = err, f.worstAt = d.pos[i], f.worstSd = int(k);
+      }
+    }
+  }
+  return f;
+}
+
+FluidState runTank(double t, bool vres) {
+  test::Sim s = test::makeSim(kTank, [vres](CaseDef& c) {
+    if (!vres) c.vres = VresDef{};
+  });
+  s.runTo(t);
+  const FluidState f = fluidState(s);
+  std::printf(
+      "%s tank at t=%.2f: %zu particles, fluid mass %.4f, max speed %.4g m/s, max pressure error %.4g Pa\n",
+      vres ? "vres" : "uniform", s.time(), f.particles, f.mass, f.maxSpeed, f.maxPressErr);
+  return f;
+}
+
+}  // namespace
+
+TEST(VresCoupling, StillTankStaysStill) {
+  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
+  test::Sim s = test::makeSim(kTank);
+  ASSERT_EQ(s.solver.subdomains.size(), 2u);
+  const FluidState f0 = fluidState(s);
+  s.runTo(0.5);
+  const FluidState f = fluidState(s);
+  const FluidState coarse = runTank(0.5, false);
+  std::printf(
+      "vres tank at t=0.5: %zu particles (%zu at t=0), fluid mass %.4f (%.4f at t=0), max speed %.4g m/s, "
+      "max pressure error %.4g Pa\n",
+      f.particles, f0.particles, f.mass, f0.mass, f.maxSpeed, f.maxPressErr);
+  std::printf("largest pressure error in subdomain %d at (%.3f, %.3f)\n", f.worstSd, f.worstAt.x,
+              f.worstAt.z);
+  const double drift = std::abs(f.mass - f0.mass) / f0.mass;
+  EXPECT_LT(drift, 1e-3);  // the bound: 0.1%
+  // Spurious velocities no more than twice the uniform coarse run's, relative to sqrt(g H).
+  EXPECT_LE(f.maxSpeed, 2 * std::max(coarse.maxSpeed, 1e-3 * std::sqrt(kG * kDepth)));
+  EXPECT_LE(f.maxPressErr, 2 * coarse.maxPressErr);
+}
+
+// Uniform flow U = 1 through a periodic square with a refinement box (tests/cases/vres_periodic2d.xml):
+// the flow crosses the box in 0.4 s. It must stay uniform, and what enters each buffer must leave:
+// the fluid mass and the fluid count inside the box stay constant.
+TEST(VresCoupling, UniformFlowCrossesTheInterfaces) {
+  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
+  test::Sim s = test::makeSim("tests/cases/vres_periodic2d.xml");
+  ASSERT_EQ(s.solver.subdomains.size(), 2u);
+  const auto state = [&] {
+    struct {
+      double mass = 0, maxDev = 0;
+      std::size_t boxFluid = 0;
+    } r;
+    for (std::size_t k = 0; k < 2; ++k) {
+      Subdomain& sd = *s.solver.subdomains[k];
+      const SnapshotData d = sd.snapshot(s.time(), 0);
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        if (d.type[i] != 1) continue;
+        r.mass += sd.params().massFluid;
+        r.maxDev = std::max(r.maxDev, double(norm(d.vel[i] - Real3{1, 0, 0})));
+        r.boxFluid += k == 1;
+      }
+    }
+    return r;
+  };
+  const auto s0 = state();
+  s.runTo(0.6);
+  const auto s1 = state();
+  const auto& stats = dynamic_cast<const VresCoupler&>(*s.solver.coupler).stats();
+  for (const VresCoupler::InterfaceStats& st : stats)
+    std::printf(
+        "subdomain %d interface %d: created %llu, removed %llu, to buffer %llu, to fluid %llu, mass flux "
+        "%.6f\n",
+        st.subdomain, st.iface, static_cast<unsigned long long>(st.created),
+        static_cast<unsigned long long>(st.removed), static_cast<unsigned long long>(st.toBuffer),
+        static_cast<unsigned long long>(st.toFluid), st.massFlux);
+  std::printf(
+      "uniform flow at t=%.2f: fluid mass %.6f (%.6f at t=0), box fluid %zu (%zu), max |v - U| %.4g\n",
+      s.time(), s1.mass, s0.mass, s1.boxFluid, s0.boxFluid, s1.maxDev);
+  EXPECT_LT(std::abs(s1.mass - s0.mass) / s0.mass, 1e-3);
+  EXPECT_LE(std::abs(double(s1.boxFluid) - double(s0.boxFluid)), 41.0);  // one column of the box
+  EXPECT_LT(s1.maxDev, 0.05);
+}
