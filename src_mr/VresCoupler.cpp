@@ -1,5 +1,9 @@
 #include "src_mr/VresCoupler.h"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include "physics/VresZone.h"
 
 namespace vrsph {
@@ -67,7 +71,7 @@ void VresCoupler::couple(const CouplingEvent& e) {
       const InterfacePoint& p = f.points[q];
       const real dm =
           interfaceMassFlux(s.value[0], s.vel(), Real3{}, p.normal, p.area, static_cast<real>(dt));
-      stats_[k].massFlux += dm;
+      (dm > 0 ? stats_[k].massIn : stats_[k].massOut) += std::abs(double(dm));
       f.mass[q] += dm;
       if (interfaceSpawn(f.mass[q], f.particleMass))
         born.push_back(interfaceSpawnPosition(p.pos, p.normal, f.dp));
@@ -78,6 +82,35 @@ void VresCoupler::couple(const CouplingEvent& e) {
   for (std::size_t s = 0; s < sd_.size(); ++s)
     if (e.atTick[s] && !e.predicted[s]) lastTime_[s] = e.time;
   fill(e.atTick);
+}
+
+std::vector<double> VresCoupler::saveState() const {
+  std::vector<double> s(lastTime_);
+  for (std::size_t k = 0; k < ifaces_.size(); ++k) {
+    const InterfaceStats& st = stats_[k];
+    s.insert(s.end(), {double(st.created), double(st.removed), double(st.toBuffer), double(st.toFluid),
+                       st.massIn, st.massOut});
+    s.insert(s.end(), ifaces_[k].mass.begin(), ifaces_[k].mass.end());
+  }
+  return s;
+}
+
+void VresCoupler::loadState(const std::vector<double>& s) {
+  std::size_t need = sd_.size();
+  for (const Interface& f : ifaces_) need += 6 + f.mass.size();
+  if (s.size() != need)
+    throw std::runtime_error("checkpoint: the variable-resolution interfaces do not match the case (" +
+                             std::to_string(s.size()) + " values, " + std::to_string(need) + " expected)");
+  std::size_t at = 0;
+  for (double& t : lastTime_) t = s[at++];
+  for (std::size_t k = 0; k < ifaces_.size(); ++k) {
+    InterfaceStats& st = stats_[k];
+    st.created = static_cast<std::uint64_t>(s[at]), st.removed = static_cast<std::uint64_t>(s[at + 1]);
+    st.toBuffer = static_cast<std::uint64_t>(s[at + 2]), st.toFluid = static_cast<std::uint64_t>(s[at + 3]);
+    st.massIn = s[at + 4], st.massOut = s[at + 5];
+    at += 6;
+    for (real& m : ifaces_[k].mass) m = static_cast<real>(s[at++]);
+  }
 }
 
 }  // namespace vrsph

@@ -24,7 +24,7 @@ class VresCoupler : public Coupler {
     std::uint64_t created = 0;  // from the accumulated inflow
     std::uint64_t removed = 0;  // past the far edge, or left the partner's fluid (Shepard)
     std::uint64_t toBuffer = 0, toFluid = 0;
-    double massFlux = 0;  // net mass that flowed into the buffer through the far edge
+    double massIn = 0, massOut = 0;  // mass that flowed into / out of the buffer through its far edge
   };
 
   VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g);
@@ -32,6 +32,8 @@ class VresCoupler : public Coupler {
   /// Fills every buffer from its partner at the present state, the run's start time t0.
   void prime(double t0);
   void couple(const CouplingEvent& e) override;
+  std::vector<double> saveState() const override;
+  void loadState(const std::vector<double>& s) override;
 
   const std::vector<InterfaceStats>& stats() const { return stats_; }
 

@@ -40,12 +40,16 @@ void expectSameState(const CheckpointData& a, const CheckpointData& b) {
   EXPECT_EQ(a.driver.globalSteps, b.driver.globalSteps);
   EXPECT_EQ(std::memcmp(&a.driver.time, &b.driver.time, sizeof(double)), 0);
   ASSERT_EQ(a.subdomains.size(), b.subdomains.size());
-  const SnapshotData& pa = a.subdomains[0].particles;
-  const SnapshotData& pb = b.subdomains[0].particles;
-  EXPECT_TRUE(sameBytes(pa.pos, pb.pos));
-  EXPECT_TRUE(sameBytes(pa.vel, pb.vel));
-  EXPECT_TRUE(sameBytes(pa.rho, pb.rho));
-  EXPECT_TRUE(sameBytes(pa.id, pb.id));
+  for (std::size_t k = 0; k < a.subdomains.size(); ++k) {
+    const SnapshotData& pa = a.subdomains[k].particles;
+    const SnapshotData& pb = b.subdomains[k].particles;
+    EXPECT_TRUE(sameBytes(pa.pos, pb.pos)) << "subdomain " << k;
+    EXPECT_TRUE(sameBytes(pa.vel, pb.vel)) << "subdomain " << k;
+    EXPECT_TRUE(sameBytes(pa.rho, pb.rho)) << "subdomain " << k;
+    EXPECT_TRUE(sameBytes(pa.id, pb.id)) << "subdomain " << k;
+    EXPECT_TRUE(sameBytes(a.subdomains[k].zone, b.subdomains[k].zone)) << "subdomain " << k;
+  }
+  EXPECT_TRUE(sameBytes(a.coupler, b.coupler));
 }
 
 nlohmann::json summaryOf(const std::string& out) {
@@ -93,6 +97,32 @@ TEST(Restart, BitIdenticalToUninterruptedRun) {
                   summary["wall_seconds"]["total"].get<double>(),
               summary["particles"]["final_total"].get<double>() * stepsHere,
               1e-9 * summary["particles"]["final_total"].get<double>() * stepsHere);
+  std::filesystem::remove_all(tmp);
+}
+
+// Variable resolution (CPU): buffers, interface masses and the coupler's counters come back from
+// the checkpoint, so a restarted run with particles created and removed at the interfaces ends
+// where the uninterrupted one does.
+TEST(Restart, VariableResolutionBitIdentical) {
+  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
+  const auto tmp = scratch("restart_vres");
+  const std::string straight = (tmp / "straight").string(), split = (tmp / "split").string();
+  const auto vres = [](const std::string& out, double tmax) {
+    RunOptions o = options(out, tmax);
+    o.caseFile = test::sourcePath("tests/cases/vres_periodic2d.xml");
+    o.gpu = false;
+    return o;
+  };
+  ASSERT_EQ(runCommand(vres(straight, 0.1)), 0);
+  ASSERT_EQ(runCommand(vres(split, 0.05)), 0);
+  RunOptions again = vres(split, 0.1);
+  again.restartDir = split;
+  ASSERT_EQ(runCommand(again), 0);
+  const CheckpointData a = readCheckpoint(straight + "/checkpoint.vrc");
+  const CheckpointData b = readCheckpoint(split + "/checkpoint.vrc");
+  ASSERT_EQ(a.subdomains.size(), 2u);
+  ASSERT_FALSE(a.coupler.empty());
+  expectSameState(a, b);
   std::filesystem::remove_all(tmp);
 }
 

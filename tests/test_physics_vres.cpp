@@ -115,15 +115,21 @@ TEST(VresCoupling, UniformFlowCrossesTheInterfaces) {
   const auto& stats = dynamic_cast<const VresCoupler&>(*s.solver.coupler).stats();
   for (const VresCoupler::InterfaceStats& st : stats)
     std::printf(
-        "subdomain %d interface %d: created %llu, removed %llu, to buffer %llu, to fluid %llu, mass flux "
-        "%.6f\n",
+        "subdomain %d interface %d: created %llu, removed %llu, to buffer %llu, to fluid %llu, mass in "
+        "%.6f, out %.6f\n",
         st.subdomain, st.iface, static_cast<unsigned long long>(st.created),
         static_cast<unsigned long long>(st.removed), static_cast<unsigned long long>(st.toBuffer),
-        static_cast<unsigned long long>(st.toFluid), st.massFlux);
+        static_cast<unsigned long long>(st.toFluid), st.massIn, st.massOut);
   std::printf(
       "uniform flow at t=%.2f: fluid mass %.6f (%.6f at t=0), box fluid %zu (%zu), max |v - U| %.4g\n",
       s.time(), s1.mass, s0.mass, s1.boxFluid, s0.boxFluid, s1.maxDev);
-  EXPECT_LT(std::abs(s1.mass - s0.mass) / s0.mass, 1e-3);
+  for (const VresCoupler::InterfaceStats& st : stats) {
+    EXPECT_GT(st.created, 0u);
+    EXPECT_EQ(st.created, st.removed);  // steady: each buffer passes on what it takes in
+    EXPECT_EQ(st.toBuffer, st.toFluid);
+    EXPECT_NEAR(st.massIn, st.massOut, 1e-9 * st.massIn);
+  }
+  EXPECT_LT(std::abs(s1.mass - s0.mass) / s0.mass, 1e-12);
   EXPECT_LE(std::abs(double(s1.boxFluid) - double(s0.boxFluid)), 41.0);  // one column of the box
   EXPECT_LT(s1.maxDev, 0.05);
 }

@@ -11,7 +11,7 @@ namespace vrsph {
 
 namespace {
 constexpr const char* kMagic = "VRSPHCKP";
-constexpr std::uint32_t kVersion = 3;  // 2: open-boundary state; 3: 64-bit particle ids
+constexpr std::uint32_t kVersion = 4;  // 2: open-boundary state; 3: 64-bit particle ids; 4: coupler
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c) {
@@ -55,6 +55,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
       w.pod(s.created);
       w.pod(s.removed);
     }
+    w.vector(c.coupler);
     w.close();
   });
 }
@@ -104,6 +105,7 @@ CheckpointData readCheckpoint(const std::string& path) {
     s.removed = r.pod<std::uint64_t>("removed");
     c.subdomains.push_back(std::move(s));
   }
+  c.coupler = r.vector<double>("coupler");
   r.expectEnd();
   return c;
 }

@@ -18,6 +18,7 @@ struct CheckpointData {
   std::uint64_t excludedTotal = 0;
   std::vector<ExcludedParticle> excludedFirst;
   std::vector<SubdomainState> subdomains;
+  std::vector<double> coupler;  // Coupler::saveState (empty for a single resolution)
 };
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c);

@@ -12,6 +12,7 @@
 #include "app/Checkpoint.h"
 #include "app/ForceOutput.h"
 #include "app/FrameOutput.h"
+#include "app/InterfaceOutput.h"
 #include "app/Log.h"
 #include "app/ProbeOutput.h"
 #include "app/RunSummary.h"
@@ -52,13 +53,29 @@ struct RunContext {
   Log log;
   RunReport report;
   std::vector<Subdomain*> sds;
+  const InterfaceOutput* interfaces = nullptr;  // variable resolution only
 
   std::vector<std::size_t> counts() const {
     std::vector<std::size_t> n;
     for (Subdomain* s : sds) n.push_back(s->particleCount());
     return n;
   }
+  /// Fluid mass of every subdomain, buffers excluded (each particle is in one fluid region or buffer).
+  double fluidMass() const {
+    double m = 0;
+    for (Subdomain* s : sds) {
+      const SnapshotData d = s->snapshot(0, 0);
+      std::size_t n = 0;
+      for (std::uint8_t t : d.type) n += t == static_cast<std::uint8_t>(ParticleType::Fluid);
+      m += static_cast<double>(n) * s->params().massFluid;
+    }
+    return m;
+  }
   void writeSummary() {
+    if (interfaces) {
+      report.interfaces = interfaces->summary();
+      report.fluidMassEnd = fluidMass();
+    }
     report.openCreated = report.openRemoved = 0;
     for (Subdomain* s : sds) report.openCreated += s->openCreated(), report.openRemoved += s->openRemoved();
     writeTextAtomically(opt.outDir + "/run.json",
@@ -72,6 +89,7 @@ struct RunContext {
     ck.excludedTotal = report.excludedTotal;
     ck.excludedFirst = report.excludedFirst;
     for (Subdomain* s : sds) ck.subdomains.push_back(s->saveState());
+    if (solver.coupler) ck.coupler = solver.coupler->saveState();
     writeCheckpoint(opt.outDir + "/checkpoint.vrc", ck);
   }
   void collectExcluded() {
@@ -102,6 +120,7 @@ void restore(RunContext& rc, FrameOutput& frames) {
     throw std::runtime_error(path + ": checkpoint has " + std::to_string(ck.subdomains.size()) +
                              " subdomains, the case has " + std::to_string(rc.sds.size()));
   for (std::size_t i = 0; i < rc.sds.size(); ++i) rc.sds[i]->loadState(ck.subdomains[i]);
+  if (rc.solver.coupler) rc.solver.coupler->loadState(ck.coupler);
   rc.solver.driver->setState(ck.driver);
   frames.setNextIndex(ck.nextFrame);
   frames.resumeCollection(ck.driver.time);
@@ -152,14 +171,19 @@ int loop(RunContext& rc) {
   FrameOutput frames(rc.opt.outDir, rc.c.params.timeOut);
   ProbeOutput probes(rc.opt.outDir, rc.c, rc.sds);
   ForceOutput forces(rc.opt.outDir, rc.c);
+  InterfaceOutput ifaces(rc.opt.outDir, dynamic_cast<const VresCoupler*>(rc.solver.coupler.get()));
+  if (rc.solver.coupler) rc.interfaces = &ifaces;
   if (!rc.opt.restartDir.empty()) {
     restore(rc, frames);
     probes.resume(drv.time());
     forces.resume(drv.time());
+    ifaces.resume(drv.time());
   }
+  if (rc.interfaces) rc.report.fluidMassStart = rc.fluidMass();
   const auto flushSeries = [&] {
     probes.flush();
     forces.flush();
+    ifaces.flush();
   };
   const double timeMax = rc.c.params.timeMax;
   const std::size_t fluid0 = rc.g.fluidCount();
@@ -172,6 +196,7 @@ int loop(RunContext& rc) {
   auto output = [&]() {
     const auto t0 = Clock::now();
     frames.write(rc.sds, drv.time(), drv.globalSteps());
+    ifaces.write(drv.time());
     flushSeries();
     rc.report.outputSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
   };

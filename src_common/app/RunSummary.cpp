@@ -68,6 +68,13 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   ex["first"] = list;
   j["excluded"] = ex;
   if (!c.inout.empty()) j["open_boundaries"] = {{"created", r.openCreated}, {"removed", r.openRemoved}};
+  if (!r.interfaces.is_null()) {
+    j["interfaces"] = r.interfaces;
+    j["fluid_mass"] = {{"start", r.fluidMassStart},
+                       {"end", r.fluidMassEnd},
+                       {"relative_drift",
+                        r.fluidMassStart > 0 ? (r.fluidMassEnd - r.fluidMassStart) / r.fluidMassStart : 0.0}};
+  }
   j["warnings"] = r.warnings;
   if (r.restartedFromStep >= 0) j["restarted_from_step"] = r.restartedFromStep;
   return j;

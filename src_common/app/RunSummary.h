@@ -29,6 +29,10 @@ struct RunReport {
   std::int64_t restartedFromStep = -1;
   double particleSteps = 0;  // this run's, not those before the checkpoint it restarted from
   std::uint64_t openCreated = 0, openRemoved = 0;  // by the open-boundary zones, all subdomains
+  // Variable resolution: the interfaces' counters and the fluid mass (buffers excluded) at this
+  // run's start and end (null and 0 for a single resolution).
+  nlohmann::json interfaces;
+  double fluidMassStart = 0, fluidMassEnd = 0;
 };
 
 nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const DriverState& d,

@@ -20,6 +20,10 @@ class Coupler {
   virtual ~Coupler() = default;
   /// Exchanges across the interfaces whose two sides are both at the event's tick.
   virtual void couple(const CouplingEvent& e) = 0;
+  /// What a checkpoint keeps of the coupler (accumulated interface masses, times, counters),
+  /// flattened to doubles (exact for the counts and for float or double masses).
+  virtual std::vector<double> saveState() const = 0;
+  virtual void loadState(const std::vector<double>& s) = 0;
 };
 
 }  // namespace vrsph
