@@ -9,6 +9,7 @@
 
 #include "app/ProbeSampler.h"
 #include "case/CaseDef.h"
+#include "case/GeneratedCase.h"
 #include "core/Subdomain.h"
 #include "io/CsvLog.h"
 
@@ -16,11 +17,13 @@ namespace vrsph {
 
 class ProbeOutput {
  public:
-  /// interval: the case's <probes interval>, its TimeOut when that is 0. The sampler takes the
-  /// first subdomain's SimParams (one subdomain today).
-  ProbeOutput(const std::string& outDir, const CaseDef& c, const std::vector<Subdomain*>& sds);
+  /// interval: the case's <probes interval>, its TimeOut when that is 0. Each point is sampled
+  /// in the finest subdomain whose fluid region holds it (variable resolution), with that
+  /// subdomain's mass and h.
+  ProbeOutput(const std::string& outDir, const CaseDef& c, const GeneratedCase& g,
+              const std::vector<Subdomain*>& sds);
 
-  bool active() const { return sampler_ != nullptr; }
+  bool active() const { return !samplers_.empty(); }
   /// Sampling is due when t has reached the next multiple of the interval (as FrameOutput::due).
   bool due(double t) const;
   /// Samples the fluid of every subdomain at t if due, and moves on to the first sample time after t.
@@ -35,8 +38,9 @@ class ProbeOutput {
   void skipPast(double t);
 
   double interval_ = 0;
-  std::int64_t next_ = 0;  // index of the next sample time, next_ * interval_
-  std::unique_ptr<ProbeSampler> sampler_;
+  std::int64_t next_ = 0;                                // index of the next sample time, next_ * interval_
+  std::vector<std::unique_ptr<ProbeSampler>> samplers_;  // one per subdomain
+  std::vector<int> owner_;                               // per sample point: its subdomain
   std::unique_ptr<CsvLog> csv_;
 };
 

@@ -169,7 +169,7 @@ int loop(RunContext& rc) {
   const auto wall0 = Clock::now();
   Driver& drv = *rc.solver.driver;
   FrameOutput frames(rc.opt.outDir, rc.c.params.timeOut);
-  ProbeOutput probes(rc.opt.outDir, rc.c, rc.sds);
+  ProbeOutput probes(rc.opt.outDir, rc.c, rc.g, rc.sds);
   ForceOutput forces(rc.opt.outDir, rc.c);
   InterfaceOutput ifaces(rc.opt.outDir, dynamic_cast<const VresCoupler*>(rc.solver.coupler.get()));
   if (rc.solver.coupler) rc.interfaces = &ifaces;

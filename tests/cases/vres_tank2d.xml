@@ -23,8 +23,8 @@
     <mkconfig boundcount="240" fluidcount="9" />
     <geometry>
       <definition dp="0.02" units_comment="metres (m)">
-        <pointmin x="-0.04" y="0" z="-0.2" />
-        <pointmax x="1.04" y="0" z="1.0" />
+        <pointmin x="-0.06" y="0" z="-0.2" />
+        <pointmax x="1.06" y="0" z="1.0" />
       </definition>
       <commands>
         <mainlist>
@@ -37,15 +37,20 @@
             <size x="1.0" y="0" z="0.8" />
           </drawbox>
           <setmkbound mk="0" />
-          <drawbox>
-            <boxfill>bottom | left | right</boxfill>
-            <point x="0" y="0" z="0" />
-            <size x="1.0" y="0" z="0.9" />
+          <drawbox comment="walls 0.04 thick (3 layers at dp 0.02, 5 at 0.01): at least a kernel support at both">
+            <boxfill>solid</boxfill>
+            <point x="-0.04" y="0" z="-0.04" />
+            <size x="0.04" y="0" z="0.94" />
           </drawbox>
           <drawbox>
-            <boxfill>bottom | left | right</boxfill>
-            <point x="-0.02" y="0" z="-0.02" />
-            <size x="1.04" y="0" z="0.92" />
+            <boxfill>solid</boxfill>
+            <point x="1.0" y="0" z="-0.04" />
+            <size x="0.04" y="0" z="0.94" />
+          </drawbox>
+          <drawbox>
+            <boxfill>solid</boxfill>
+            <point x="-0.04" y="0" z="-0.04" />
+            <size x="1.08" y="0" z="0.04" />
           </drawbox>
         </mainlist>
       </commands>
