@@ -50,8 +50,19 @@ FluidState fluidState(test::Sim& s) {
   return f;
 }
 
-FluidState runTank(double t, bool vres) {
-  test::Sim s = test::makeSim(kTank, [vres](CaseDef& c) {
+/// The box from z = -0.1: it crosses the bottom wall, each subdomain with its own wall particles.
+void boxThroughTheBottom(CaseDef& c) {
+  c.vres.boxes[0].point.z = real(-0.1);
+  c.vres.boxes[0].size.z = real(0.5);
+}
+void mdbc(CaseDef& c) {
+  c.params.boundary = BoundaryMethod::MDBC;
+  c.params.slipMode = 1;
+}
+
+FluidState runTank(double t, bool vres, const std::function<void(CaseDef&)>& adjust = {}) {
+  test::Sim s = test::makeSim(kTank, [&](CaseDef& c) {
+    if (adjust) adjust(c);
     if (!vres) c.vres = VresDef{};
   });
   s.runTo(t);
@@ -81,6 +92,22 @@ TEST(VresCoupling, StillTankStaysStill) {
   const double drift = std::abs(f.mass - f0.mass) / f0.mass;
   EXPECT_LT(drift, 1e-3);  // the bound: 0.1%
   // Spurious velocities no more than twice the uniform coarse run's, relative to sqrt(g H).
+  EXPECT_LE(f.maxSpeed, 2 * std::max(coarse.maxSpeed, 1e-3 * std::sqrt(kG * kDepth)));
+  EXPECT_LE(f.maxPressErr, 2 * coarse.maxPressErr);
+}
+
+// A box crossing the bottom wall, with mDBC walls: the wall surface is where the geometry puts it
+// at both resolutions (with DBC it sits half a particle spacing off the wall particles, so the
+// coarse and fine walls disagree, and the case generator refuses it). Still water stays still.
+TEST(VresCoupling, BoxThroughTheWallMdbcStaysStill) {
+  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
+  const FluidState coarse = runTank(0.5, false, mdbc);
+  const FluidState f0 = [] {
+    test::Sim s = test::makeSim(kTank, [](CaseDef& c) { boxThroughTheBottom(c), mdbc(c); });
+    return fluidState(s);
+  }();
+  const FluidState f = runTank(0.5, true, [](CaseDef& c) { boxThroughTheBottom(c), mdbc(c); });
+  EXPECT_LT(std::abs(f.mass - f0.mass) / f0.mass, 1e-3);
   EXPECT_LE(f.maxSpeed, 2 * std::max(coarse.maxSpeed, 1e-3 * std::sqrt(kG * kDepth)));
   EXPECT_LE(f.maxPressErr, 2 * coarse.maxPressErr);
 }

@@ -122,3 +122,23 @@ TEST(VresGeneration, HydrostaticDensityFromTheWholeColumn) {
 TEST(VresGeneration, BoxWhoseBufferDoesNotFitIsACaseError) {
   EXPECT_THROW(generated([](CaseDef& c) { c.vres.boxes[0].size.z = real(0.25); }), CaseError);
 }
+
+// DBC walls crossing an interface are refused (their surface is half a dp off their particles, so
+// the resolutions disagree on it); mDBC walls are taken.
+TEST(VresGeneration, DbcWallInABufferIsACaseError) {
+  const auto throughTheBottom = [](CaseDef& c) {
+    c.vres.boxes[0].point.z = real(-0.1);
+    c.vres.boxes[0].size.z = real(0.5);
+  };
+  try {
+    generated(throughTheBottom);
+    ADD_FAILURE() << "expected a CaseError";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("vres_tank2d.xml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use mDBC"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(generated([&](CaseDef& c) {
+    throughTheBottom(c);
+    c.params.boundary = BoundaryMethod::MDBC;
+  }));
+}

@@ -543,6 +543,27 @@ void boundarySetup(const CaseDef& def, GeneratedCase& g) {
                                  " crosses a refinement interface: a body must lie inside one subdomain's "
                                  "fluid region (move or grow the <bufferbox>)");
   }
+  // With DBC a wall's surface lies half a particle spacing beyond its particles, so a wall crossing
+  // an interface is in a different place at each resolution and the buffers interpolate across
+  // the gap (a still tank blew up at the corners). mDBC puts it where the geometry does.
+  if (vres && def.params.boundary == BoundaryMethod::DBC) {
+    for (const SubdomainDef& sd : g.subdomains) {
+      const ParticleSet& ps = sd.particles;
+      for (std::size_t i = 0; i < ps.nBound; ++i) {
+        const int kind =
+            vresClassify(sd.interfaces.data(), static_cast<int>(sd.interfaces.size()), ps.pos[i], def.dim)
+                .kind;
+        if (kind == kVresFluid) continue;
+        throw CaseError(def.vres.loc,
+                        "a wall (mkbound " + std::to_string(ps.mk[i]) + ") crosses the buffer of subdomain " +
+                            std::to_string(sd.index) + " at (" + std::to_string(ps.pos[i].x) + ", " +
+                            std::to_string(ps.pos[i].z) +
+                            "): with DBC walls the two resolutions put its surface half a dp apart; "
+                            "use mDBC (<parameter key=\"Boundary\" value=\"2\"/>) or keep the box's "
+                            "buffer clear of walls");
+      }
+    }
+  }
   for (std::size_t s = 1; s < g.subdomains.size(); ++s)
     for (const InoutZoneDef& z : def.inout)
       for (std::size_t i = g.subdomains[s].particles.nBound; i < g.subdomains[s].particles.size(); ++i)
