@@ -109,7 +109,7 @@ TEST(Restart, VariableResolutionBitIdentical) {
   const std::string straight = (tmp / "straight").string(), split = (tmp / "split").string();
   const auto vres = [](const std::string& out, double tmax) {
     RunOptions o = options(out, tmax);
-    o.caseFile = test::sourcePath("tests/cases/vres_periodic2d.xml");
+    o.caseFile = test::sourcePath("examples/vres2d/vres_periodic2d.xml");
     o.gpu = false;
     return o;
   };

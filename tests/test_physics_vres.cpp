@@ -1,5 +1,5 @@
 // Variable resolution on the CPU: two subdomains (dpratio 2) coupled through their buffers by the
-// VR phase (src_mr/VresCoupler). tests/cases/vres_tank2d.xml is still water, 0.8 m deep, with a
+// VR phase (src_mr/VresCoupler). examples/vres2d/vres_tank2d.xml is still water, 0.8 m deep, with a
 // refinement box in the interior: the coupling must keep it still and hydrostatic, conserve the
 // fluid mass, and neither create nor lose particles.
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ using namespace vrsph;
 
 namespace {
 
-const char* kTank = "tests/cases/vres_tank2d.xml";
+const char* kTank = "examples/vres2d/vres_tank2d.xml";
 constexpr double kG = 9.81, kDepth = 0.8, kDpRoot = 0.02;
 
 /// Over the fluid (role 0) particles of every subdomain: mass, the largest speed and the largest
@@ -112,12 +112,12 @@ TEST(VresCoupling, BoxThroughTheWallMdbcStaysStill) {
   EXPECT_LE(f.maxPressErr, 2 * coarse.maxPressErr);
 }
 
-// Uniform flow U = 1 through a periodic square with a refinement box (tests/cases/vres_periodic2d.xml):
+// Uniform flow U = 1 through a periodic square with a refinement box (examples/vres2d/vres_periodic2d.xml):
 // the flow crosses the box in 0.4 s. It must stay uniform, and what enters each buffer must leave:
 // the fluid mass and the fluid count inside the box stay constant.
 TEST(VresCoupling, UniformFlowCrossesTheInterfaces) {
   if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
-  test::Sim s = test::makeSim("tests/cases/vres_periodic2d.xml");
+  test::Sim s = test::makeSim("examples/vres2d/vres_periodic2d.xml");
   ASSERT_EQ(s.solver.subdomains.size(), 2u);
   const auto state = [&] {
     struct {

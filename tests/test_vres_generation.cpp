@@ -1,4 +1,4 @@
-// Particle generation of a variable-resolution case (tests/cases/vres_tank2d.xml: a still 2D tank
+// Particle generation of a variable-resolution case (examples/vres2d/vres_tank2d.xml: a still 2D tank
 // at dp 0.02 with one refinement box, dpratio 2): one particle set per subdomain at its own dp,
 // each holding exactly its fluid region, buffer and margin; ids unique across subdomains; the
 // fluid regions partition the water, so the fluid mass matches the uniform case's.
@@ -16,7 +16,7 @@ using namespace vrsph;
 
 namespace {
 
-const char* kCase = "tests/cases/vres_tank2d.xml";
+const char* kCase = "examples/vres2d/vres_tank2d.xml";
 
 GeneratedCase generated(const std::function<void(CaseDef&)>& adjust = {}) {
   CaseDef c = readCaseXml(test::sourcePath(kCase));

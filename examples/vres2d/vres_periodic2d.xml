@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Test case: uniform flow U = 1 through a periodic unit square (x-z plane, no gravity, c0 = 10,
+<!-- Uniform flow U = 1 through a periodic unit square (x-z plane, no gravity, c0 = 10,
      nu = 0.01) at dp 0.02, with one refinement box (dpratio 2) in the middle: the flow crosses both
      interfaces, so particles are created at the upstream buffers and removed downstream.
      Used by test_physics_vres. -->

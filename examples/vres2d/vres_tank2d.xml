@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Test case: a 2D tank of still water, 1.0 m x 0.8 m at dp 0.02, with one refinement box
-     (dpratio 2) in the interior, in DualSPHysics's <vres> syntax. Used by test_vres_generation. -->
+<!-- A 2D tank of still water, 1.0 m x 0.8 m at dp 0.02, with one refinement box
+     (dpratio 2) in the interior, in DualSPHysics's <vres> syntax. Used by test_vres_generation and test_physics_vres. -->
 <case>
   <casedef>
     <constantsdef>
