@@ -106,7 +106,6 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
     zone_.push_back(static_cast<std::uint8_t>(kVresRole + iface));
     if (opt_.integrator == Integrator::Verlet) velM1_.push_back(Real3{}), rhoM1_.push_back(p_.rho0);
   }
-  created_ += points.size();
   sortStale_ = true;
 }
 
@@ -132,7 +131,6 @@ std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface)
   });
   if (nOut > 0) {
     compactFluid(out);
-    removed_ += static_cast<std::uint64_t>(nOut);
     sortStale_ = true;
   }
   return static_cast<std::uint64_t>(nOut);
