@@ -17,7 +17,7 @@ endforeach()
 
 add_library(vrsph_gpu STATIC
   DeviceArray.cu GpuDevice.cu GpuCellSort.cu GpuInteraction.cu GpuOpenBoundary.cu GpuSubdomain.cu
-  GpuSubdomainState.cu
+  GpuSubdomainState.cu GpuVres.cu
   ${VRSPH_GPU_VARIANT_SOURCES})
 target_link_libraries(vrsph_gpu PUBLIC vrsph_lib CUDA::cudart)
 set_target_properties(vrsph_gpu PROPERTIES CUDA_STANDARD 17 CUDA_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)

@@ -91,8 +91,8 @@ void GpuSubdomain::computePressure() {
 void GpuSubdomain::interact(Phase phase) {
   phase_ = phase;
   if (phase == Phase::IP) {
-    sortFluid();
-    if (!zone_.empty()) updateBuffers();
+    sortIfStale();  // a coupler may have sorted since the step's end (a stable sort: same order)
+    if (!zones_.empty()) updateBuffers();
   }
   computePressure();
   const int nf = static_cast<int>(pos_.size());

@@ -8,6 +8,7 @@
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuKernels.cuh"
 #include "gpu/GpuSubdomain.h"
+#include "physics/BufferRole.h"
 #include "physics/OpenBoundary.h"
 
 namespace vrsph::gpu {
@@ -32,7 +33,7 @@ template <KernelType K>
 __global__ void bufferStateKernel(ZoneTable t, GridView g, SimParams p, int n, real* rho, Real3* vel,
                                   const std::uint8_t* __restrict__ zone) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n || zone[i] == 0) return;
+  if (i >= n || !isOpenRole(zone[i])) return;
   openBufferState<K>(t.z[zone[i] - 1], g, rho, vel, zone, p, g.pos[i], vel[i], rho[i]);
 }
 
@@ -44,6 +45,10 @@ __global__ void transitionKernel(ZoneTable t, int n, const Real3* __restrict__ p
                                  int* __restrict__ counts) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
+  if (isVresRole(zone[i])) {  // an interface's buffer: the coupling's rules (GpuVres.cu)
+    spawn[i] = 0, spawnZone[i] = 0, keep[i] = 1;
+    return;
+  }
   int next = 0;
   const int ev = zoneTransition(t.z, t.n, zone[i], pos[i], &next);
   const bool born = ev == kZoneToFluid;

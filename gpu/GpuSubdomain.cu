@@ -151,8 +151,8 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
   mk_.upload(slice(particles.mk, nb, n));
   id_.upload(slice(particles.id, nb, n));
   p_.shiftBoundFactor = opt_.shiftWithBound ? 1 : 0;
-  if (!opt_.interfaces.empty())
-    throw std::runtime_error("variable resolution is not on the GPU backend yet: run the case on the CPU");
+  if (opt_.interfaces.size() > static_cast<std::size_t>(kMaxVresInterfaces))
+    throw std::runtime_error("GPU backend: at most " + std::to_string(kMaxVresInterfaces) + " interfaces");
   if (opt_.mdbcSlip > 0) {
     if (particles.ghost.size() != nb)
       throw std::invalid_argument("mDBC needs a ghost offset per boundary particle");
@@ -162,11 +162,13 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
   sortBoundary(true);  // boundary particles do not move: sorted by cell once
   buildBodyIndex();
   for (const OpenZoneSpec& z : opt_.zones) zones_.push_back(z.zone);
-  if (!zones_.empty()) {
+  if (!zones_.empty() || !opt_.interfaces.empty()) {
     std::vector<std::uint8_t> zone(n - nb, 0);
     for (std::size_t i = 0; i < zone.size(); ++i)
       for (std::size_t k = 0; k < opt_.zones.size(); ++k)
         if (particles.mk[nb + i] == opt_.zones[k].mk) zone[i] = static_cast<std::uint8_t>(k + 1);
+    if (!opt_.interfaces.empty()) assignVresRoles(slice(particles.pos, nb, n), zone);
+    if (n > nb) vresMk_ = particles.mk[nb];
     zone_.upload(zone);
   }
   ParticleId next = 0;
@@ -228,6 +230,7 @@ void GpuSubdomain::sortFluid() {
   else
     sort_.build(grid_, pos_.data(), n);
   keysReady_ = false;
+  sortStale_ = false;
   const int* perm = sort_.permutation();
   press_.resize(n);
   scratch3_.resize(n);
@@ -251,10 +254,10 @@ void GpuSubdomain::sortFluid() {
                         scratchI_.data(),
                         scratchU_.data(),
                         scratchZ_.data(),
-                        pressureOut(p_, zones ? nullptr : press_.data())};
+                        pressureOut(p_, zones_.empty() ? press_.data() : nullptr)};
     gatherFluidKernel<<<blocksFor(n), kBlock>>>(n, g);
     VRSPH_CUDA_LAUNCHED(gatherFluidKernel);
-    fluidPressFresh_ = !zones;
+    fluidPressFresh_ = zones_.empty();  // open-boundary buffers change rho after the sort
   }
   pos_.swap(scratch3_);
   vel_.swap(scratchV_);
@@ -286,6 +289,7 @@ void GpuSubdomain::predict(real dt) {
   const int nb = static_cast<int>(bPos_.size());
   const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
   dtStep_ = dt;
+  sortStale_ = true;
   if (opt_.integrator == Integrator::Symplectic) {
     // Predict into the x^n arrays (sized at IP), then swap: pos0_ etc. hold x^n for COR and pos_
     // etc. the prediction, with 144 B per fluid particle moved instead of 200 for a copy.
@@ -325,19 +329,22 @@ void GpuSubdomain::predict(real dt) {
 }
 
 void GpuSubdomain::correct(real dt, double tEnd) {
+  sortStale_ = true;
   for (BodyLoad& l : loads_) l.time = opt_.integrator == Integrator::Verlet ? tEnd - dt : tEnd - dt / 2;
   if (opt_.integrator == Integrator::Verlet) {  // one-stage integrator: the step ended in PRE
     if (!zones_.empty()) applyZoneTransitions(tEnd);
+    if (!opt_.interfaces.empty()) applyVresTransitions();
     excludeAndWrap(tEnd, "Verlet update");
     return;
   }
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
-  // Without open boundaries nothing changes the particles between the corrector and the flags:
-  // the corrector flags what it writes (zone transitions would move them, and use keep_/counts_).
+  // Without open boundaries or interfaces nothing changes the particles between the corrector and
+  // the flags: the corrector flags what it writes (transitions would move them, and use
+  // keep_/counts_).
   // It only counts (the flags are written when there is something to report) and writes the next
   // sort's cell keys.
-  const bool flagHere = zones_.empty() && nf > 0;
+  const bool flagHere = zones_.empty() && opt_.interfaces.empty() && nf > 0;
   if (corrected_) {  // the IC pass wrote x^{n+1} into pos0_/vel0_/rho0_, flagged it and wrote the keys
     corrected_ = false;
     if (dt != dtStep_) throw std::logic_error("GPU backend: the corrector's dt is not the predictor's");
@@ -370,6 +377,7 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   }
   ++stepCount_;
   if (!zones_.empty()) applyZoneTransitions(tEnd);
+  if (!opt_.interfaces.empty()) applyVresTransitions();
   keysReady_ = flagHere;  // excludeAndWrap clears it when it removes particles
   excludeAndWrap(tEnd, "symplectic corrector", flagHere);
 }

@@ -51,14 +51,15 @@ class GpuSubdomain : public Subdomain {
 
   void setIdAllocator(IdAllocator* ids) override { ids_ = ids; }
 
-  // Variable resolution is not on this backend yet: the constructor refuses a subdomain with
-  // interfaces, and these throw.
+  // Variable resolution (gpu/GpuVres.cu): the partner's view holds device pointers, so the
+  // coupler's interpolations run in kernels on the device arrays; only interface points and
+  // per-interface counts cross to the host.
   CouplingSource couplingSource() override;
   std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
   std::uint64_t fillBuffer(const CouplingSource& partner, int iface) override;
-  std::vector<InterfaceEvents> takeInterfaceEvents() override { return {}; }
-  void couplingWritten() override {}
+  std::vector<InterfaceEvents> takeInterfaceEvents() override;
+  void couplingWritten() override;
 
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;
@@ -72,7 +73,8 @@ class GpuSubdomain : public Subdomain {
   /// default: 1.7% faster per step at 1e7 TG2D on an H200 (docs/results/gpu-throughput.md).
   void setFusedCorrector(bool on) { fuseWanted_ = on; }
   bool fusedCorrector() const {
-    return fuseWanted_ && opt_.integrator == Integrator::Symplectic && !opt_.shifting && opt_.zones.empty();
+    return fuseWanted_ && opt_.integrator == Integrator::Symplectic && !opt_.shifting && opt_.zones.empty() &&
+           opt_.interfaces.empty();
   }
 
  private:
@@ -88,6 +90,9 @@ class GpuSubdomain : public Subdomain {
   void sumBodyLoads();
   void updateBuffers();
   void applyZoneTransitions(double tEnd);
+  void assignVresRoles(const std::vector<Real3>& pos, std::vector<std::uint8_t>& zone);
+  void applyVresTransitions();
+  void sortIfStale();
   void compactFluid(int nf, int kept);  // keeps the fluid particles with keep_[i] != 0, in order
   void exclusiveSum(const int* in, int* out, int n);  // CUB, in temp_
   InteractionView view() const;
@@ -139,6 +144,14 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<std::int32_t> bornMk_;
   DeviceArray<ParticleId> bornId_;
   DeviceArray<std::uint8_t> bornZone_;
+  // Variable resolution: per-interface transition counts {toBuffer, toFluid, removed} and the
+  // removal count of a refill, read back once per call; the points a coupler samples.
+  DeviceArray<int> vresCounts_;
+  DeviceArray<Real3> samplePos_;
+  DeviceArray<PointSample> samples_;
+  std::vector<InterfaceEvents> ifaceEvents_;  // per interface, since the last take
+  std::int32_t vresMk_ = 0;                   // mk given to particles created at interfaces
+  bool sortStale_ = true;                     // positions or particles changed since the last sort
 
   // Stability maxima since the last reset: the fluid pass's blocks fold theirs in atomically.
   DeviceArray<StabilityCriteria> crit_;

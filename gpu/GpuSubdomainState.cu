@@ -172,9 +172,10 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   }
   stepCount_ = st.stepCount;
   fluidPressFresh_ = keysReady_ = false;
+  sortStale_ = true;
   copyHostToDevice(crit_.data(), &st.criteria, sizeof st.criteria);
   excludedCount_ = st.excludedCount;
-  if (st.zone.size() != (zones_.empty() ? 0 : pos_.size()))
+  if (st.zone.size() != (zone_.empty() ? 0 : pos_.size()))
     throw std::runtime_error("checkpoint: open-boundary zones do not match the case");
   zone_.upload(st.zone);
   ids().setNext(std::max(ids().next(), st.nextId));
@@ -184,25 +185,6 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   // The boundary cell table depends only on positions, which the checkpoint restores unchanged
   // (and in cell order): rebuild the table, keep the order.
   sortBoundary(false);
-}
-
-namespace {
-[[noreturn]] void noVres() {
-  throw std::runtime_error("variable resolution is not on the GPU backend yet: run the case on the CPU");
-}
-}  // namespace
-
-CouplingSource GpuSubdomain::couplingSource() {
-  noVres();
-}
-std::vector<PointSample> GpuSubdomain::sampleFluid(const std::vector<Real3>&) {
-  noVres();
-}
-void GpuSubdomain::addBufferParticles(const std::vector<Real3>&, int) {
-  noVres();
-}
-std::uint64_t GpuSubdomain::fillBuffer(const CouplingSource&, int) {
-  noVres();
 }
 
 }  // namespace vrsph::gpu

@@ -6,7 +6,7 @@
 namespace vrsph {
 
 std::vector<InterfacePoint> interfacePoints(const VresBox& b, int iface, real dp, int dim, Real3 domainMin,
-                                            Real3 domainMax) {
+                                            Real3 domainMax, const int* periodic) {
   std::vector<InterfacePoint> out;
   const auto flat = [dim](int a) { return dim == 2 && a == 1; };
   // The far edge: width away from the fluid, outward from a child's box, inward into a hole.
@@ -29,8 +29,8 @@ std::vector<InterfacePoint> interfacePoints(const VresBox& b, int iface, real dp
   const auto insideDomain = [&](Real3 x) {
     for (int a = 0; a < 3; ++a) {
       if (flat(a)) continue;
-      const real v = component(x, a);
-      if (!(v > component(domainMin, a) && v < component(domainMax, a))) return false;
+      const real v = component(x, a), from = component(domainMin, a), to = component(domainMax, a);
+      if (periodic && periodic[a] ? !(v >= from && v <= to) : !(v > from && v < to)) return false;
     }
     return true;
   };

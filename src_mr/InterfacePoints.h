@@ -21,9 +21,10 @@ struct InterfacePoint {
 /// about dp on each face. A face whose extent is not a multiple of dp gets round(extent / dp)
 /// cells (at least 1) of the exact fraction, so the areas add up to the far edge's surface. Points
 /// outside the open box (domainMin, domainMax) are dropped: no fluid flows in from beyond the
-/// domain. Order: faces x lo, x hi, (y lo, y hi,) z lo, z hi; on a face the lower tangential axis
-/// runs fastest. In 2D (x-z) y is flat and the points lie on the box's mid-plane in y.
+/// domain; on a periodic axis (periodic[a] != 0) the closed range is kept, since the fluid goes on
+/// across the boundary. Order: faces x lo, x hi, (y lo, y hi,) z lo, z hi; on a face the lower tangential
+/// axis runs fastest. In 2D (x-z) y is flat and the points lie on the box's mid-plane in y.
 std::vector<InterfacePoint> interfacePoints(const VresBox& b, int iface, real dp, int dim, Real3 domainMin,
-                                            Real3 domainMax);
+                                            Real3 domainMax, const int* periodic = nullptr);
 
 }  // namespace vrsph

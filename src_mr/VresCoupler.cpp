@@ -8,10 +8,6 @@
 
 namespace vrsph {
 
-namespace {
-constexpr real kMinShepard = real(0.05);  // no inflow is counted where the partner has no fluid
-}  // namespace
-
 VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g)
     : sd_(std::move(subdomains)), lastTime_(sd_.size(), 0.0) {
   for (std::size_t s = 0; s < g.subdomains.size(); ++s) {
@@ -26,7 +22,9 @@ VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase
       // New particles enter where the buffer's outer layer (the fixed margin) ends.
       VresBox outer = d.interfaces[j];
       outer.width += outer.margin;
-      f.points = interfacePoints(outer, f.j, f.dp, d.params.dim, d.params.domainMin, d.params.domainMax);
+      // The case's periodic axes are the root's (a refinement box itself never wraps).
+      f.points = interfacePoints(outer, f.j, f.dp, d.params.dim, d.params.domainMin, d.params.domainMax,
+                                 g.root().params.periodic);
       for (const InterfacePoint& p : f.points) f.pos.push_back(p.pos);
       f.mass.assign(f.points.size(), 0);
       stats_.push_back(InterfaceStats{f.sd, f.j, f.partner});
@@ -67,7 +65,7 @@ void VresCoupler::couple(const CouplingEvent& e) {
     std::vector<Real3> born;
     for (std::size_t q = 0; q < f.points.size(); ++q) {
       const PointSample& s = at[q];
-      if (s.order < 0 || s.shepard < kMinShepard) continue;
+      if (!vresSampleUsable(s)) continue;  // no inflow is counted where the partner has no fluid
       const InterfacePoint& p = f.points[q];
       const real dm =
           interfaceMassFlux(s.value[0], s.vel(), Real3{}, p.normal, p.area, static_cast<real>(dt));

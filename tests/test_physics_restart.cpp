@@ -100,17 +100,15 @@ TEST(Restart, BitIdenticalToUninterruptedRun) {
   std::filesystem::remove_all(tmp);
 }
 
-// Variable resolution (CPU): buffers, interface masses and the coupler's counters come back from
+// Variable resolution (either backend): buffers, interface masses and the coupler's counters come back from
 // the checkpoint, so a restarted run with particles created and removed at the interfaces ends
 // where the uninterrupted one does.
 TEST(Restart, VariableResolutionBitIdentical) {
-  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
   const auto tmp = scratch("restart_vres");
   const std::string straight = (tmp / "straight").string(), split = (tmp / "split").string();
   const auto vres = [](const std::string& out, double tmax) {
     RunOptions o = options(out, tmax);
     o.caseFile = test::sourcePath("examples/vres2d/vres_periodic2d.xml");
-    o.gpu = false;
     return o;
   };
   ASSERT_EQ(runCommand(vres(straight, 0.1)), 0);

@@ -1,7 +1,7 @@
-// Variable resolution on the CPU: two subdomains (dpratio 2) coupled through their buffers by the
-// VR phase (src_mr/VresCoupler). examples/vres2d/vres_tank2d.xml is still water, 0.8 m deep, with a
-// refinement box in the interior: the coupling must keep it still and hydrostatic, conserve the
-// fluid mass, and neither create nor lose particles.
+// Variable resolution (CPU, or the GPU with VRSPH_TEST_BACKEND=gpu): two subdomains (dpratio 2) coupled
+// through their buffers by the VR phase (src_mr/VresCoupler). examples/vres2d/vres_tank2d.xml is still water,
+// 0.8 m deep, with a refinement box in the interior: the coupling must keep it still and hydrostatic,
+// conserve the fluid mass, and neither create nor lose particles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,7 +76,6 @@ FluidState runTank(double t, bool vres, const std::function<void(CaseDef&)>& adj
 }  // namespace
 
 TEST(VresCoupling, StillTankStaysStill) {
-  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
   test::Sim s = test::makeSim(kTank);
   ASSERT_EQ(s.solver.subdomains.size(), 2u);
   const FluidState f0 = fluidState(s);
@@ -100,7 +99,6 @@ TEST(VresCoupling, StillTankStaysStill) {
 // at both resolutions (with DBC it sits half a particle spacing off the wall particles, so the
 // coarse and fine walls disagree, and the case generator refuses it). Still water stays still.
 TEST(VresCoupling, BoxThroughTheWallMdbcStaysStill) {
-  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
   const FluidState coarse = runTank(0.5, false, mdbc);
   const FluidState f0 = [] {
     test::Sim s = test::makeSim(kTank, [](CaseDef& c) { boxThroughTheBottom(c), mdbc(c); });
@@ -116,7 +114,6 @@ TEST(VresCoupling, BoxThroughTheWallMdbcStaysStill) {
 // the flow crosses the box in 0.4 s. It must stay uniform, and what enters each buffer must leave:
 // the fluid mass and the fluid count inside the box stay constant.
 TEST(VresCoupling, UniformFlowCrossesTheInterfaces) {
-  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
   test::Sim s = test::makeSim("examples/vres2d/vres_periodic2d.xml");
   ASSERT_EQ(s.solver.subdomains.size(), 2u);
   const auto state = [&] {
@@ -159,4 +156,62 @@ TEST(VresCoupling, UniformFlowCrossesTheInterfaces) {
   EXPECT_LT(std::abs(s1.mass - s0.mass) / s0.mass, 1e-12);
   EXPECT_LE(std::abs(double(s1.boxFluid) - double(s0.boxFluid)), 41.0);  // one column of the box
   EXPECT_LT(s1.maxDev, 0.05);
+}
+
+// The periodic uniform flow in 3D (a periodic cube of side 1.2 at dp 0.05, h = 1.2 dp, a box of 0.6
+// refined to 0.025): the interface points cover faces, the flow crosses the x faces of the box, and
+// the bookkeeping must balance as in 2D, to within the one layer of particles in transit (creation
+// starts once a point has gathered a particle mass, dp / U after the start; the initial lattice
+// leaves at once downstream).
+TEST(VresCoupling, UniformFlowCrossesTheInterfacesIn3D) {
+  constexpr real kDp = real(0.05), kPeriod = real(1.2);
+  constexpr double kEnd = 0.15;
+  test::Sim s = test::makeSim("examples/vres2d/vres_periodic2d.xml", [](CaseDef& c) {
+    c.dim = 3;
+    c.dp = kDp;
+    c.constants.hdp = real(1.2);  // a 2D-like support keeps the test small; the hole needs 4 h + 4 h
+    c.pointMax = make3(kPeriod, kPeriod, kPeriod);
+    for (GeoCommand& g : c.commands)
+      if (g.kind == GeoCommandKind::DrawBox) g.size = make3(kPeriod - kDp, kPeriod - kDp, kPeriod - kDp);
+    c.params.periodic = {true, true, true};
+    c.vres.boxes[0].point = make3(0.3, 0.3, 0.3);
+    c.vres.boxes[0].size = make3(0.6, 0.6, 0.6);
+  });
+  ASSERT_EQ(s.solver.subdomains.size(), 2u);
+  const auto fluidMass = [&] {
+    double m = 0;
+    for (const auto& sd : s.solver.subdomains) {
+      const SnapshotData d = sd->snapshot(s.time(), 0);
+      m += sd->params().massFluid * double(std::count(d.type.begin(), d.type.end(), 1));
+    }
+    return m;
+  };
+  const double m0 = fluidMass();
+  s.runTo(kEnd);
+  const double m1 = fluidMass();
+  double maxDev = 0;
+  for (const auto& sd : s.solver.subdomains) {
+    const SnapshotData d = sd->snapshot(s.time(), 0);
+    for (std::size_t i = 0; i < d.size(); ++i)
+      maxDev = std::max(maxDev, double(norm(d.vel[i] - Real3{1, 0, 0})));
+  }
+  const auto& stats = dynamic_cast<const VresCoupler&>(*s.solver.coupler).stats();
+  for (const VresCoupler::InterfaceStats& st : stats)
+    std::printf(
+        "3D subdomain %d: created %llu, removed %llu, to buffer %llu, to fluid %llu, mass in %.6g, out "
+        "%.6g\n",
+        st.subdomain, static_cast<unsigned long long>(st.created),
+        static_cast<unsigned long long>(st.removed), static_cast<unsigned long long>(st.toBuffer),
+        static_cast<unsigned long long>(st.toFluid), st.massIn, st.massOut);
+  std::printf("3D uniform flow at t=%.3f: fluid mass %.9g (%.9g at t=0), max |v - U| %.3g\n", s.time(), m1,
+              m0, maxDev);
+  for (const VresCoupler::InterfaceStats& st : stats) {
+    EXPECT_GT(st.created, 0u);
+    // One layer of the inflow face: what it creates in the time U takes to cross a dp.
+    const double layer = double(st.created) * s.g.subdomains[st.subdomain].params.dp / (1.0 * s.time());
+    EXPECT_LE(std::abs(double(st.created) - double(st.removed)), 1.05 * layer);
+    EXPECT_NEAR(st.massIn, st.massOut, 1e-9 * st.massIn);
+  }
+  EXPECT_LT(std::abs(m1 - m0) / m0, 1e-3);
+  EXPECT_LT(maxDev, 0.05);
 }

@@ -95,7 +95,6 @@ BoxErrors boxErrors(int nx, bool refined, double tEnd) {
 }  // namespace
 
 TEST(VresTaylorGreen, RefinedBoxErrorIsTheFineRunsError) {
-  if (test::testOnGpu()) GTEST_SKIP() << "variable resolution is not on the GPU backend yet";
   const double tEnd = 0.5;
   const BoxErrors coarse = boxErrors(50, false, tEnd);
   const BoxErrors fine = boxErrors(100, false, tEnd);

@@ -11,6 +11,7 @@
 # glibc and libstdc++ than Debian 12, the CUDA runtime travels along (lib/libcudart.so.13), and
 # TinyXML2 comes from .gpu-deps as for a build there. `.device-bin/vrsph info` says whether the
 # device was found.
+# TESTS="test_a test_b" adds those test programs (e.g. the VRes physics tests alone).
 # PHYSICS_TESTS=1 adds the physics tests (tests/test_physics_*, for VRSPH_TEST_BACKEND=gpu):
 # .device-bin then outgrows what a command carries (64 MiB), so it is also packed as
 # .device-bin.tar.xz (22 MB) to carry instead; gpu/run-device-validation.sh unpacks it.
@@ -29,13 +30,16 @@ physics=()
 if [ "${PHYSICS_TESTS:-0}" = 1 ]; then
   mapfile -t physics < <(cd "$src/tests" && ls test_physics_*.cpp | sed 's/\.cpp$//')
 fi
-cmake --build "$build" -j"$(nproc)" --target vrsph vrsph-post vrsph-bench-gpu test_gpu_backend "${physics[@]}"
+read -r -a extra <<<"${TESTS:-}"
+physics+=("${extra[@]}")
+cmake --build "$build" -j"$(nproc)" --target vrsph vrsph-post vrsph-bench-gpu test_gpu_backend test_gpu_vres \
+  "${physics[@]}"
 rm -rf "$dest" "$dest.tar.xz"
 mkdir -p "$dest/bench" "$dest/tests" "$dest/postprocessing" "$dest/lib"
 cp "$build/vrsph" "$dest/"
 cp "$build/postprocessing/vrsph-post" "$dest/postprocessing/"
 cp "$build/bench/vrsph-bench-gpu" "$dest/bench/"
-for t in test_gpu_backend "${physics[@]}"; do cp "$build/tests/$t" "$dest/tests/"; done
+for t in test_gpu_backend test_gpu_vres "${physics[@]}"; do cp "$build/tests/$t" "$dest/tests/"; done
 strip "$dest/vrsph" "$dest/postprocessing/vrsph-post" "$dest/bench/vrsph-bench-gpu" "$dest"/tests/*
 cudart=$(ldd "$build/vrsph" | awk '/libcudart/ { print $3 }')
 [ -n "$cudart" ] && cp -L "$cudart" "$dest/lib/"

@@ -118,8 +118,7 @@ void CpuSubdomain::countPairs(const InteractionView& v) {
 void CpuSubdomain::interact(Phase phase) {
   phase_ = phase;
   if (phase == Phase::IP) {
-    sortFluid();
-    sortStale_ = false;
+    sortIfStale();  // a coupler may have sorted since the step's end (a stable sort: same order)
     if (!zones_.empty()) updateBuffers();
   }
   computePressure();

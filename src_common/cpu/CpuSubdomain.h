@@ -43,7 +43,9 @@ class CpuSubdomain : public Subdomain {
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
   std::uint64_t fillBuffer(const CouplingSource& partner, int iface) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
-  void couplingWritten() override { sortStale_ = true; }
+  /// Nothing to invalidate: the pressure is computed at every interaction and sortStale_ follows
+  /// the positions and the particle set, which the coupling's writes mark themselves.
+  void couplingWritten() override {}
 
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;

@@ -12,51 +12,34 @@
 
 namespace vrsph {
 
-namespace {
-/// Below this Shepard sum a buffer particle has left its partner's fluid (DualSPHysics' 0.05).
-constexpr real kVresMinShepard = real(0.05);
-}  // namespace
-
 void CpuSubdomain::assignVresRoles() {
   if (opt_.interfaces.empty()) return;
   ifaceEvents_.assign(opt_.interfaces.size(), InterfaceEvents{});
   if (!mk_.empty()) vresMk_ = mk_.front();
-  const int n = static_cast<int>(opt_.interfaces.size());
-  for (std::size_t i = 0; i < pos_.size(); ++i) {
-    if (isOpenRole(zone_[i])) continue;
-    const VresPlace at = vresClassify(opt_.interfaces.data(), n, pos_[i], p_.dim);
-    zone_[i] = at.kind == kVresFluid ? 0 : static_cast<std::uint8_t>(kVresRole + at.iface);
-  }
+  vresAssignRoles(opt_.interfaces.data(), static_cast<int>(opt_.interfaces.size()), p_.dim, pos_.data(),
+                  zone_.data(), pos_.size());
 }
 
 void CpuSubdomain::applyVresTransitions() {
   const int nf = static_cast<int>(pos_.size());
   const int n = static_cast<int>(opt_.interfaces.size());
   std::vector<char> out(nf, 0);
-  std::vector<int> iface(nf, -1);
+  std::vector<VresTransition> t(nf);
   int nOut = 0;
 #pragma omp parallel for reduction(+ : nOut) schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i) {
-    const int role = zone_[i];
-    if (isOpenRole(role)) continue;
-    const VresPlace at = vresClassify(opt_.interfaces.data(), n, pos_[i], p_.dim);
-    if (at.kind == kVresOut) {
-      out[i] = 1, ++nOut;
-      iface[i] = at.iface;
-      continue;
-    }
-    const int next = at.kind == kVresFluid ? 0 : kVresRole + at.iface;
-    if (next != role) iface[i] = role == 0 ? at.iface : role - kVresRole;
-    zone_[i] = static_cast<std::uint8_t>(next);
+    if (isOpenRole(zone_[i])) continue;
+    t[i] = vresTransition(opt_.interfaces.data(), n, zone_[i], pos_[i], p_.dim);
+    zone_[i] = static_cast<std::uint8_t>(t[i].role);
+    if (t[i].event == kVresRemove) out[i] = 1, ++nOut;
   }
   for (int i = 0; i < nf; ++i) {  // counts in index order: the same on every run
-    if (iface[i] < 0) continue;
-    InterfaceEvents& e = ifaceEvents_[static_cast<std::size_t>(iface[i])];
-    if (out[i])
+    InterfaceEvents& e = ifaceEvents_[static_cast<std::size_t>(std::max(t[i].iface, 0))];
+    if (t[i].event == kVresRemove)
       ++e.removed;
-    else if (zone_[i] == 0)
+    else if (t[i].event == kVresToFluid)
       ++e.toFluid;
-    else
+    else if (t[i].event == kVresToBuffer)
       ++e.toBuffer;
   }
   if (nOut > 0) compactFluid(out);
@@ -121,12 +104,7 @@ std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface)
       if (zone_[i] != role) continue;
       const PointSample s =
           samplePoint<K>(partner.grid, partner.rho, partner.vel, partner.params, pos_[i], partner.role);
-      if (s.order < 0 || s.shepard < kVresMinShepard) {
-        out[i] = 1, ++nOut;
-        continue;
-      }
-      vel_[i] = s.vel();
-      rho_[i] = s.value[0];
+      if (!vresRefill(s, vel_[i], rho_[i])) out[i] = 1, ++nOut;
     }
   });
   if (nOut > 0) {

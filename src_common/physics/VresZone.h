@@ -3,7 +3,12 @@
 // particles at the buffer's far edge (docs/design.md, variable resolution). Written once for both
 // backends.
 #pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "physics/BufferRole.h"
 #include "physics/HostDevice.h"
+#include "physics/PointInterpolation.h"
 #include "physics/Real3.h"
 #include "physics/VresBox.h"
 
@@ -104,6 +109,62 @@ VRSPH_HD int interfaceSpawn(real& mass, real particleMass) {
 /// buffer, at the centre of the layer the accumulated mass fills.
 VRSPH_HD Real3 interfaceSpawnPosition(Real3 x, Real3 n, real dp) {
   return x + real(0.5) * dp * n;
+}
+
+/// Below this Shepard sum a point has left the partner's fluid (DualSPHysics' 0.05): a buffer
+/// particle there is removed, and an interface point there counts no inflow.
+constexpr real kVresMinShepard = real(0.05);
+
+/// Whether an interpolation at a point found the partner's fluid.
+VRSPH_HD bool vresSampleUsable(const PointSample& s) {
+  return s.order >= 0 && s.shepard >= kVresMinShepard;
+}
+
+/// A buffer particle's refill from its partner's sample: its velocity and density, or false when
+/// it is to be removed (then nothing is written).
+VRSPH_HD bool vresRefill(const PointSample& s, Real3& vel, real& rho) {
+  if (!vresSampleUsable(s)) return false;
+  vel = s.vel();
+  rho = s.value[0];
+  return true;
+}
+
+/// What a step end does to a fluid-array particle against its subdomain's interfaces.
+enum VresEvent : int { kVresStay = 0, kVresToBuffer = 1, kVresToFluid = 2, kVresRemove = 3 };
+
+struct VresTransition {
+  int event = kVresStay;
+  int iface = -1;  // the interface the event is counted at (the one left, else the one entered)
+  int role = 0;    // the particle's role afterwards (physics/BufferRole.h)
+};
+
+/// The step-end rule of a particle of role `role` (not an open-boundary one) at x: past a
+/// margin's far edge it is removed, else it takes the role of the place it is in.
+VRSPH_HD VresTransition vresTransition(const VresBox* b, int n, int role, Real3 x, int dim) {
+  const VresPlace at = vresClassify(b, n, x, dim);
+  VresTransition t;
+  t.role = role;
+  if (at.kind == kVresOut) {
+    t.event = kVresRemove;
+    t.iface = at.iface;
+    return t;
+  }
+  t.role = at.kind == kVresFluid ? 0 : kVresRole + at.iface;
+  if (t.role == role) return t;
+  t.event = t.role == 0 ? kVresToFluid : kVresToBuffer;
+  t.iface = role == 0 ? at.iface : role - kVresRole;
+  return t;
+}
+
+/// The roles of a subdomain's particles at the start: each not in an open-boundary zone is fluid
+/// or a buffer particle of the interface it lies beyond (margins included).
+inline void vresAssignRoles(const VresBox* b, int n, int dim, const Real3* pos, std::uint8_t* role,
+                            std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (isOpenRole(role[i])) continue;
+    const VresPlace at = vresClassify(b, n, pos[i], dim);
+    role[i] = at.kind == kVresFluid ? 0 : static_cast<std::uint8_t>(kVresRole + at.iface);
+  }
 }
 
 }  // namespace vrsph

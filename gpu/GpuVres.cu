@@ -1,0 +1,199 @@
+// Variable resolution on the GPU backend, the twin of cpu/CpuVres.cpp: the roles against the
+// subdomain's interfaces at its step ends, and the coupling surface the coupler (src_mr) drives.
+// A partner's view holds its device arrays and cell table, so the corrected interpolations run in
+// kernels; what crosses to the host is the interface points and their samples (one per point,
+// not per particle), the new particles' positions and a few counts.
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/FeatureDispatch.h"
+#include "gpu/GpuCheck.cuh"
+#include "gpu/GpuKernels.cuh"
+#include "gpu/GpuSubdomain.h"
+#include "physics/BufferRole.h"
+#include "physics/PointInterpolation.h"
+#include "physics/VresZone.h"
+
+namespace vrsph::gpu {
+
+namespace {
+
+/// The subdomain's interfaces by value (kernel parameter space).
+struct VresTable {
+  VresBox b[kMaxVresInterfaces];
+  int n = 0;
+};
+
+VresTable tableOf(const std::vector<VresBox>& boxes) {
+  VresTable t;
+  std::copy(boxes.begin(), boxes.end(), t.b);
+  t.n = static_cast<int>(boxes.size());
+  return t;
+}
+
+/// counts[3 j + e - 1] for event e (VresEvent) at interface j, then the removals in all.
+constexpr int kRemovedAt = 3 * kMaxVresInterfaces;
+
+__global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* __restrict__ pos,
+                                     std::uint8_t* __restrict__ zone, int* __restrict__ keep,
+                                     int* __restrict__ counts) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  keep[i] = 1;
+  const int role = zone[i];
+  if (isOpenRole(role)) return;
+  const VresTransition tr = vresTransition(t.b, t.n, role, pos[i], dim);
+  zone[i] = static_cast<std::uint8_t>(tr.role);
+  if (tr.event == kVresStay) return;
+  atomicAdd(&counts[3 * tr.iface + tr.event - 1], 1);
+  if (tr.event == kVresRemove) {
+    keep[i] = 0;
+    atomicAdd(&counts[kRemovedAt], 1);
+  }
+}
+
+template <KernelType K>
+__global__ void sampleKernel(CouplingSource s, int n, const Real3* __restrict__ points,
+                             PointSample* __restrict__ out) {
+  const int k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k < n) out[k] = samplePoint<K>(s.grid, s.rho, s.vel, s.params, points[k], s.role);
+}
+
+/// Refills the buffer particles of one role from the partner; keep[i] = 0 for those to remove.
+template <KernelType K>
+__global__ void fillKernel(CouplingSource s, int n, std::uint8_t role, const Real3* __restrict__ pos,
+                           Real3* __restrict__ vel, real* __restrict__ rho,
+                           const std::uint8_t* __restrict__ zone, int* __restrict__ keep,
+                           int* __restrict__ removed) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  keep[i] = 1;
+  if (zone[i] != role) return;
+  const PointSample p = samplePoint<K>(s.grid, s.rho, s.vel, s.params, pos[i], s.role);
+  if (!vresRefill(p, vel[i], rho[i])) {
+    keep[i] = 0;
+    atomicAdd(removed, 1);
+  }
+}
+
+}  // namespace
+
+void GpuSubdomain::assignVresRoles(const std::vector<Real3>& pos, std::vector<std::uint8_t>& zone) {
+  ifaceEvents_.assign(opt_.interfaces.size(), InterfaceEvents{});
+  vresAssignRoles(opt_.interfaces.data(), static_cast<int>(opt_.interfaces.size()), p_.dim, pos.data(),
+                  zone.data(), zone.size());
+  vresCounts_.resize(kRemovedAt + 1);
+}
+
+void GpuSubdomain::applyVresTransitions() {
+  const int nf = static_cast<int>(pos_.size());
+  if (nf == 0) return;
+  keep_.resize(nf);
+  dst_.resize(nf);
+  vresCounts_.zero();
+  vresTransitionKernel<<<blocksFor(nf), kBlock>>>(tableOf(opt_.interfaces), nf, p_.dim, pos_.data(),
+                                                  zone_.data(), keep_.data(), vresCounts_.data());
+  VRSPH_CUDA_LAUNCHED(vresTransitionKernel);
+  const std::vector<int> c = vresCounts_.download();
+  for (std::size_t j = 0; j < ifaceEvents_.size(); ++j) {
+    InterfaceEvents& e = ifaceEvents_[j];
+    e.toBuffer += static_cast<std::uint64_t>(c[3 * j + kVresToBuffer - 1]);
+    e.toFluid += static_cast<std::uint64_t>(c[3 * j + kVresToFluid - 1]);
+    e.removed += static_cast<std::uint64_t>(c[3 * j + kVresRemove - 1]);
+  }
+  if (c[kRemovedAt] > 0) compactFluid(nf, nf - c[kRemovedAt]);
+}
+
+void GpuSubdomain::sortIfStale() {
+  if (sortStale_) sortFluid();
+}
+
+CouplingSource GpuSubdomain::couplingSource() {
+  sortIfStale();
+  CouplingSource s;
+  s.grid = grid_;
+  s.grid.cellStart = sort_.cellStart();
+  s.grid.pos = pos_.data();
+  s.rho = rho_.data();
+  s.vel = vel_.data();
+  s.role = zone_.empty() ? nullptr : zone_.data();
+  s.params = p_;
+  s.kernel = opt_.kernel;
+  return s;
+}
+
+std::vector<PointSample> GpuSubdomain::sampleFluid(const std::vector<Real3>& points) {
+  if (points.empty()) return {};
+  const CouplingSource s = couplingSource();
+  const int n = static_cast<int>(points.size());
+  samplePos_.upload(points);
+  samples_.resize(points.size());
+  dispatchKernel(opt_.kernel, [&](auto kernelTag) {
+    sampleKernel<decltype(kernelTag)::value>
+        <<<blocksFor(n), kBlock>>>(s, n, samplePos_.data(), samples_.data());
+  });
+  VRSPH_CUDA_LAUNCHED(sampleKernel);
+  return samples_.download();
+}
+
+void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int iface) {
+  if (points.empty()) return;
+  const std::size_t n = points.size();
+  const ParticleId first = ids().take(n);
+  std::vector<ParticleId> id(n);
+  for (std::size_t k = 0; k < n; ++k) id[k] = first + k;
+  bornPos_.upload(points);
+  bornVel_.upload(std::vector<Real3>(n, Real3{}));
+  bornRho_.upload(std::vector<real>(n, p_.rho0));
+  bornMk_.upload(std::vector<std::int32_t>(n, vresMk_));
+  bornId_.upload(id);
+  bornZone_.upload(std::vector<std::uint8_t>(n, static_cast<std::uint8_t>(kVresRole + iface)));
+  append(pos_, bornPos_);
+  append(vel_, bornVel_);
+  append(rho_, bornRho_);
+  append(mk_, bornMk_);
+  append(id_, bornId_);
+  append(zone_, bornZone_);
+  if (opt_.integrator == Integrator::Verlet) {
+    append(velM1_, bornVel_);
+    append(rhoM1_, bornRho_);
+  }
+  sortStale_ = true;
+  keysReady_ = false;
+}
+
+std::uint64_t GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface) {
+  const int nf = static_cast<int>(pos_.size());
+  if (nf == 0) return 0;
+  keep_.resize(nf);
+  dst_.resize(nf);
+  vresCounts_.zero();
+  int* removed = vresCounts_.data() + kRemovedAt;
+  const std::uint8_t role = static_cast<std::uint8_t>(kVresRole + iface);
+  dispatchKernel(partner.kernel, [&](auto kernelTag) {
+    fillKernel<decltype(kernelTag)::value><<<blocksFor(nf), kBlock>>>(
+        partner, nf, role, pos_.data(), vel_.data(), rho_.data(), zone_.data(), keep_.data(), removed);
+  });
+  VRSPH_CUDA_LAUNCHED(fillKernel);
+  int nOut = 0;
+  copyDeviceToHost(&nOut, removed, sizeof nOut);
+  if (nOut > 0) {
+    compactFluid(nf, nf - nOut);
+    sortStale_ = true;
+  }
+  return static_cast<std::uint64_t>(nOut);
+}
+
+std::vector<Subdomain::InterfaceEvents> GpuSubdomain::takeInterfaceEvents() {
+  std::vector<InterfaceEvents> e = ifaceEvents_;
+  std::fill(ifaceEvents_.begin(), ifaceEvents_.end(), InterfaceEvents{});
+  return e;
+}
+
+void GpuSubdomain::couplingWritten() {
+  // The buffers' densities changed: no pressure computed before the write is current.
+  fluidPressFresh_ = false;
+  keysReady_ = false;
+}
+
+}  // namespace vrsph::gpu
