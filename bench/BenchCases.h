@@ -185,6 +185,25 @@ inline CaseDef makeCase(const CaseInfo& ci, double target) {
   return ci.kind == CaseKind::TaylorGreen2D || ci.kind == CaseKind::PeriodicBox3D ? periodicCase(ci, target)
                                                                                   : tankCase(ci, target);
 }
+/// periodicbox3d with a central refinement box (dpratio 2), the case of the VRes cost rows: the
+/// box's side is 0.48 of the period, a volume share f = 0.11 close to the 1/9 at which the box's
+/// 8 f of the coarse count is half of all particles (8 f = 1 - f). The flow (in x-z) crosses the x and z
+/// faces of the box, so particles are created, converted and removed at both interfaces every step.
+inline CaseDef periodicVresCase(double target) {
+  const CaseInfo ci{CaseKind::PeriodicBox3D, "periodicbox3d-vres", 3};
+  CaseDef c = periodicCase(ci, target * 9 / 16);  // N0 (1 - f + 8 f) = target for f = 1/9
+  const real period = c.pointMax.x + c.dp, side = real(0.48) * period;
+  VresBoxDef b;
+  b.dpRatio = 2;
+  b.point = Real3{(period - side) / 2, (period - side) / 2, (period - side) / 2};
+  b.size = Real3{side, side, side};
+  b.loc = benchLoc("bufferbox");
+  c.vres.present = true;
+  c.vres.loc = benchLoc("vres");
+  c.vres.boxes.push_back(b);
+  return c;
+}
+
 /// Boundary-pass pairs at the current positions: boundary particles gathering from fluid
 /// particles, the loop of interactBoundParticle.
 inline std::uint64_t boundaryPassPairs(const Subdomain& sd) {

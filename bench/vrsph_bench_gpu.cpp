@@ -22,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -33,6 +34,7 @@
 #include "case/ParticleGenerator.h"
 #include "gpu/GpuSubdomain.h"
 #include "src_lts/Driver.h"
+#include "src_mr/VresCoupler.h"
 
 namespace vrsph {
 namespace {
@@ -135,6 +137,7 @@ struct Options {
   double target = 1.5;             // seconds of timed steps per measurement
   double budget = 270;             // seconds for the whole run; later measurements are skipped
   int minSteps = 3;
+  bool vres = false;  // the variable-resolution cost rows instead of the throughput table
 };
 
 Options parse(int argc, char** argv) {
@@ -151,6 +154,9 @@ Options parse(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember(caseNames()));
   app.add_option("--target", o.target, "seconds of timed steps per measurement (1.5; at least 3 steps)");
+  app.add_flag("--vres", o.vres,
+               "variable-resolution cost: periodicbox3d with a refined central box against periodicbox3d "
+               "of the same particle count (default sizes 1e6,1e7)");
   app.add_option("--budget", o.budget,
                  "wall seconds for the whole run (270): a measurement predicted to end past it is skipped");
   try {
@@ -160,6 +166,7 @@ Options parse(int argc, char** argv) {
   }
   o.sizesSet = sizes->count() > 0;
   if (o.quick && !o.sizesSet) o.sizes = {1e5, 1e6};
+  if (o.vres && !o.sizesSet) o.sizes = {1e6, 1e7};
   return o;
 }
 
@@ -390,6 +397,171 @@ nlohmann::json rowJson(const Row& r, const Ceilings& c) {
   return j;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Variable-resolution cost (--vres): the VR phase (the coupler: interface sampling, creation,
+// the buffers' interpolation) and the step-end transitions as shares of a global step, and the
+// device bytes per particle, on periodicbox3d-vres against periodicbox3d of the same count.
+
+/// The coupler as the driver sees it, timed to the wall with the device drained before and after
+/// each call when `on` (so its kernels are inside the interval and nothing before them is).
+class TimedCoupler : public Coupler {
+ public:
+  explicit TimedCoupler(Coupler& c) : c_(c) {}
+  bool on = false;
+  double seconds = 0;
+  int calls = 0;
+  void couple(const CouplingEvent& e) override {
+    if (!on) return c_.couple(e);
+    g::synchronize();
+    const double t0 = nowSeconds();
+    c_.couple(e);
+    g::synchronize();
+    seconds += nowSeconds() - t0;
+    ++calls;
+  }
+  std::vector<double> saveState() const override { return c_.saveState(); }
+  void loadState(const std::vector<double>& st) override { c_.loadState(st); }
+
+ private:
+  Coupler& c_;
+};
+
+/// The subdomain with its corrector (integration, the interface transitions, exclusion) timed
+/// the same way when `on`.
+class TimedCorrector : public TimedSubdomain {
+ public:
+  using TimedSubdomain::TimedSubdomain;
+  bool on = false;
+  double seconds = 0;
+  void correct(real dt, double tEnd) override {
+    if (!on) return TimedSubdomain::correct(dt, tEnd);
+    g::synchronize();
+    const double t0 = nowSeconds();
+    TimedSubdomain::correct(dt, tEnd);
+    g::synchronize();
+    seconds += nowSeconds() - t0;
+  }
+};
+
+struct VresRow {
+  std::string name;
+  double target = 0;
+  std::vector<std::size_t> particles;  // per subdomain
+  std::size_t total = 0;
+  int steps = 0;
+  double seconds = 0;                      // the timed block, no synchronisation inside
+  double syncedPerStep = 0;                // the block with the VR and COR intervals drained
+  double vrPerStep = 0;                    // VR calls, per global step
+  double corPerStep = 0;                   // COR of all subdomains, per global step
+  double bytesPerParticle = 0;             // solver's device memory after the warm-up
+  std::uint64_t created = 0, removed = 0;  // in the timed block, all interfaces
+  std::string note;
+  double perStep() const { return steps > 0 ? seconds / steps : 0; }
+  double particleStepsPerSecond() const { return seconds > 0 ? double(total) * steps / seconds : 0; }
+};
+
+std::uint64_t interfaceEvents(const Solver& s, bool created) {
+  const auto* c = dynamic_cast<const VresCoupler*>(s.coupler.get());
+  std::uint64_t n = 0;
+  if (c)
+    for (const VresCoupler::InterfaceStats& st : c->stats()) n += created ? st.created : st.removed;
+  return n;
+}
+
+/// One row: the case made, warmed up (2 steps), N steps timed plain, then N steps with the VR
+/// and COR intervals drained and timed.
+void measureVres(const CaseDef& def, const Options& o, VresRow& r) {
+  GeneratedCase gen = generateCase(def);
+  const std::size_t free0 = freeDeviceBytes();
+  Solver solver = makeGpuSolver(def, gen);
+  std::vector<std::unique_ptr<TimedCorrector>> timed;
+  std::vector<Subdomain*> raw;
+  for (const auto& sd : solver.subdomains) {
+    timed.push_back(std::make_unique<TimedCorrector>(*sd));
+    raw.push_back(timed.back().get());
+  }
+  std::unique_ptr<TimedCoupler> coupler;
+  if (solver.coupler) coupler = std::make_unique<TimedCoupler>(*solver.coupler);
+  Driver driver(raw, coupler.get(), driverConfigFor(def, gen));
+  solver.driver.reset();
+  gen = GeneratedCase{};
+  driver.advance();
+  driver.advance();
+  g::synchronize();
+  const std::size_t freeSolver = freeDeviceBytes();
+  for (Subdomain* sd : raw) r.particles.push_back(sd->particleCount());
+  r.total = 0;
+  for (std::size_t n : r.particles) r.total += n;
+  r.bytesPerParticle =
+      double(free0 > freeSolver ? free0 - freeSolver : 0) / double(std::max<std::size_t>(r.total, 1));
+  const double s0 = nowSeconds();
+  driver.advance();
+  g::synchronize();
+  const double oneStep = nowSeconds() - s0;
+  const int n =
+      static_cast<int>(std::clamp(std::ceil(o.target / std::max(oneStep, 1e-6)), double(o.minSteps), 1e4));
+  const std::uint64_t c0 = interfaceEvents(solver, true), d0 = interfaceEvents(solver, false);
+  g::synchronize();
+  const double a0 = nowSeconds();
+  for (int k = 0; k < n; ++k) driver.advance();
+  g::synchronize();
+  r.seconds = nowSeconds() - a0;
+  r.steps = n;
+  r.created = interfaceEvents(solver, true) - c0;
+  r.removed = interfaceEvents(solver, false) - d0;
+  if (coupler) coupler->on = true;
+  for (auto& t : timed) t->on = true;
+  const double b0 = nowSeconds();
+  for (int k = 0; k < n; ++k) driver.advance();
+  g::synchronize();
+  r.syncedPerStep = (nowSeconds() - b0) / n;
+  r.vrPerStep = coupler ? coupler->seconds / n : 0;
+  for (auto& t : timed) r.corPerStep += t->seconds / n;
+}
+
+int runVres(const Options& o, const Ceilings& c) {
+  std::cout << "Variable-resolution cost on " << c.dev.name
+            << ": periodicbox3d-vres (Taylor-Green extruded in y, a central box of 0.48 of the period "
+               "refined by 2, holding about half of the particles) against periodicbox3d of the same "
+               "count. Plain: N global steps timed as a block. Synced: the same N steps with the device "
+               "drained around each VR call and each corrector, whose intervals give the shares (of the "
+               "synced step).\n\n"
+            << "| case | particles (per subdomain) | steps | s/step | particle-steps/s | synced s/step | VR "
+               "share | "
+               "COR share (incl. transitions) | created, removed per step | device B/particle |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|\n";
+  int failures = 0;
+  for (double size : o.sizes) {
+    VresRow v, u;
+    v.name = "periodicbox3d-vres", v.target = size;
+    u.name = "periodicbox3d", u.target = size;
+    try {
+      measureVres(periodicVresCase(size), o, v);
+      measureVres(makeCase(kCases[1], double(v.total)), o, u);
+    } catch (const std::exception& e) {
+      (v.note.empty() ? v.note : u.note) = std::string("failed: ") + e.what();
+      ++failures;
+    }
+    for (const VresRow* r : {&v, &u}) {
+      if (!r->note.empty() || r->steps == 0) {
+        std::cout << "| " << r->name << " | " << fmtSci(r->target) << " | " << r->note
+                  << " | | | | | | | |\n";
+        continue;
+      }
+      std::string per;
+      for (std::size_t k = 0; k < r->particles.size(); ++k)
+        per += (k ? " + " : "") + std::to_string(r->particles[k]);
+      std::cout << "| " << r->name << " | " << r->total << " (" << per << ") | " << r->steps << " | "
+                << fmtStep(r->perStep()) << " | " << fmtSci(r->particleStepsPerSecond()) << " | "
+                << fmtStep(r->syncedPerStep) << " | " << pct(r->vrPerStep / r->syncedPerStep) << " | "
+                << pct(r->corPerStep / r->syncedPerStep) << " | " << fmtFix(double(r->created) / r->steps, 1)
+                << ", " << fmtFix(double(r->removed) / r->steps, 1) << " | " << fmtFix(r->bytesPerParticle, 0)
+                << " |" << std::endl;
+    }
+  }
+  return failures > 0 ? 1 : 0;
+}
+
 int run(const Options& o) {
   std::cout << "# vrsph-bench-gpu" << (o.quick ? " (quick)" : "") << "\n\n";
   Ceilings c;
@@ -430,6 +602,7 @@ int run(const Options& o) {
             << " (neighbour pos, vel, rho, press, no cache reuse)\n"
             << "- target " << o.target << " s per measurement (at least " << o.minSteps << " steps), budget "
             << o.budget << " s\n\n";
+  if (o.vres) return runVres(o, c);
   printHeader();
 
   nlohmann::json rows = nlohmann::json::array();
