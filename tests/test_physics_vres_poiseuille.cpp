@@ -1,0 +1,97 @@
+// Poiseuille start-up (examples/poiseuille2d, mDBC no-slip walls) with a refined box across the
+// channel (docs/results/vres.md, validation 2): the box spans the whole height and both walls, so
+// the flow crosses its two interfaces and each subdomain has its own walls at its own dp. Inside
+// the box the L2 error of u_x against the series solution must be within 1.5x of the uniform fine
+// run's there, and below the uniform coarse run's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "SimHarness.h"
+
+using namespace vrsph;
+
+namespace {
+
+constexpr double kF = 1e-4, kNu = 1e-6, kL = 1e-3;
+constexpr real kLength = real(1e-3);                // the channel: twice the example's period
+constexpr double kBoxLo = 0.3e-3, kBoxHi = 0.7e-3;  // the box in x, as given
+constexpr double kEnd = 0.1;  // 55% of the steady centre velocity (docs/results/vres.md: also 0.25)
+
+double seriesVelocity(double z, double t) {
+  const double pi = 3.14159265358979323846;
+  double u = kF / (2 * kNu) * z * (kL - z);
+  for (int n = 0; n < 200; ++n) {
+    const double k = 2 * n + 1;
+    u -= 4 * kF * kL * kL / (kNu * pi * pi * pi * k * k * k) * std::sin(k * pi * z / kL) *
+         std::exp(-k * k * pi * pi * kNu * t / (kL * kL));
+  }
+  return u;
+}
+
+/// mDBC no-slip walls one layer deeper than the example's (the support at 3.4 dp), the channel
+/// lengthened, at dp = example dp / refine.
+void channel(CaseDef& c, int refine) {
+  c.params.boundary = BoundaryMethod::MDBC;
+  c.params.slipMode = 2;
+  c.params.wallNoSlip = false;
+  const real dp0 = c.dp;
+  for (GeoCommand& g : c.commands) {
+    if (g.kind != GeoCommandKind::DrawBox) continue;
+    g.size.x = kLength;
+    if (!(g.faces & kFaceSolid) || (g.point.z >= 0 && g.point.z < real(1e-3) - dp0 / 4)) continue;
+    if (g.point.z < 0)
+      g.point.z -= dp0, g.size.z += dp0;  // bottom wall
+    else
+      g.size.z += dp0;  // top wall
+  }
+  c.dp = dp0 / refine;
+  c.pointMin.z = -4 * dp0 - c.dp / 2;              // the lattice half a dp off the plates: z = +-dp/2, ...
+  c.pointMax.z = real(1e-3) + 4 * dp0 + c.dp / 2;  // room above the top wall for the box's margin
+  c.pointMax.x = kLength - c.dp;                   // the period is kLength
+}
+
+/// L2 error of u_x over the fluid particles inside the box's x range, all subdomains.
+double boxError(int refine, bool vres) {
+  test::Sim s = test::makeSim("examples/poiseuille2d/poiseuille2d.xml", [&](CaseDef& c) {
+    channel(c, refine);
+    if (!vres) return;
+    VresBoxDef b;
+    b.dpRatio = 2;
+    b.point = make3(kBoxLo, 0, 0);  // the whole height: its buffers and margins in the walls
+    b.size = make3(kBoxHi - kBoxLo, 0, kL);
+    c.vres.present = true;
+    c.vres.boxes.push_back(b);
+  });
+  EXPECT_TRUE(s.g.warnings.empty()) << s.g.warnings.front();
+  s.runTo(kEnd);
+  double num = 0, den = 0, uc = 0, ucExact = 0;  // and the mean u_x / exact within 0.1 mm of the centre
+  std::size_t n = 0;
+  for (const auto& sd : s.solver.subdomains) {
+    const SnapshotData p = sd->snapshot(s.time(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.type[i] != 1 || p.pos[i].x < kBoxLo || p.pos[i].x > kBoxHi) continue;
+      const double ue = seriesVelocity(p.pos[i].z, s.time());
+      num += (p.vel[i].x - ue) * (p.vel[i].x - ue), den += ue * ue, ++n;
+      if (std::abs(p.pos[i].z - kL / 2) < 1e-4) uc += p.vel[i].x, ucExact += ue;
+    }
+  }
+  const double e = std::sqrt(num / den);
+  std::printf(
+      "poiseuille %s dp/%d: t = %.3f s, %zu fluid particles in the box, L2 error there %.3f%%, centre u / "
+      "exact "
+      "%.4f\n",
+      vres ? "VRes" : "uniform", refine, s.time(), n, 100 * e, uc / ucExact);
+  return e;
+}
+
+}  // namespace
+
+TEST(VresPoiseuille, ErrorInTheBoxWithinOneAndAHalfTimesTheUniformFineRun) {
+  const double vres = boxError(1, true), coarse = boxError(1, false), fine = boxError(2, false);
+  std::printf("poiseuille in the box: VRes %.3f%% = %.2fx the uniform fine run's (%.3f%%), coarse %.3f%%\n",
+              100 * vres, vres / fine, 100 * fine, 100 * coarse);
+  EXPECT_LT(vres, 1.5 * fine);
+  EXPECT_LT(vres, coarse);
+}
