@@ -297,3 +297,23 @@ TEST(BoundaryGeometry, SolidBoxesMirrorHalfASpacingBeyondTheirOutermostLayer) {
   EXPECT_NEAR(ghostAt(onFace, x, 0).z, dp, e);  // surface at z = dp/2
   EXPECT_NEAR(ghostAt(onFace, x, -dp).z, 3 * dp, e);
 }
+
+// A wall no fluid touches at the start (the far wall of examples/vres2d/vres_dambreak2d, which the
+// surge reaches later) gets its normals all the same, toward the tank: a side facing the inside of
+// the walls' extent is wet. Its back (the outside of all the walls), its top (the tank's open top)
+// and its foot (on the floor) are not.
+TEST(BoundaryGeometry, DryWallOfASolidTankFacesTheTank) {
+  CaseDef c = readCaseXml(vrsph::test::sourcePath("examples/vres2d/vres_dambreak2d.xml"));
+  c.vres = VresDef{};
+  const GeneratedCase g = generateCase(c);
+  for (const std::string& w : g.warnings) EXPECT_EQ(w.find("no normal"), std::string::npos) << w;
+  const real dp = c.dp, e = real(1e-12);
+  // The right wall's layers at x = 1.0 .. 1.03 (the lattice on its drawn face), at mid-height:
+  // mirrored across its inner surface x = 1.0 - dp / 2.
+  EXPECT_NEAR(ghostAt(g, real(1.0), real(0.3)).x, -dp, e);
+  EXPECT_NEAR(ghostAt(g, real(1.03), real(0.3)).x, -7 * dp, e);
+  EXPECT_NEAR(ghostAt(g, real(1.0), real(0.3)).z, 0, e);
+  // The floor under the dry half of the tank: up, across z = -dp / 2.
+  EXPECT_NEAR(ghostAt(g, real(0.8), real(0.0)).z, dp, e);
+  EXPECT_NEAR(ghostAt(g, real(0.8), real(0.0)).x, 0, e);
+}

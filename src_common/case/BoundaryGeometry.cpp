@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <utility>
 
 #include "case/CaseError.h"
@@ -65,9 +66,12 @@ bool cylinderRadial(const GeoCommand& c, Real3 x, real tol, Real3& radial) {
 
 /// A solid box's outermost particle layers (low and high side of each axis; its surface is dp/2
 /// beyond them, wherever the lattice puts the particles relative to the drawn faces: on them, as in
-/// DualSPHysics, or half a spacing inside) and which of its sides the fluid wets. A side with no
-/// fluid within the support beyond it (a wall's back, the end of a box across a periodic axis) is
-/// no surface: mirroring through it would put the ghost where there is no fluid.
+/// DualSPHysics, or half a spacing inside) and which of its sides the fluid wets: those with fluid
+/// within the support beyond them at the start, and those dry at the start that face the inside of
+/// the walls' extent with no other wall in front of them (the far wall of a dam break, which the
+/// surge wets later). A wall's back (beyond it, the outside of all the walls), a side against
+/// another block and the end of a box across a periodic axis are no surface: mirroring through them
+/// would put the ghost where no fluid can be.
 struct SolidBlock {
   std::array<real, 6> extent;
   std::array<bool, 6> wet{};
@@ -103,6 +107,47 @@ std::map<int, SolidBlock> solidBlocks(const CaseDef& def, const ParticleSet& ps,
       const real gap = outside % 2 ? component(x, outside / 2) - b.extent[outside]
                                    : b.extent[outside] - component(x, outside / 2);
       if (gap <= support + half) b.wet[outside] = true;
+    }
+  }
+  Real3 lo = ps.nBound > 0 ? ps.pos[0] : Real3{}, hi = lo;  // the extent of all the walls
+  for (std::size_t i = 0; i < ps.nBound; ++i)
+    for (int a = 0; a < 3; ++a) {
+      setComponent(lo, a, std::min(component(lo, a), component(ps.pos[i], a)));
+      setComponent(hi, a, std::max(component(hi, a), component(ps.pos[i], a)));
+    }
+  const real reach = support + half;
+  for (auto& [s, b] : out) {
+    for (int f = 0; f < 6; ++f) {
+      const int a = f / 2;
+      if (b.wet[f] || (def.dim == 2 && a == 1) || def.params.periodic[a]) continue;
+      // The slab of depth `reach` in front of the side must lie within the walls' extent...
+      const real from = f % 2 ? b.extent[f] + half : b.extent[f] - reach;
+      const real to = f % 2 ? b.extent[f] + reach : b.extent[f] - half;
+      if (from < component(lo, a) || to > component(hi, a)) continue;
+      // ... and not be mostly covered by another wall (a wall standing on part of a floor leaves
+      // the rest of the floor wet; a block against another face to face is dry).
+      std::set<std::pair<long, long>> covered;
+      long total = 1;
+      int tang[2] = {-1, -1}, nt = 0;
+      for (int t = 0; t < 3; ++t)
+        if (t != a && !(def.dim == 2 && t == 1)) tang[nt++] = t;
+      for (int k = 0; k < nt; ++k)
+        total *= std::lround((b.extent[2 * tang[k] + 1] - b.extent[2 * tang[k]]) / dp) + 1;
+      for (std::size_t i = 0; i < ps.nBound; ++i) {
+        if (owner[i] == s) continue;
+        const Real3 x = ps.pos[i];
+        if (component(x, a) < from || component(x, a) > to) continue;
+        long key[2] = {0, 0};
+        bool facing = true;
+        for (int k = 0; k < nt; ++k) {
+          const real v = component(x, tang[k]);
+          facing = facing && v >= b.extent[2 * tang[k]] - half && v <= b.extent[2 * tang[k] + 1] + half;
+          key[k] = std::lround((v - b.extent[2 * tang[k]]) / dp);
+        }
+        if (facing) covered.insert({key[0], key[1]});
+      }
+      const bool blocked = 2 * static_cast<long>(covered.size()) > total;
+      if (!blocked) b.wet[f] = true;
     }
   }
   return out;

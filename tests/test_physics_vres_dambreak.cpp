@@ -1,0 +1,102 @@
+// 2D dam break with the impact corner refined (examples/vres2d/vres_dambreak2d.xml, validation 4 of
+// docs/results/vres.md): the water column (0.2 m x 0.4 m, dp 0.01) collapses, runs along the bottom
+// into a box at dp 0.005 that holds the right wall, and hits it. Against the uniform runs at dp
+// 0.005 and 0.01 (the same case without the box), the surge front once it is inside the box and
+// the peak pressure on the impact wall must be closer to the fine run's than the coarse run's are,
+// and no fluid may pass through a wall. The targets (front within 2%, peak within 10% of
+// the fine run) are not met yet: the front carries the coarse run's lag from upstream of the box
+// (-2.4% against the coarse run's -4.7%), the peak is -14% (coarse +49%); docs/results/vres.md.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "SimHarness.h"
+
+using namespace vrsph;
+
+namespace {
+
+constexpr double kA = 0.2, kG = 9.81;
+constexpr double kEnd = 0.5;  // the impact is at about 0.41 s
+// Pressure probe on the impact wall (its face at x = 1.0): the mean pressure of the fluid within
+// kProbeR of the point, sampled every 1 ms.
+constexpr double kProbeX = 0.99, kProbeZ = 0.03, kProbeR = 0.015;
+// Front samples: T = t sqrt(2 g / a) at which the front is inside the box (x > 0.7, Z > 3.5).
+const std::vector<double> kFrontT{2.8, 3.0, 3.2};
+
+struct DamBreak {
+  std::vector<double> t, front, press;
+  std::size_t leaked = 0;  // fluid particles seen beyond a wall's back (through it)
+};
+
+DamBreak run(const char* label, bool vres, int refine) {
+  test::Sim s = test::makeSim("examples/vres2d/vres_dambreak2d.xml", [&](CaseDef& c) {
+    if (!vres) c.vres = VresDef{};
+    c.dp /= refine;
+  });
+  DamBreak d;
+  double next = 0;
+  s.runTo(kEnd, [&](test::Sim& sim) {
+    if (sim.time() < next) return;
+    next += 1e-3;
+    double front = 0, press = 0;
+    int n = 0;
+    for (const auto& sd : sim.solver.subdomains) {
+      const SnapshotData p = sd->snapshot(sim.time(), 0);
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.type[i] != 1) continue;
+        const double x = p.pos[i].x, z = p.pos[i].z;
+        if (z < 0.1) front = std::max(front, x);
+        if (x > 1.04 || x < -0.04 || z < -0.04) ++d.leaked;
+        if ((x - kProbeX) * (x - kProbeX) + (z - kProbeZ) * (z - kProbeZ) < kProbeR * kProbeR)
+          press += p.press[i], ++n;
+      }
+    }
+    d.t.push_back(sim.time());
+    d.front.push_back(front);
+    d.press.push_back(n > 0 ? press / n : 0);
+  });
+  const auto peak = std::max_element(d.press.begin(), d.press.end());
+  std::printf("dam break %s: %zu samples, peak wall pressure %.0f Pa at t = %.3f s, leaked %zu\n", label,
+              d.t.size(), *peak, d.t[peak - d.press.begin()], d.leaked);
+  return d;
+}
+
+/// The front at T (linear in time between the samples).
+double frontAt(const DamBreak& d, double T) {
+  const double t = T / std::sqrt(2 * kG / kA);
+  const auto it = std::lower_bound(d.t.begin(), d.t.end(), t);
+  const std::size_t k = std::clamp<std::size_t>(it - d.t.begin(), 1, d.t.size() - 1);
+  const double w = (t - d.t[k - 1]) / (d.t[k] - d.t[k - 1]);
+  return (1 - w) * d.front[k - 1] + w * d.front[k];
+}
+
+}  // namespace
+
+TEST(VresDamBreak, FrontAndImpactPressureCloserToTheFineRunThanTheCoarseRunIs) {
+  const DamBreak coarse = run("uniform dp 0.01", false, 1), fine = run("uniform dp 0.005", false, 2),
+                 vres = run("VRes 0.01 / 0.005", true, 1);
+  for (double T : kFrontT) {
+    const double zf = frontAt(fine, T) / kA, zv = frontAt(vres, T) / kA, zc = frontAt(coarse, T) / kA;
+    std::printf(
+        "dam break front at T = %.1f: Z VRes %.3f, uniform fine %.3f (%+.2f%%), coarse %.3f (%+.2f%%)\n", T,
+        zv, zf, 100 * (zv - zf) / zf, zc, 100 * (zc - zf) / zf);
+  }
+  const double pf = *std::max_element(fine.press.begin(), fine.press.end());
+  const double pv = *std::max_element(vres.press.begin(), vres.press.end());
+  const double pc = *std::max_element(coarse.press.begin(), coarse.press.end());
+  std::printf(
+      "dam break peak wall pressure: VRes %.0f Pa, uniform fine %.0f (%+.1f%%), coarse %.0f (%+.1f%%)\n", pv,
+      pf, 100 * (pv - pf) / pf, pc, 100 * (pc - pf) / pf);
+  for (double T : kFrontT) {
+    const double zf = frontAt(fine, T), zv = frontAt(vres, T), zc = frontAt(coarse, T);
+    EXPECT_LE(std::abs(zv - zf), std::abs(zc - zf) + 1e-9) << "front at T = " << T;
+  }
+  EXPECT_LT(std::abs(pv - pf), std::abs(pc - pf));
+  EXPECT_EQ(vres.leaked, 0u);
+  EXPECT_EQ(fine.leaked, 0u);
+  EXPECT_EQ(coarse.leaked, 0u);
+}
