@@ -1,6 +1,9 @@
 // Small generic kernels of the GPU backend: gather by a permutation, order-keeping compaction and
 // appending; the pressure write that kernels which compute a density can fuse in.
 #pragma once
+#include <algorithm>
+#include <vector>
+
 #include "gpu/DeviceArray.h"
 #include "gpu/GpuCheck.cuh"
 #include "physics/Eos.h"
@@ -21,6 +24,22 @@ struct PressureOut {
 
 inline PressureOut pressureOut(const SimParams& p, real* press) {
   return PressureOut{press, p.rho0, p.B, p.gamma, p.pBackground};
+}
+
+/// Up to N small structs (open-boundary zones, interfaces) passed to a kernel by value, in the
+/// kernel parameter space.
+template <class T, int N>
+struct KernelTable {
+  T item[N];
+  int n = 0;
+};
+
+template <int N, class T>
+KernelTable<T, N> kernelTable(const std::vector<T>& items) {
+  KernelTable<T, N> t;
+  std::copy(items.begin(), items.begin() + std::min<std::size_t>(items.size(), N), t.item);
+  t.n = static_cast<int>(std::min<std::size_t>(items.size(), N));
+  return t;
 }
 
 template <class T>

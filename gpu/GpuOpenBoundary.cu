@@ -15,18 +15,7 @@ namespace vrsph::gpu {
 
 namespace {
 
-/// The zones by value (kernel parameter space).
-struct ZoneTable {
-  OpenZone z[kMaxZones];
-  int n = 0;
-};
-
-ZoneTable tableOf(const std::vector<OpenZone>& zones) {
-  ZoneTable t;
-  std::copy(zones.begin(), zones.end(), t.z);
-  t.n = static_cast<int>(zones.size());
-  return t;
-}
+using ZoneTable = KernelTable<OpenZone, kMaxZones>;  // the zones by value
 
 /// Reads fluid (zone 0) only, writes buffers only: vel and rho are read and written in place.
 template <KernelType K>
@@ -34,7 +23,7 @@ __global__ void bufferStateKernel(ZoneTable t, GridView g, SimParams p, int n, r
                                   const std::uint8_t* __restrict__ zone) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n || !isOpenRole(zone[i])) return;
-  openBufferState<K>(t.z[zone[i] - 1], g, rho, vel, zone, p, g.pos[i], vel[i], rho[i]);
+  openBufferState<K>(t.item[zone[i] - 1], g, rho, vel, zone, p, g.pos[i], vel[i], rho[i]);
 }
 
 /// keep[i] = not removed; spawn[i] = a new buffer particle of zone spawnZone[i] appears behind i;
@@ -50,7 +39,7 @@ __global__ void transitionKernel(ZoneTable t, int n, const Real3* __restrict__ p
     return;
   }
   int next = 0;
-  const int ev = zoneTransition(t.z, t.n, zone[i], pos[i], &next);
+  const int ev = zoneTransition(t.item, t.n, zone[i], pos[i], &next);
   const bool born = ev == kZoneToFluid;
   spawn[i] = born;
   spawnZone[i] = born ? zone[i] : 0;
@@ -76,7 +65,7 @@ __global__ void spawnKernel(ZoneTable t, int n, ParticleId firstId, const int* _
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n || !spawn[i]) return;
   const int k = rank[i];
-  b.pos[k] = zoneSpawnPosition(t.z[spawnZone[i] - 1], pos[i]);
+  b.pos[k] = zoneSpawnPosition(t.item[spawnZone[i] - 1], pos[i]);
   b.vel[k] = vel[i];
   b.rho[k] = rho[i];
   b.mk[k] = mk[i];
@@ -93,7 +82,7 @@ void GpuSubdomain::updateBuffers() {
   GridView g = grid_;
   g.cellStart = sort_.cellStart();
   g.pos = pos_.data();
-  const ZoneTable t = tableOf(zones_);
+  const ZoneTable t = kernelTable<kMaxZones>(zones_);
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
     bufferStateKernel<decltype(kernelTag)::value>
         <<<blocksFor(nf), kBlock>>>(t, g, p_, nf, rho_.data(), vel_.data(), zone_.data());
@@ -105,7 +94,7 @@ void GpuSubdomain::applyZoneTransitions(double tEnd) {
   time_ = tEnd;
   const int nf = static_cast<int>(pos_.size());
   if (nf == 0) return;
-  const ZoneTable t = tableOf(zones_);
+  const ZoneTable t = kernelTable<kMaxZones>(zones_);
   keep_.resize(nf);
   dst_.resize(nf);
   spawn_.resize(nf);

@@ -18,18 +18,7 @@ namespace vrsph::gpu {
 
 namespace {
 
-/// The subdomain's interfaces by value (kernel parameter space).
-struct VresTable {
-  VresBox b[kMaxVresInterfaces];
-  int n = 0;
-};
-
-VresTable tableOf(const std::vector<VresBox>& boxes) {
-  VresTable t;
-  std::copy(boxes.begin(), boxes.end(), t.b);
-  t.n = static_cast<int>(boxes.size());
-  return t;
-}
+using VresTable = KernelTable<VresBox, kMaxVresInterfaces>;  // the interfaces by value
 
 /// counts[3 j + e - 1] for event e (VresEvent) at interface j, then the removals in all.
 constexpr int kRemovedAt = 3 * kMaxVresInterfaces;
@@ -42,7 +31,7 @@ __global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* _
   keep[i] = 1;
   const int role = zone[i];
   if (isOpenRole(role)) return;
-  const VresTransition tr = vresTransition(t.b, t.n, role, pos[i], dim);
+  const VresTransition tr = vresTransition(t.item, t.n, role, pos[i], dim);
   zone[i] = static_cast<std::uint8_t>(tr.role);
   if (tr.event == kVresStay) return;
   atomicAdd(&counts[3 * tr.iface + tr.event - 1], 1);
@@ -91,8 +80,9 @@ void GpuSubdomain::applyVresTransitions() {
   keep_.resize(nf);
   dst_.resize(nf);
   vresCounts_.zero();
-  vresTransitionKernel<<<blocksFor(nf), kBlock>>>(tableOf(opt_.interfaces), nf, p_.dim, pos_.data(),
-                                                  zone_.data(), keep_.data(), vresCounts_.data());
+  vresTransitionKernel<<<blocksFor(nf), kBlock>>>(kernelTable<kMaxVresInterfaces>(opt_.interfaces), nf,
+                                                  p_.dim, pos_.data(), zone_.data(), keep_.data(),
+                                                  vresCounts_.data());
   VRSPH_CUDA_LAUNCHED(vresTransitionKernel);
   const std::vector<int> c = vresCounts_.download();
   for (std::size_t j = 0; j < ifaceEvents_.size(); ++j) {
@@ -110,16 +100,8 @@ void GpuSubdomain::sortIfStale() {
 
 CouplingSource GpuSubdomain::couplingSource() {
   sortIfStale();
-  CouplingSource s;
-  s.grid = grid_;
-  s.grid.cellStart = sort_.cellStart();
-  s.grid.pos = pos_.data();
-  s.rho = rho_.data();
-  s.vel = vel_.data();
-  s.role = zone_.empty() ? nullptr : zone_.data();
-  s.params = p_;
-  s.kernel = opt_.kernel;
-  return s;
+  return couplingSourceOf(grid_, sort_.cellStart(), pos_.data(), rho_.data(), vel_.data(),
+                          zone_.empty() ? nullptr : zone_.data(), p_, opt_.kernel);
 }
 
 std::vector<PointSample> GpuSubdomain::sampleFluid(const std::vector<Real3>& points) {

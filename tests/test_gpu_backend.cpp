@@ -36,10 +36,10 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "SimHarness.h"
+#include "TwinCompare.h"
 #include "app/RunCommand.h"
 #include "app/SolverSetup.h"
 #include "core/GridGeometry.h"
@@ -53,12 +53,7 @@ using namespace vrsph;
 
 namespace {
 
-/// Field differences in units of the scales the numerics work at: dp, c0 and rho0.
-struct Divergence {
-  double pos = 0, vel = 0, rho = 0;
-  std::size_t unmatched = 0;
-  double worst() const { return std::max(pos, std::max(vel, rho)); }
-};
+using test::Divergence;
 
 constexpr double kTol = 1e-9;  // on Divergence::worst(); see the file comment
 
@@ -265,21 +260,7 @@ Outcome advance(Solver& s, int steps, Outcome o = {}) {
 }
 
 Divergence compare(const SnapshotData& a, const SnapshotData& b, const SimParams& p) {
-  std::unordered_map<std::uint32_t, std::size_t> at;
-  for (std::size_t i = 0; i < b.size(); ++i) at[b.id[i]] = i;
-  Divergence d;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const auto it = at.find(a.id[i]);
-    if (it == at.end()) {
-      ++d.unmatched;
-      continue;
-    }
-    const std::size_t j = it->second;
-    d.pos = std::max(d.pos, double(norm(a.pos[i] - b.pos[j])) / p.dp);
-    d.vel = std::max(d.vel, double(norm(a.vel[i] - b.vel[j])) / p.c0);
-    d.rho = std::max(d.rho, std::fabs(double(a.rho[i] - b.rho[j])) / p.rho0);
-  }
-  return d;
+  return test::compareSnapshots(a, b, p);
 }
 
 std::string why() {

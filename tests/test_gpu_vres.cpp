@@ -19,10 +19,10 @@
 #include <cstring>
 #include <functional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "SimHarness.h"
+#include "TwinCompare.h"
 #include "app/SolverSetup.h"
 #include "src_mr/VresCoupler.h"
 
@@ -70,30 +70,7 @@ Prepared prepare(const VresCase& spec) {
   return p;
 }
 
-/// Field differences in units of dp, c0 and rho0 of the subdomain.
-struct Divergence {
-  double pos = 0, vel = 0, rho = 0;
-  std::size_t unmatched = 0;
-  double worst() const { return std::max(pos, std::max(vel, rho)); }
-};
-
-Divergence compare(const SnapshotData& a, const SnapshotData& b, const SimParams& p) {
-  std::unordered_map<ParticleId, std::size_t> at;
-  for (std::size_t i = 0; i < b.size(); ++i) at[b.id[i]] = i;
-  Divergence d;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const auto it = at.find(a.id[i]);
-    if (it == at.end() || b.type[it->second] != a.type[i]) {
-      ++d.unmatched;
-      continue;
-    }
-    const std::size_t j = it->second;
-    d.pos = std::max(d.pos, double(norm(a.pos[i] - b.pos[j])) / p.dp);
-    d.vel = std::max(d.vel, double(norm(a.vel[i] - b.vel[j])) / p.c0);
-    d.rho = std::max(d.rho, std::fabs(double(a.rho[i] - b.rho[j])) / p.rho0);
-  }
-  return d;
-}
+using test::Divergence;
 
 std::vector<SnapshotData> advance(Solver& s, int steps) {
   for (int k = 0; k < steps; ++k) s.driver->advance();
@@ -116,7 +93,7 @@ Divergence compareRuns(const Prepared& p, const Solver& a, const std::vector<Sna
   EXPECT_EQ(sa.size(), sb.size());
   for (std::size_t k = 0; k < std::min(sa.size(), sb.size()); ++k) {
     EXPECT_EQ(sa[k].size(), sb[k].size()) << what << ": particles of subdomain " << k;
-    const Divergence d = compare(sa[k], sb[k], p.g.subdomains[k].params);
+    const Divergence d = test::compareSnapshots(sa[k], sb[k], p.g.subdomains[k].params);
     worst.pos = std::max(worst.pos, d.pos), worst.vel = std::max(worst.vel, d.vel);
     worst.rho = std::max(worst.rho, d.rho), worst.unmatched += d.unmatched;
   }

@@ -4,29 +4,19 @@
 #include <cmath>
 #include <cstdio>
 
+#include "PoiseuilleSeries.h"
 #include "SimHarness.h"
 
 using namespace vrsph;
 
 namespace {
 
-double seriesVelocity(double z, double t, double F, double nu, double L) {
-  const double pi = 3.14159265358979323846;
-  double u = F / (2 * nu) * z * (L - z);
-  for (int n = 0; n < 200; ++n) {
-    const double k = 2 * n + 1;
-    u -= 4 * F * L * L / (nu * pi * pi * pi * k * k * k) * std::sin(k * pi * z / L) *
-         std::exp(-k * k * pi * pi * nu * t / (L * L));
-  }
-  return u;
-}
-
 /// L2 error of u_x over the fluid, relative to the L2 norm of the exact profile.
 double l2Error(const SnapshotData& p, double t, double F, double nu, double L) {
   double num = 0, den = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] != 1) continue;
-    const double ue = seriesVelocity(p.pos[i].z, t, F, nu, L);
+    const double ue = test::poiseuilleSeries(p.pos[i].z, t, F, nu, L);
     num += (p.vel[i].x - ue) * (p.vel[i].x - ue);
     den += ue * ue;
   }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "PoiseuilleSeries.h"
 #include "SimHarness.h"
 
 using namespace vrsph;
@@ -18,17 +19,6 @@ constexpr double kF = 1e-4, kNu = 1e-6, kL = 1e-3;
 constexpr real kLength = real(1e-3);                // the channel: twice the example's period
 constexpr double kBoxLo = 0.3e-3, kBoxHi = 0.7e-3;  // the box in x, as given
 constexpr double kEnd = 0.1;  // 55% of the steady centre velocity (docs/results/vres.md: also 0.25)
-
-double seriesVelocity(double z, double t) {
-  const double pi = 3.14159265358979323846;
-  double u = kF / (2 * kNu) * z * (kL - z);
-  for (int n = 0; n < 200; ++n) {
-    const double k = 2 * n + 1;
-    u -= 4 * kF * kL * kL / (kNu * pi * pi * pi * k * k * k) * std::sin(k * pi * z / kL) *
-         std::exp(-k * k * pi * pi * kNu * t / (kL * kL));
-  }
-  return u;
-}
 
 /// mDBC no-slip walls one layer deeper than the example's (the support at 3.4 dp), the channel
 /// lengthened, at dp = example dp / refine.
@@ -72,7 +62,7 @@ double boxError(int refine, bool vres) {
     const SnapshotData p = sd->snapshot(s.time(), 0);
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.type[i] != 1 || p.pos[i].x < kBoxLo || p.pos[i].x > kBoxHi) continue;
-      const double ue = seriesVelocity(p.pos[i].z, s.time());
+      const double ue = test::poiseuilleSeries(p.pos[i].z, s.time(), kF, kNu, kL);
       num += (p.vel[i].x - ue) * (p.vel[i].x - ue), den += ue * ue, ++n;
       if (std::abs(p.pos[i].z - kL / 2) < 1e-4) uc += p.vel[i].x, ucExact += ue;
     }

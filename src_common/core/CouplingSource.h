@@ -19,4 +19,20 @@ struct CouplingSource {
   KernelType kernel = KernelType::Wendland;
 };
 
+/// A backend's view of its fluid arrays (pointers where they live) on its grid geometry.
+inline CouplingSource couplingSourceOf(const GridView& geometry, const int* cellStart, const Real3* pos,
+                                       const real* rho, const Real3* vel, const std::uint8_t* role,
+                                       const SimParams& params, KernelType kernel) {
+  CouplingSource s;
+  s.grid = geometry;
+  s.grid.cellStart = cellStart;
+  s.grid.pos = pos;
+  s.rho = rho;
+  s.vel = vel;
+  s.role = role;
+  s.params = params;
+  s.kernel = kernel;
+  return s;
+}
+
 }  // namespace vrsph

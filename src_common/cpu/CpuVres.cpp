@@ -53,16 +53,8 @@ void CpuSubdomain::sortIfStale() {
 
 CouplingSource CpuSubdomain::couplingSource() {
   sortIfStale();
-  CouplingSource s;
-  s.grid = grid_;
-  s.grid.cellStart = sort_.cellStart().data();
-  s.grid.pos = pos_.data();
-  s.rho = rho_.data();
-  s.vel = vel_.data();
-  s.role = zone_.empty() ? nullptr : zone_.data();
-  s.params = p_;
-  s.kernel = opt_.kernel;
-  return s;
+  return couplingSourceOf(grid_, sort_.cellStart().data(), pos_.data(), rho_.data(), vel_.data(),
+                          zone_.empty() ? nullptr : zone_.data(), p_, opt_.kernel);
 }
 
 std::vector<PointSample> CpuSubdomain::sampleFluid(const std::vector<Real3>& points) {
