@@ -215,3 +215,55 @@ TEST(VresCoupling, UniformFlowCrossesTheInterfacesIn3D) {
   EXPECT_LT(std::abs(m1 - m0) / m0, 1e-3);
   EXPECT_LT(maxDev, 0.05);
 }
+
+// Three levels (a box in a box, dpratio 2 each): the middle subdomain has two interfaces (its own
+// box's and the hole of the inner box), and the uniform flow must cross all four interface sides
+// with the same bookkeeping as with two levels.
+TEST(VresCoupling, UniformFlowCrossesThreeNestedLevels) {
+  test::Sim s = test::makeSim("examples/vres2d/vres_periodic2d.xml", [](CaseDef& c) {
+    c.vres.boxes[0].point = make3(0.2, 0, 0.2);
+    c.vres.boxes[0].size = make3(0.6, 0, 0.6);
+    VresBoxDef inner;
+    inner.dpRatio = 2;
+    inner.point = make3(0.35, 0, 0.35);
+    inner.size = make3(0.3, 0, 0.3);
+    c.vres.boxes[0].children.push_back(inner);
+  });
+  ASSERT_EQ(s.solver.subdomains.size(), 3u);
+  EXPECT_EQ(s.g.subdomains[1].interfaces.size(), 2u);
+  const auto fluidMass = [&] {
+    double m = 0;
+    for (const auto& sd : s.solver.subdomains) {
+      const SnapshotData d = sd->snapshot(s.time(), 0);
+      m += sd->params().massFluid * double(std::count(d.type.begin(), d.type.end(), 1));
+    }
+    return m;
+  };
+  const double m0 = fluidMass();
+  s.runTo(0.2);
+  const double m1 = fluidMass();
+  double maxDev = 0;
+  for (const auto& sd : s.solver.subdomains) {
+    const SnapshotData d = sd->snapshot(s.time(), 0);
+    for (std::size_t i = 0; i < d.size(); ++i)
+      maxDev = std::max(maxDev, double(norm(d.vel[i] - Real3{1, 0, 0})));
+  }
+  const auto& stats = dynamic_cast<const VresCoupler&>(*s.solver.coupler).stats();
+  ASSERT_EQ(stats.size(), 4u);
+  for (const VresCoupler::InterfaceStats& st : stats) {
+    std::printf(
+        "3 levels, subdomain %d interface %d (partner %d): created %llu, removed %llu, to buffer %llu, "
+        "to fluid %llu, mass in %.6g, out %.6g\n",
+        st.subdomain, st.iface, st.partner, static_cast<unsigned long long>(st.created),
+        static_cast<unsigned long long>(st.removed), static_cast<unsigned long long>(st.toBuffer),
+        static_cast<unsigned long long>(st.toFluid), st.massIn, st.massOut);
+    EXPECT_GT(st.created, 0u);
+    const double layer = double(st.created) * s.g.subdomains[st.subdomain].params.dp / s.time();
+    EXPECT_LE(std::abs(double(st.created) - double(st.removed)), 1.05 * layer);
+    EXPECT_NEAR(st.massIn, st.massOut, 1e-9 * st.massIn);
+  }
+  std::printf("3 levels at t=%.3f: fluid mass %.12g (%.12g at t=0), max |v - U| %.3g\n", s.time(), m1, m0,
+              maxDev);
+  EXPECT_LT(std::abs(m1 - m0) / m0, 1e-9);
+  EXPECT_LT(maxDev, 0.05);
+}

@@ -4,6 +4,8 @@ domain: D/dx, upstream and downstream lengths and the lateral period, in diamete
 
     make_case.py --ddx 40 --upstream 16 --downstream 20 --lateral 20 --tmax 100 > cyl40.xml
 
+    make_case.py --ddx 10 --vres=-3:10:3 --vres=-1.5:4:1.5 > cyl_vres.xml   (3 levels, finest D/dx 40)
+
 The defaults (16 D upstream, 20 D downstream, a 20 D lateral period, the pressure outlet) are
 those of cylinder2d_re100.xml. With 8 D upstream and the far-field outlet of the reduced case, St
 was about 1.4% higher at D/dx = 20 and 30 (docs/results/cylinder-re100.md).
@@ -29,6 +31,9 @@ ap.add_argument("--coefh", type=float, default=None, help="h = coefh sqrt(2) dp 
 ap.add_argument("--c0", type=float, default=None, help="speed of sound (default that of cylinder2d_ci.xml)")
 ap.add_argument("--flow-probes", action="store_true",
                 help="two more probe lines: across the inflow at x = -up/2, and beside the cylinder at x = 0")
+ap.add_argument("--vres", action="append", default=[], metavar="X0:X1:ZH",
+                help="a refinement box (dpratio 2) from x = X0 to X1 and z = -ZH to ZH, in D; repeat for nested "
+                     "boxes, outermost first (--ddx is then the root's resolution)")
 a = ap.parse_args()
 
 dp = 1.0 / a.ddx
@@ -79,5 +84,18 @@ if a.flow_probes:
     s = s.replace(wake, wake + f"""
         <line name="inflow" x1="{f(xi)}" y1="0" z1="{f(-half + dp)}" x2="{f(xi)}" y2="0" z2="{f(half - dp)}" points="{int(round(a.lateral * 5))}" />
         <line name="side" x1="0" y1="0" z1="{f(0.75)}" x2="0" y2="0" z2="{f(half - dp)}" points="{int(round((half - 0.75) * 10))}" />""")
+if a.vres:
+    boxes = [tuple(float(v) for v in spec.split(":")) for spec in a.vres]
+    xml, indent = "", "      "
+    for x0, x1, zh in boxes:
+        xml += (f'{indent}<bufferbox>\n{indent}  <dpratio v="2" />\n'
+                f'{indent}  <point x="{f(x0)}" y="0" z="{f(-zh)}" />\n'
+                f'{indent}  <endpoint x="{f(x1)}" y="0" z="{f(zh)}" />\n')
+        indent += "  "
+    for _ in boxes:
+        indent = indent[:-2]
+        xml += f"{indent}</bufferbox>\n"
+    finest = a.ddx * 2 ** len(boxes)
+    s = s.replace("</casedef>", f"<vres comment=\"{len(boxes) + 1} levels, finest D/dx = {finest}\">\n{xml}    </vres>\n  </casedef>", 1)
 assert s.count(f'dp="{f(dp)}"') == 1
 print(s, end="")
