@@ -11,11 +11,10 @@
 // fluid particle gathers from fluid and boundary neighbours (CpuSubdomain::takePairCount), and in
 // the boundary pass each boundary particle gathers from its fluid neighbours (counted here, since
 // the subdomain's count leaves that pass out). Both interaction phases of a step (IP, IC) count.
-#include <CLI/CLI.hpp>
-
 #include <omp.h>
 #include <time.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,6 +35,7 @@
 #include "core/GridGeometry.h"
 #include "cpu/CellSort.h"
 #include "cpu/CpuSubdomain.h"
+#include "src_mr/VresCoupler.h"
 
 namespace vrsph {
 namespace {
@@ -129,7 +129,8 @@ struct Options {
   std::vector<std::string> cases;  // empty: all
   double target = 1.5;             // seconds of timed steps per (case, size, threads)
   bool featureDemo = true;
-  int retries = 0;  // repeats of a measurement whose cpu share is below kMinShare
+  int retries = 0;    // repeats of a measurement whose cpu share is below kMinShare
+  bool vres = false;  // the variable-resolution cost rows instead of the throughput table
 };
 
 /// Below this share of its cores a measurement counts as disturbed by other processes.
@@ -140,15 +141,21 @@ Options parse(int argc, char** argv) {
   CLI::App app{"vrsph-bench: CPU particle-steps/s and pair interactions/s (docs/results/cpu-throughput.md)"};
   app.add_flag("--quick", o.quick, "sizes 1e4 and 1e5 only, 0.4 s per measurement");
   app.add_option("--json", o.json, "also write the rows as JSON to this file");
-  CLI::Option* sizes = app.add_option("--sizes", o.sizes, "particle counts (default 1e4,1e5,1e6)")->delimiter(',');
+  CLI::Option* sizes =
+      app.add_option("--sizes", o.sizes, "particle counts (default 1e4,1e5,1e6)")->delimiter(',');
   app.add_option("--threads", o.threads, "OpenMP thread counts (default 1,2)")->delimiter(',');
   app.add_option("--cases", o.cases, "taylorgreen2d, periodicbox3d, dambreak2d, dambreak3d (default: all)")
       ->delimiter(',')
       ->check(CLI::IsMember(caseNames()));
   CLI::Option* target = app.add_option("--target", o.target, "seconds of timed steps per measurement (1.5)");
-  app.add_option("--retries", o.retries,
-                 "repeat a measurement while the process got less than 90% of its threads' cores (cpu share), "
-                 "keep the fastest");
+  app.add_option(
+      "--retries", o.retries,
+      "repeat a measurement while the process got less than 90% of its threads' cores (cpu share), "
+      "keep the fastest");
+  app.add_flag(
+      "--vres", o.vres,
+      "variable-resolution cost: periodicbox3d with a refined central box against periodicbox3d of the "
+      "same count (default sizes 1e4,1e5; threads: the largest given)");
   bool onlyDemo = false, noDemo = false;
   app.add_flag("--only-feature-demo", onlyDemo, "only the feature-skipping comparison");
   app.add_flag("--no-feature-demo", noDemo, "skip the feature-skipping comparison");
@@ -159,6 +166,7 @@ Options parse(int argc, char** argv) {
   }
   if (onlyDemo) o.cases = {"none"};
   if (noDemo) o.featureDemo = false;
+  if (o.vres && sizes->count() == 0) o.sizes = {1e4, 1e5};
   if (o.quick) {
     if (sizes->count() == 0) o.sizes = {1e4, 1e5};
     if (target->count() == 0) o.target = 0.4;
@@ -308,7 +316,77 @@ nlohmann::json featureDemo(const Options& o) {
       {"runs", out}, {"steps_each", plain.solver.driver->globalSteps()}, {"max_position_difference_dp", rel}};
 }
 
+// ---------------------------------------------------------------------------------------------
+// Variable-resolution cost (--vres): the shares of the VR phase (the coupler: interface sampling,
+// creation, the buffers' interpolation) and of COR (the corrector with the interface transitions)
+// in the driver's own phase clock, on periodicbox3d-vres against periodicbox3d of the same count.
+
+struct VresCost {
+  std::string name;
+  std::size_t particles = 0;
+  std::string perSubdomain;
+  Timing t;
+  double vr = 0, cor = 0;  // seconds in the timed steps
+  std::uint64_t created = 0, removed = 0;
+};
+
+VresCost measureVresCost(const CaseDef& def, int threads, double target) {
+  omp_set_num_threads(threads);
+  VresCost c;
+  c.name = def.name + (def.vres.present ? "-vres" : "");
+  GeneratedCase gen = generateCase(def);
+  Solver s = makeCpuSolver(def, gen);
+  for (const auto& sd : s.subdomains) {
+    c.particles += sd->particleCount();
+    c.perSubdomain += (c.perSubdomain.empty() ? "" : " + ") + std::to_string(sd->particleCount());
+  }
+  s.driver->advance();  // primes and warms the allocations
+  const auto* coupler = dynamic_cast<const VresCoupler*>(s.coupler.get());
+  const auto events = [&](bool created) {
+    std::uint64_t n = 0;
+    if (coupler)
+      for (const VresCoupler::InterfaceStats& st : coupler->stats()) n += created ? st.created : st.removed;
+    return n;
+  };
+  const std::uint64_t c0 = events(true), r0 = events(false);
+  const auto p0 = s.driver->phaseSeconds();
+  c.t = timeSteps(s, threads, target, 3, 100000);
+  const auto p1 = s.driver->phaseSeconds();
+  c.vr = p1[static_cast<int>(Phase::VR)] - p0[static_cast<int>(Phase::VR)];
+  c.cor = p1[static_cast<int>(Phase::COR)] - p0[static_cast<int>(Phase::COR)];
+  c.created = events(true) - c0, c.removed = events(false) - r0;
+  return c;
+}
+
+int runVres(const Options& o) {
+  const int threads = *std::max_element(o.threads.begin(), o.threads.end());
+  std::cout
+      << "# vrsph-bench --vres\n\nperiodicbox3d-vres (Taylor-Green extruded in y, a central box of 0.48 of "
+         "the "
+         "period refined by 2) against periodicbox3d of the same particle count, "
+      << threads << " threads, load average at start " << loadAverage()
+      << ". Shares from the driver's phase clock.\n\n"
+      << "| case | particles (per subdomain) | steps | s/step | particle-steps/s | VR share | COR share "
+         "(incl. transitions) | created, removed per step | cpu share |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+  for (double size : o.sizes) {
+    const VresCost v = measureVresCost(periodicVresCase(size), threads, o.target);
+    const VresCost u = measureVresCost(makeCase(kCases[1], double(v.particles)), threads, o.target);
+    for (const VresCost* c : {&v, &u}) {
+      const double step = c->t.perStep();
+      std::cout << "| " << c->name << " | " << c->particles << " (" << c->perSubdomain << ") | " << c->t.steps
+                << " | " << fmtStep(step) << " | " << fmtSci(double(c->particles) / step) << " | "
+                << fmtFix(100 * c->vr / c->t.seconds, 1) << "% | " << fmtFix(100 * c->cor / c->t.seconds, 1)
+                << "% | " << fmtFix(double(c->created) / c->t.steps, 1) << ", "
+                << fmtFix(double(c->removed) / c->t.steps, 1) << " | "
+                << fmtFix(c->t.cpuSeconds / (threads * c->t.seconds), 2) << " |" << std::endl;
+    }
+  }
+  return 0;
+}
+
 int run(const Options& o) {
+  if (o.vres) return runVres(o);
   const std::string loadStart = loadAverage();
   std::cout << "# vrsph-bench" << (o.quick ? " (quick)" : "") << "\n\n"
             << "OpenMP max threads " << omp_get_max_threads() << ", threads measured";

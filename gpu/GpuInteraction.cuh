@@ -9,6 +9,7 @@
 #include "gpu/GpuExclusion.cuh"
 #include "gpu/GpuInteraction.h"
 #include "physics/BodyForce.h"
+#include "physics/BufferRole.h"
 #include "physics/Eos.h"
 #include "physics/Mdbc.h"
 
@@ -103,7 +104,8 @@ __global__ void zeroBufferKernel(const std::uint8_t* __restrict__ zone, FluidDer
   if (a >= n || zone[a] == 0) return;
   out.ace[a] = Real3{};
   out.drho[a] = 0;
-  if constexpr (kShift) out.gradC[a] = Real3{};
+  if constexpr (kShift)  // an interface's buffer particles are shifted, along the interface (vresShift)
+    if (!isVresRole(zone[a])) out.gradC[a] = Real3{};
 }
 
 template <class F>

@@ -12,6 +12,7 @@
 #include "gpu/GpuKernels.cuh"
 #include "gpu/GpuSubdomain.h"
 #include "physics/Integrator.h"
+#include "physics/VresZone.h"
 
 namespace vrsph::gpu {
 
@@ -95,20 +96,28 @@ __global__ void verletBoundKernel(int n, real dt, bool euler, real rhoMin, real*
 /// With f.counts set, the new state is flagged and wrapped here (the CPU's checks at the end of
 /// the step), so excludeAndWrap need not read it again; with cell set, the cell of the wrapped
 /// position goes there too, so the next sort need not read the positions.
+/// What the corrector needs of the interfaces: the roles and the boxes (vresShift); zone null
+/// without interfaces.
+struct VresShiftArgs {
+  const std::uint8_t* zone = nullptr;
+  KernelTable<VresBox, kMaxVresInterfaces> boxes;
+};
+
 template <bool kShift>
-__global__ void correctKernel(int n, real dt, SimParams p, const StabilityCriteria* __restrict__ crit,
-                              Real3* __restrict__ pos, Real3* __restrict__ vel, real* __restrict__ rho,
-                              const Real3* __restrict__ pos0, const Real3* __restrict__ vel0,
-                              const real* __restrict__ rho0, const Real3* __restrict__ ace,
-                              const real* __restrict__ drho, const Real3* __restrict__ gradC,
-                              const real* __restrict__ divR, FlagOut f, GridView grid,
-                              int* __restrict__ cell) {
+__global__ void correctKernel(int n, real dt, SimParams p, VresShiftArgs vres,
+                              const StabilityCriteria* __restrict__ crit, Real3* __restrict__ pos,
+                              Real3* __restrict__ vel, real* __restrict__ rho, const Real3* __restrict__ pos0,
+                              const Real3* __restrict__ vel0, const real* __restrict__ rho0,
+                              const Real3* __restrict__ ace, const real* __restrict__ drho,
+                              const Real3* __restrict__ gradC, const real* __restrict__ divR, FlagOut f,
+                              GridView grid, int* __restrict__ cell) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   Real3 d;
   if constexpr (kShift) {
     const real D = shiftingCoefficient(p.shiftModel, p.shiftA, p.h, dt, vel[i], p.cfl, crit->velMax, p.c0);
     d = shiftingDisplacement(D, p.shiftCap, p.shiftTFS, gradC[i], divR[i]);
+    if (vres.zone) d = vresShift(vres.boxes.item, vres.zone[i], pos0[i], p.dim, d);
   }
   Real3 x, u;
   real r = rho[i];
@@ -359,13 +368,18 @@ void GpuSubdomain::correct(real dt, double tEnd) {
       f = FlagOut{nullptr, nullptr, counts_.data()};
       keys = sort_.keysFor(nf);
     }
+    VresShiftArgs vres;
+    if (!opt_.interfaces.empty()) {
+      vres.zone = zone_.data();
+      vres.boxes = kernelTable<kMaxVresInterfaces>(opt_.interfaces);
+    }
     if (opt_.shifting) {
       correctKernel<true><<<blocksFor(nf), kBlock>>>(
-          nf, dt, p_, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
+          nf, dt, p_, vres, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
           rho0_.data(), ace_.data(), drho_.data(), gradC_.data(), divR_.data(), f, grid_, keys);
     } else {
       correctKernel<false><<<blocksFor(nf), kBlock>>>(
-          nf, dt, p_, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
+          nf, dt, p_, vres, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
           rho0_.data(), ace_.data(), drho_.data(), nullptr, nullptr, f, grid_, keys);
     }
     VRSPH_CUDA_LAUNCHED(correctKernel);

@@ -6,6 +6,7 @@
 #include "cpu/CpuSubdomain.h"
 #include "cpu/OmpPolicy.h"
 #include "physics/BodyForce.h"
+#include "physics/BufferRole.h"
 #include "physics/Eos.h"
 #include "physics/Mdbc.h"
 
@@ -57,7 +58,9 @@ void CpuSubdomain::interactWith() {
       if (zone_[a] == 0) continue;
       ace_[a] = Real3{};
       drho_[a] = 0;
-      if constexpr (F::shifting) gradC_[a] = Real3{};
+      // An interface's buffer particles are shifted, along the interface (vresShift).
+      if constexpr (F::shifting)
+        if (!isVresRole(zone_[a])) gradC_[a] = Real3{};
     }
   }
   const bool forcePhase = phase_ == (opt_.integrator == Integrator::Symplectic ? Phase::IC : Phase::IP);

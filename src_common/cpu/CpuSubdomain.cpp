@@ -9,6 +9,7 @@
 #include "cpu/OmpPolicy.h"
 #include "physics/Eos.h"
 #include "physics/Integrator.h"
+#include "physics/VresZone.h"
 
 namespace vrsph {
 
@@ -169,6 +170,7 @@ void CpuSubdomain::correct(real dt, double tEnd) {
       const real D =
           shiftingCoefficient(p_.shiftModel, p_.shiftA, p_.h, dt, vel_[i], p_.cfl, crit_.velMax, p_.c0);
       d = shiftingDisplacement(D, p_.shiftCap, p_.shiftTFS, gradC_[i], divR_[i]);
+      if (!opt_.interfaces.empty()) d = vresShift(opt_.interfaces.data(), zone_[i], pos0_[i], p_.dim, d);
     }
     symplecticCorrect(dt, pos0_[i], vel0_[i], rho0_[i], ace_[i], drho_[i], d, pos_[i], vel_[i], rho_[i]);
   }

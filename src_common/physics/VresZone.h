@@ -129,6 +129,13 @@ VRSPH_HD bool vresRefill(const PointSample& s, Real3& vel, real& rho) {
   return true;
 }
 
+/// The shifting displacement d of a particle of role `role` at x (the step's start): a buffer
+/// particle of interface j is shifted along that interface only; any other particle as it is.
+VRSPH_HD Real3 vresShift(const VresBox* b, int role, Real3 x, int dim, Real3 d) {
+  if (!isVresRole(role)) return d;
+  return vresTangential(d, vresNormal(b[role - kVresRole], x, dim));
+}
+
 /// What a step end does to a fluid-array particle against its subdomain's interfaces.
 enum VresEvent : int { kVresStay = 0, kVresToBuffer = 1, kVresToFluid = 2, kVresRemove = 3 };
 
