@@ -155,7 +155,7 @@ Options parse(int argc, char** argv) {
   app.add_flag(
       "--vres", o.vres,
       "variable-resolution cost: periodicbox3d with a refined central box against periodicbox3d of the "
-      "same count (default sizes 1e4,1e5; threads: the largest given)");
+      "same count (default sizes 1e5,1e6; threads: the largest given)");
   bool onlyDemo = false, noDemo = false;
   app.add_flag("--only-feature-demo", onlyDemo, "only the feature-skipping comparison");
   app.add_flag("--no-feature-demo", noDemo, "skip the feature-skipping comparison");
@@ -166,7 +166,7 @@ Options parse(int argc, char** argv) {
   }
   if (onlyDemo) o.cases = {"none"};
   if (noDemo) o.featureDemo = false;
-  if (o.vres && sizes->count() == 0) o.sizes = {1e4, 1e5};
+  if (o.vres && sizes->count() == 0) o.sizes = {1e5, 1e6};
   if (o.quick) {
     if (sizes->count() == 0) o.sizes = {1e4, 1e5};
     if (target->count() == 0) o.target = 0.4;
@@ -326,14 +326,14 @@ struct VresCost {
   std::size_t particles = 0;
   std::string perSubdomain;
   Timing t;
-  double vr = 0, cor = 0;  // seconds in the timed steps
+  double vr = 0, cor = 0, ip = 0;  // seconds in the timed steps
   std::uint64_t created = 0, removed = 0;
 };
 
 VresCost measureVresCost(const CaseDef& def, int threads, double target) {
   omp_set_num_threads(threads);
   VresCost c;
-  c.name = def.name + (def.vres.present ? "-vres" : "");
+  c.name = def.name;
   GeneratedCase gen = generateCase(def);
   Solver s = makeCpuSolver(def, gen);
   for (const auto& sd : s.subdomains) {
@@ -354,6 +354,7 @@ VresCost measureVresCost(const CaseDef& def, int threads, double target) {
   const auto p1 = s.driver->phaseSeconds();
   c.vr = p1[static_cast<int>(Phase::VR)] - p0[static_cast<int>(Phase::VR)];
   c.cor = p1[static_cast<int>(Phase::COR)] - p0[static_cast<int>(Phase::COR)];
+  c.ip = p1[static_cast<int>(Phase::IP)] - p0[static_cast<int>(Phase::IP)];
   c.created = events(true) - c0, c.removed = events(false) - r0;
   return c;
 }
@@ -362,13 +363,14 @@ int runVres(const Options& o) {
   const int threads = *std::max_element(o.threads.begin(), o.threads.end());
   std::cout
       << "# vrsph-bench --vres\n\nperiodicbox3d-vres (Taylor-Green extruded in y, a central box of 0.48 of "
-         "the "
-         "period refined by 2) against periodicbox3d of the same particle count, "
+         "the period refined by 2) against periodicbox3d of the same particle count, "
       << threads << " threads, load average at start " << loadAverage()
-      << ". Shares from the driver's phase clock.\n\n"
-      << "| case | particles (per subdomain) | steps | s/step | particle-steps/s | VR share | COR share "
+      << ". Shares from the driver's phase clock. The cell sort a coupler needs at the step's end is in VR; "
+         "the IP that follows then skips it, so compare VR + IP with the uniform run's IP.\n\n"
+      << "| case | particles (per subdomain) | steps | s/step | particle-steps/s | VR share | IP share | COR "
+         "share "
          "(incl. transitions) | created, removed per step | cpu share |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (double size : o.sizes) {
     const VresCost v = measureVresCost(periodicVresCase(size), threads, o.target);
     const VresCost u = measureVresCost(makeCase(kCases[1], double(v.particles)), threads, o.target);
@@ -376,8 +378,9 @@ int runVres(const Options& o) {
       const double step = c->t.perStep();
       std::cout << "| " << c->name << " | " << c->particles << " (" << c->perSubdomain << ") | " << c->t.steps
                 << " | " << fmtStep(step) << " | " << fmtSci(double(c->particles) / step) << " | "
-                << fmtFix(100 * c->vr / c->t.seconds, 1) << "% | " << fmtFix(100 * c->cor / c->t.seconds, 1)
-                << "% | " << fmtFix(double(c->created) / c->t.steps, 1) << ", "
+                << fmtFix(100 * c->vr / c->t.seconds, 1) << "% | " << fmtFix(100 * c->ip / c->t.seconds, 1)
+                << "% | " << fmtFix(100 * c->cor / c->t.seconds, 1) << "% | "
+                << fmtFix(double(c->created) / c->t.steps, 1) << ", "
                 << fmtFix(double(c->removed) / c->t.steps, 1) << " | "
                 << fmtFix(c->t.cpuSeconds / (threads * c->t.seconds), 2) << " |" << std::endl;
     }

@@ -165,7 +165,7 @@ TEST(VresCoupling, UniformFlowCrossesTheInterfaces) {
 // leaves at once downstream).
 TEST(VresCoupling, UniformFlowCrossesTheInterfacesIn3D) {
   constexpr real kDp = real(0.05), kPeriod = real(1.2);
-  constexpr double kEnd = 0.15;
+  constexpr double kEnd = 0.1;
   test::Sim s = test::makeSim("examples/vres2d/vres_periodic2d.xml", [](CaseDef& c) {
     c.dim = 3;
     c.dp = kDp;

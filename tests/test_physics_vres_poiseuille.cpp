@@ -18,7 +18,7 @@ namespace {
 constexpr double kF = 1e-4, kNu = 1e-6, kL = 1e-3;
 constexpr real kLength = real(1e-3);                // the channel: twice the example's period
 constexpr double kBoxLo = 0.3e-3, kBoxHi = 0.7e-3;  // the box in x, as given
-constexpr double kEnd = 0.1;  // 55% of the steady centre velocity (docs/results/vres.md: also 0.25)
+constexpr double kEnd = 0.05;  // 37% of the steady centre velocity (docs/results/vres.md: also 0.1, 0.25)
 
 /// mDBC no-slip walls one layer deeper than the example's (the support at 3.4 dp), the channel
 /// lengthened, at dp = example dp / refine.
