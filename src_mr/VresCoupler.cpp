@@ -8,6 +8,10 @@
 
 namespace vrsph {
 
+namespace {
+constexpr std::size_t kCounters = 12;  // per interface in the saved state: 4 counts, 2 masses, 2 momenta
+}  // namespace
+
 VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g)
     : sd_(std::move(subdomains)), lastTime_(sd_.size(), 0.0) {
   for (std::size_t s = 0; s < g.subdomains.size(); ++s) {
@@ -27,7 +31,9 @@ VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase
                                  g.root().params.periodic);
       for (const InterfacePoint& p : f.points) f.pos.push_back(p.pos);
       f.mass.assign(f.points.size(), 0);
-      stats_.push_back(InterfaceStats{f.sd, f.j, f.partner});
+      InterfaceStats st;
+      st.subdomain = f.sd, st.iface = f.j, st.partner = f.partner;
+      stats_.push_back(st);
       ifaces_.push_back(std::move(f));
     }
   }
@@ -70,6 +76,7 @@ void VresCoupler::couple(const CouplingEvent& e) {
       const real dm =
           interfaceMassFlux(s.value[0], s.vel(), Real3{}, p.normal, p.area, static_cast<real>(dt));
       (dm > 0 ? stats_[k].massIn : stats_[k].massOut) += std::abs(double(dm));
+      (dm > 0 ? stats_[k].momentumIn : stats_[k].momentumOut) += std::abs(dm) * s.vel();
       f.mass[q] += dm;
       if (interfaceSpawn(f.mass[q], f.particleMass))
         born.push_back(interfaceSpawnPosition(p.pos, p.normal, f.dp));
@@ -88,15 +95,18 @@ std::vector<double> VresCoupler::saveState() const {
     const InterfaceStats& st = stats_[k];
     s.insert(s.end(), {double(st.created), double(st.removed), double(st.toBuffer), double(st.toFluid),
                        st.massIn, st.massOut});
+    for (const Real3& m : {st.momentumIn, st.momentumOut}) s.insert(s.end(), {m.x, m.y, m.z});
     s.insert(s.end(), ifaces_[k].mass.begin(), ifaces_[k].mass.end());
   }
   return s;
 }
 
 void VresCoupler::loadState(const std::vector<double>& s) {
-  std::size_t need = sd_.size();
-  for (const Interface& f : ifaces_) need += 6 + f.mass.size();
-  if (s.size() != need)
+  // Checkpoints written before the momentum fluxes were kept have 6 counters per interface.
+  std::size_t need = sd_.size(), needOld = sd_.size();
+  for (const Interface& f : ifaces_) need += kCounters + f.mass.size(), needOld += 6 + f.mass.size();
+  const bool withMomentum = s.size() == need;
+  if (!withMomentum && s.size() != needOld)
     throw std::runtime_error("checkpoint: the variable-resolution interfaces do not match the case (" +
                              std::to_string(s.size()) + " values, " + std::to_string(need) + " expected)");
   std::size_t at = 0;
@@ -107,6 +117,11 @@ void VresCoupler::loadState(const std::vector<double>& s) {
     st.toBuffer = static_cast<std::uint64_t>(s[at + 2]), st.toFluid = static_cast<std::uint64_t>(s[at + 3]);
     st.massIn = s[at + 4], st.massOut = s[at + 5];
     at += 6;
+    if (withMomentum) {
+      st.momentumIn = Real3{s[at], s[at + 1], s[at + 2]};
+      st.momentumOut = Real3{s[at + 3], s[at + 4], s[at + 5]};
+      at += 6;
+    }
     for (real& m : ifaces_[k].mass) m = static_cast<real>(s[at++]);
   }
 }

@@ -25,6 +25,7 @@ class VresCoupler : public Coupler {
     std::uint64_t removed = 0;  // past the far edge, or left the partner's fluid (Shepard)
     std::uint64_t toBuffer = 0, toFluid = 0;
     double massIn = 0, massOut = 0;  // mass that flowed into / out of the buffer through its far edge
+    Real3 momentumIn, momentumOut;   // the momentum it carried: sum of |dm| times the partner's velocity
   };
 
   VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g);

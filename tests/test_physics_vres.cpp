@@ -152,6 +152,10 @@ TEST(VresCoupling, UniformFlowCrossesTheInterfaces) {
     EXPECT_EQ(st.created, st.removed);  // steady: each buffer passes on what it takes in
     EXPECT_EQ(st.toBuffer, st.toFluid);
     EXPECT_NEAR(st.massIn, st.massOut, 1e-9 * st.massIn);
+    // The momentum carried through the far edge: the mass times U, in and out alike.
+    EXPECT_NEAR(st.momentumIn.x, st.massIn * 1.0, 1e-9 * st.massIn);
+    EXPECT_NEAR(st.momentumOut.x, st.massOut * 1.0, 1e-9 * st.massOut);
+    EXPECT_NEAR(st.momentumIn.z, 0.0, 1e-9 * st.massIn);
   }
   EXPECT_LT(std::abs(s1.mass - s0.mass) / s0.mass, 1e-12);
   EXPECT_LE(std::abs(double(s1.boxFluid) - double(s0.boxFluid)), 41.0);  // one column of the box

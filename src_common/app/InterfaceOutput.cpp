@@ -11,12 +11,14 @@ InterfaceOutput::InterfaceOutput(const std::string& outDir, const VresCoupler* c
 void InterfaceOutput::write(double t) {
   if (!csv_) return;
   std::string rows;
-  char line[320];
+  char line[512];
   for (const VresCoupler::InterfaceStats& s : coupler_->stats()) {
-    std::snprintf(line, sizeof line, "%.15g,%d,%d,%d,%llu,%llu,%llu,%llu,%.9g,%.9g\n", t, s.subdomain,
-                  s.iface, s.partner, static_cast<unsigned long long>(s.created),
+    std::snprintf(line, sizeof line,
+                  "%.15g,%d,%d,%d,%llu,%llu,%llu,%llu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", t,
+                  s.subdomain, s.iface, s.partner, static_cast<unsigned long long>(s.created),
                   static_cast<unsigned long long>(s.removed), static_cast<unsigned long long>(s.toBuffer),
-                  static_cast<unsigned long long>(s.toFluid), s.massIn, s.massOut);
+                  static_cast<unsigned long long>(s.toFluid), s.massIn, s.massOut, s.momentumIn.x,
+                  s.momentumIn.y, s.momentumIn.z, s.momentumOut.x, s.momentumOut.y, s.momentumOut.z);
     rows += line;
   }
   csv_->append(rows);
@@ -42,7 +44,9 @@ nlohmann::json InterfaceOutput::summary() const {
                     {"to_buffer", s.toBuffer},
                     {"to_fluid", s.toFluid},
                     {"mass_in", s.massIn},
-                    {"mass_out", s.massOut}});
+                    {"mass_out", s.massOut},
+                    {"momentum_in", {s.momentumIn.x, s.momentumIn.y, s.momentumIn.z}},
+                    {"momentum_out", {s.momentumOut.x, s.momentumOut.y, s.momentumOut.z}}});
   return list;
 }
 
