@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -38,9 +39,11 @@ DamBreak run(const char* label, bool vres, int refine) {
     c.dp /= refine;
   });
   DamBreak d;
-  double next = 0;
+  double next = 0, sampling = 0;  // seconds spent sampling, left out of the solver's wall time
+  const auto t0 = std::chrono::steady_clock::now();
   s.runTo(kEnd, [&](test::Sim& sim) {
     if (sim.time() < next) return;
+    const auto c0 = std::chrono::steady_clock::now();
     next += 1e-3;
     double front = 0, press = 0;
     int n = 0;
@@ -58,7 +61,13 @@ DamBreak run(const char* label, bool vres, int refine) {
     d.t.push_back(sim.time());
     d.front.push_back(front);
     d.press.push_back(n > 0 ? press / n : 0);
+    sampling += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
   });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - sampling;
+  std::size_t particles = 0;
+  for (const auto& sd : s.solver.subdomains) particles += sd->particleCount();
+  std::printf("dam break %s cost: %zu particles at the end, %lld steps, %.1f s solver wall time\n", label,
+              particles, static_cast<long long>(s.solver.driver->globalSteps()), wall);
   const auto peak = std::max_element(d.press.begin(), d.press.end());
   std::printf("dam break %s: %zu samples, peak wall pressure %.0f Pa at t = %.3f s, leaked %zu\n", label,
               d.t.size(), *peak, d.t[peak - d.press.begin()], d.leaked);

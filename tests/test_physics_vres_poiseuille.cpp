@@ -5,6 +5,7 @@
 // run's there, and below the uniform coarse run's.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -55,7 +56,13 @@ double boxError(int refine, bool vres) {
     c.vres.boxes.push_back(b);
   });
   EXPECT_TRUE(s.g.warnings.empty()) << s.g.warnings.front();
+  const auto t0 = std::chrono::steady_clock::now();
   s.runTo(kEnd);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t particles = 0;
+  for (const auto& sd : s.solver.subdomains) particles += sd->particleCount();
+  std::printf("poiseuille %s dp/%d cost: %zu particles, %lld steps, %.1f s wall\n", vres ? "VRes" : "uniform",
+              refine, particles, static_cast<long long>(s.solver.driver->globalSteps()), wall);
   double num = 0, den = 0, uc = 0, ucExact = 0;  // and the mean u_x / exact within 0.1 mm of the centre
   std::size_t n = 0;
   for (const auto& sd : s.solver.subdomains) {

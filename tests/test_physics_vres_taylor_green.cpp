@@ -4,6 +4,7 @@
 // the uniform coarse run's (docs/results/vres.md).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -59,8 +60,11 @@ BoxErrors boxErrors(int nx, bool refined, double tEnd) {
     c.vres.boxes.push_back(b);
   });
   std::vector<double> t{0}, logA{std::log(boxAmplitude(s))};
+  double wall = 0;  // the solver's, sampling left out
   for (int k = 1; k * 0.05 <= tEnd + 1e-9; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
     s.runTo(k * 0.05);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     t.push_back(s.time());
     logA.push_back(std::log(boxAmplitude(s)));
   }
@@ -89,6 +93,11 @@ BoxErrors boxErrors(int nx, bool refined, double tEnd) {
       "Taylor-Green nx %d%s at t=%.3f: %zu particles in the box, L1 error %.4g, decay rate %.5f (exact %.5f, "
       "error %.3g)\n",
       nx, refined ? " with the refined box" : "", s.time(), n, e.l1, rate, exact, e.decayError);
+  std::size_t particles = 0;
+  for (const auto& sd : s.solver.subdomains) particles += sd->particleCount();
+  std::printf("Taylor-Green nx %d%s cost: %zu particles, %lld steps, %.1f s wall\n", nx,
+              refined ? " with the refined box" : "", particles,
+              static_cast<long long>(s.solver.driver->globalSteps()), wall);
   return e;
 }
 
