@@ -127,17 +127,21 @@ void GpuSubdomain::applyZoneTransitions(double tEnd) {
     removed_ += static_cast<std::uint64_t>(nRemove);
   }
   if (nSpawn > 0) {
-    append(pos_, bornPos_);
-    append(vel_, bornVel_);
-    append(rho_, bornRho_);
-    append(mk_, bornMk_);
-    append(id_, bornId_);
-    append(zone_, bornZone_);
-    if (opt_.integrator == Integrator::Verlet) {
-      append(velM1_, bornVel_);
-      append(rhoM1_, bornRho_);
-    }
+    appendBorn();
     created_ += static_cast<std::uint64_t>(nSpawn);
+  }
+}
+
+void GpuSubdomain::appendBorn() {
+  append(pos_, bornPos_);
+  append(vel_, bornVel_);
+  append(rho_, bornRho_);
+  append(mk_, bornMk_);
+  append(id_, bornId_);
+  append(zone_, bornZone_);
+  if (opt_.integrator == Integrator::Verlet) {  // the new particles' previous state is their state
+    append(velM1_, bornVel_);
+    append(rhoM1_, bornRho_);
   }
 }
 

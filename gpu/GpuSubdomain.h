@@ -94,6 +94,7 @@ class GpuSubdomain : public Subdomain {
   void applyVresTransitions();
   void sortIfStale();
   void compactFluid(int nf, int kept);  // keeps the fluid particles with keep_[i] != 0, in order
+  void appendBorn();                    // appends the particles staged in born*_ to the fluid arrays
   void exclusiveSum(const int* in, int* out, int n);  // CUB, in temp_
   InteractionView view() const;
 

@@ -130,16 +130,7 @@ void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   bornMk_.upload(std::vector<std::int32_t>(n, vresMk_));
   bornId_.upload(id);
   bornZone_.upload(std::vector<std::uint8_t>(n, static_cast<std::uint8_t>(kVresRole + iface)));
-  append(pos_, bornPos_);
-  append(vel_, bornVel_);
-  append(rho_, bornRho_);
-  append(mk_, bornMk_);
-  append(id_, bornId_);
-  append(zone_, bornZone_);
-  if (opt_.integrator == Integrator::Verlet) {
-    append(velM1_, bornVel_);
-    append(rhoM1_, bornRho_);
-  }
+  appendBorn();
   sortStale_ = true;
   keysReady_ = false;
 }

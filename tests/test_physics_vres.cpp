@@ -73,6 +73,26 @@ FluidState runTank(double t, bool vres, const std::function<void(CaseDef&)>& adj
   return f;
 }
 
+/// Fluid mass (role 0 particles) over all subdomains.
+double fluidMass(test::Sim& s) {
+  double m = 0;
+  for (const auto& sd : s.solver.subdomains) {
+    const SnapshotData d = sd->snapshot(s.time(), 0);
+    m += sd->params().massFluid * double(std::count(d.type.begin(), d.type.end(), 1));
+  }
+  return m;
+}
+
+/// Largest |v - (1, 0, 0)| over every particle of every subdomain (uniform flow U = 1 along x).
+double maxDeviationFromU(test::Sim& s) {
+  double m = 0;
+  for (const auto& sd : s.solver.subdomains) {
+    const SnapshotData d = sd->snapshot(s.time(), 0);
+    for (std::size_t i = 0; i < d.size(); ++i) m = std::max(m, double(norm(d.vel[i] - Real3{1, 0, 0})));
+  }
+  return m;
+}
+
 }  // namespace
 
 TEST(VresCoupling, StillTankStaysStill) {
@@ -182,23 +202,10 @@ TEST(VresCoupling, UniformFlowCrossesTheInterfacesIn3D) {
     c.vres.boxes[0].size = make3(0.6, 0.6, 0.6);
   });
   ASSERT_EQ(s.solver.subdomains.size(), 2u);
-  const auto fluidMass = [&] {
-    double m = 0;
-    for (const auto& sd : s.solver.subdomains) {
-      const SnapshotData d = sd->snapshot(s.time(), 0);
-      m += sd->params().massFluid * double(std::count(d.type.begin(), d.type.end(), 1));
-    }
-    return m;
-  };
-  const double m0 = fluidMass();
+  const double m0 = fluidMass(s);
   s.runTo(kEnd);
-  const double m1 = fluidMass();
-  double maxDev = 0;
-  for (const auto& sd : s.solver.subdomains) {
-    const SnapshotData d = sd->snapshot(s.time(), 0);
-    for (std::size_t i = 0; i < d.size(); ++i)
-      maxDev = std::max(maxDev, double(norm(d.vel[i] - Real3{1, 0, 0})));
-  }
+  const double m1 = fluidMass(s);
+  const double maxDev = maxDeviationFromU(s);
   const auto& stats = dynamic_cast<const VresCoupler&>(*s.solver.coupler).stats();
   for (const VresCoupler::InterfaceStats& st : stats)
     std::printf(
@@ -235,23 +242,10 @@ TEST(VresCoupling, UniformFlowCrossesThreeNestedLevels) {
   });
   ASSERT_EQ(s.solver.subdomains.size(), 3u);
   EXPECT_EQ(s.g.subdomains[1].interfaces.size(), 2u);
-  const auto fluidMass = [&] {
-    double m = 0;
-    for (const auto& sd : s.solver.subdomains) {
-      const SnapshotData d = sd->snapshot(s.time(), 0);
-      m += sd->params().massFluid * double(std::count(d.type.begin(), d.type.end(), 1));
-    }
-    return m;
-  };
-  const double m0 = fluidMass();
+  const double m0 = fluidMass(s);
   s.runTo(0.2);
-  const double m1 = fluidMass();
-  double maxDev = 0;
-  for (const auto& sd : s.solver.subdomains) {
-    const SnapshotData d = sd->snapshot(s.time(), 0);
-    for (std::size_t i = 0; i < d.size(); ++i)
-      maxDev = std::max(maxDev, double(norm(d.vel[i] - Real3{1, 0, 0})));
-  }
+  const double m1 = fluidMass(s);
+  const double maxDev = maxDeviationFromU(s);
   const auto& stats = dynamic_cast<const VresCoupler&>(*s.solver.coupler).stats();
   ASSERT_EQ(stats.size(), 4u);
   for (const VresCoupler::InterfaceStats& st : stats) {
