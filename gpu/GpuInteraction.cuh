@@ -47,7 +47,8 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   // Read before the pair loop: the flag kept across it costs no spills, a read after it does (and
   // so would __restrict__ on zone, which lets the compiler sink the read).
-  const bool buffer = a < n && zone && zone[a] != 0;
+  const int role = a < n && zone ? zone[a] : 0;
+  const bool buffer = role != 0;
   StabilityCriteria c;
   if (a < n) {
     if constexpr (kFused) {
@@ -65,7 +66,7 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
       cor.vel0[a] = u;
       cor.rho0[a] = r;
     } else {
-      interactFluidParticle<F>(a, v, out);
+      interactParticle<F>(a, role, v, out);
       // A buffer particle's acceleration is zeroed afterwards (zeroBufferKernel): 0 enters the max.
       c.aceMax = norm(out.ace[a]);
       if (buffer) c.aceMax = 0;

@@ -51,7 +51,7 @@ void CpuSubdomain::interactWith() {
     }
   }
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinHeavy)
-  for (int a = 0; a < nf; ++a) interactFluidParticle<F>(a, v, out);
+  for (int a = 0; a < nf; ++a) interactParticle<F>(a, zone_.empty() ? 0 : zone_[a], v, out);
   if (!zone_.empty()) {  // buffer particles move with their imposed or extrapolated velocity only
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
     for (int a = 0; a < nf; ++a) {

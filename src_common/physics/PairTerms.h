@@ -49,6 +49,27 @@ VRSPH_HD real hydrostaticDensityJump(const SimParams& p, Real3 rab) {
   return s * x;
 }
 
+/// The shifting sums of a pair (concentration gradient, divergence of position): volB = m_b / rho_b,
+/// fac the kernel's gradient factor at r.
+template <class F, bool kBound>
+VRSPH_HD void shiftPair(const SimParams& p, real r, Real3 rab, real r2, real volB, real fac, FluidSums& s) {
+  real weight = kBound ? p.shiftBoundFactor : real(1);
+  if (p.shiftR > 0) {  // PST: pairs closer than dp repel harder (anti-clumping); uniform per launch
+    const real x = Kernel<F::kernel>::w(r * p.invH, p.kernelNorm) / p.shiftW0;
+    weight *= 1 + p.shiftR * x * x * x * x;
+  }
+  s.gradC += (weight * volB * fac) * rab;
+  s.divR -= volB * fac * r2;
+}
+
+/// The shifting sums alone, of a particle whose rates are not integrated (a variable-resolution
+/// buffer particle: shifting is all it takes from the interaction).
+template <class F, bool kBound>
+VRSPH_HD void shiftOnlyPair(const SimParams& p, Real3 rab, real r2, real massB, real rhoB, FluidSums& s) {
+  const real r = std::sqrt(r2);
+  shiftPair<F, kBound>(p, r, rab, r2, massB / rhoB, Kernel<F::kernel>::gradFactor(r * p.invH, p.gradNorm), s);
+}
+
 /// a fluid, b fluid (kBound false) or a boundary particle (kBound true).
 template <class F, bool kBound>
 VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& a, const PairSide& b,
@@ -77,7 +98,8 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
     if (vrVisc < 0) acc += b.mass * viscFactor * p.alpha * p.c0 * (2 * p.h * vrVisc * invE) * fac;
   }
   s.ace += acc * rab;
-  if constexpr (F::visco == ViscoType::Laminar) {  // Morris: 4 nu m_b r.grad W / ((rho_a + rho_b)(r^2 + eta^2))
+  if constexpr (F::visco ==
+                ViscoType::Laminar) {  // Morris: 4 nu m_b r.grad W / ((rho_a + rho_b)(r^2 + eta^2))
     const real lam = b.mass * viscFactor * 4 * p.nu * fac * r2 * invE;
     s.ace += lam * vabVisc;
   }
@@ -93,15 +115,7 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
   }
   s.drho += drho;
 
-  if constexpr (F::shifting) {
-    real weight = kBound ? p.shiftBoundFactor : real(1);
-    if (p.shiftR > 0) {  // PST: pairs closer than dp repel harder (anti-clumping); uniform per launch
-      const real x = Kernel<F::kernel>::w(r * p.invH, p.kernelNorm) / p.shiftW0;
-      weight *= 1 + p.shiftR * x * x * x * x;
-    }
-    s.gradC += (weight * volB * fac) * rab;
-    s.divR -= volB * fac * r2;
-  }
+  if constexpr (F::shifting) shiftPair<F, kBound>(p, r, rab, r2, volB, fac, s);
 }
 
 /// Continuity of a boundary particle a (DBC) from a fluid neighbour b.

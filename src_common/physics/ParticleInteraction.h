@@ -1,6 +1,7 @@
 // Per-particle interaction: the gather over one particle's neighbours, written once and run by
 // the CPU solver (an OpenMP loop) and the GPU solver (one thread per particle) alike.
 #pragma once
+#include "physics/BufferRole.h"
 #include "physics/GridView.h"
 #include "physics/PairTerms.h"
 
@@ -62,6 +63,44 @@ VRSPH_HD void interactFluidParticle(int a, const InteractionView& v, const Fluid
     out.gradC[a] = s.gradC;
     out.divR[a] = s.divR;
   }
+}
+
+/// A variable-resolution buffer particle (its margin included): its velocity and density come from
+/// its partner and its rates are not integrated, so of the interaction it takes only the shifting
+/// sums (when shifting is on), which move it along the interface (vresShift); its rates are zero
+/// and it adds nothing to the time-step criteria. Skipping the rest is most of what the buffers
+/// would otherwise cost the interaction (docs/design.md, variable resolution: cost).
+template <class F>
+VRSPH_HD void interactVresBufferParticle(int a, const InteractionView& v, const FluidDerivatives& out) {
+  out.ace[a] = Real3{};
+  out.drho[a] = 0;
+  out.viscDt[a] = 0;
+  if constexpr (F::shifting) {
+    const SimParams& p = v.params;
+    const Real3 pa = v.fluidGrid.pos[a];
+    FluidSums s;
+    forEachNeighbour(v.fluidGrid, pa, [&](int b, Real3 rab, real r2) {
+      if (r2 > real(0)) shiftOnlyPair<F, false>(p, rab, r2, p.massFluid, v.fluid.rho[b], s);
+    });
+    if (v.bound.count > 0) {
+      forEachNeighbour(v.boundGrid, pa, [&](int b, Real3 rab, real r2) {
+        if (r2 > real(0)) shiftOnlyPair<F, true>(p, rab, r2, p.massBound, v.bound.rho[b], s);
+      });
+    }
+    out.gradC[a] = s.gradC;
+    out.divR[a] = s.divR;
+  }
+}
+
+/// The fluid-array particle a of role `role` (physics/BufferRole.h): the full interaction, or a
+/// variable-resolution buffer particle's part of it. An open-boundary buffer particle takes the
+/// full one (its rates are zeroed afterwards; its viscous criterion counts, as it always has).
+template <class F>
+VRSPH_HD void interactParticle(int a, int role, const InteractionView& v, const FluidDerivatives& out) {
+  if (isVresRole(role))
+    interactVresBufferParticle<F>(a, v, out);
+  else
+    interactFluidParticle<F>(a, v, out);
 }
 
 /// Density rate of a boundary particle (DBC) from its fluid neighbours, and with wall no-slip on,
