@@ -50,15 +50,17 @@ __global__ void sampleKernel(CouplingSource s, int n, const Real3* __restrict__ 
 
 /// Refills the buffer particles of one role from the partner; keep[i] = 0 for those to remove.
 template <KernelType K>
-__global__ void fillKernel(CouplingSource s, int n, std::uint8_t role, const Real3* __restrict__ pos,
-                           Real3* __restrict__ vel, real* __restrict__ rho,
+__global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargin,
+                           const Real3* __restrict__ pos, Real3* __restrict__ vel, real* __restrict__ rho,
                            const std::uint8_t* __restrict__ zone, int* __restrict__ keep,
                            int* __restrict__ removed) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   keep[i] = 1;
-  if (zone[i] != role) return;
-  const PointSample p = samplePoint<K>(s.grid, s.rho, s.vel, s.params, pos[i], s.role);
+  const int role = zone[i];
+  if (!isVresRole(role) || vresInterfaceOf(role) != iface) return;
+  const PointSample p =
+      vresBufferSample<K>(role, shepardMargin, pos[i], s.grid, s.rho, s.vel, s.params, s.role);
   if (!vresRefill(p, vel[i], rho[i])) {
     keep[i] = 0;
     atomicAdd(removed, 1);
@@ -129,7 +131,7 @@ void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   bornRho_.upload(std::vector<real>(n, p_.rho0));
   bornMk_.upload(std::vector<std::int32_t>(n, vresMk_));
   bornId_.upload(id);
-  bornZone_.upload(std::vector<std::uint8_t>(n, static_cast<std::uint8_t>(kVresRole + iface)));
+  bornZone_.upload(std::vector<std::uint8_t>(n, static_cast<std::uint8_t>(kVresMarginRole + iface)));
   appendBorn();
   sortStale_ = true;
   keysReady_ = false;
@@ -142,10 +144,11 @@ std::uint64_t GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface)
   dst_.resize(nf);
   vresCounts_.zero();
   int* removed = vresCounts_.data() + kRemovedAt;
-  const std::uint8_t role = static_cast<std::uint8_t>(kVresRole + iface);
+  const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
   dispatchKernel(partner.kernel, [&](auto kernelTag) {
-    fillKernel<decltype(kernelTag)::value><<<blocksFor(nf), kBlock>>>(
-        partner, nf, role, pos_.data(), vel_.data(), rho_.data(), zone_.data(), keep_.data(), removed);
+    fillKernel<decltype(kernelTag)::value><<<blocksFor(nf), kBlock>>>(partner, nf, iface, shepardMargin,
+                                                                      pos_.data(), vel_.data(), rho_.data(),
+                                                                      zone_.data(), keep_.data(), removed);
   });
   VRSPH_CUDA_LAUNCHED(fillKernel);
   int nOut = 0;

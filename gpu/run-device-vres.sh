@@ -11,7 +11,18 @@
 # STAGE=all (the default) runs the three. Logs under $OUT; a line per program with its result.
 mkdir -p /tmp/deps; for f in .gpu-deps/*.deb; do dpkg -x "$f" /tmp/deps; done
 export CMAKE_PREFIX_PATH=/tmp/deps/usr LD_LIBRARY_PATH=/tmp/deps/usr/lib/x86_64-linux-gnu
-B=.device-bin
+# B=build-device BUILD_THERE=1: build the programs there instead (16 cores, about 2 minutes of
+# device time, from the working tree that travelled), for when no current pack exists.
+B=${B:-.device-bin}
+if [ "${BUILD_THERE:-0}" = 1 ]; then
+  cmake -S . -B $B -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_WITH_VTK=OFF -DVRSPH_BUILD_BENCH=ON \
+    -DCMAKE_CUDA_ARCHITECTURES=90 >$OUT/configure.log 2>&1 || { tail -20 $OUT/configure.log; exit 1; }
+  t0=$(date +%s)
+  cmake --build $B -j16 --target vrsph vrsph-post vrsph-bench-gpu test_gpu_backend test_gpu_vres test_physics_vres \
+    test_physics_vres_taylor_green test_physics_restart test_physics_vres_acoustic >$OUT/build.log 2>&1 ||
+    { grep -E "error" -A3 $OUT/build.log | head -40; exit 1; }
+  echo "build there: $(( $(date +%s) - t0 )) s"
+fi
 [ -d $B ] || { mkdir -p $B && tar -xJf $B.tar.xz -C $B; }
 export LD_LIBRARY_PATH=$LD_LIBRARY_PATH:$(realpath $B/lib) VRSPH_SOURCE_DIR=$PWD
 nvidia-smi --query-gpu=name --format=csv,noheader

@@ -19,6 +19,7 @@ InteractionView CpuSubdomain::view() const {
   v.fluidGrid.cellStart = sort_.cellStart().data();
   v.fluidGrid.pos = pos_.data();
   v.fluid = ParticleFields{vel_.data(), rho_.data(), press_.data(), static_cast<int>(pos_.size())};
+  if (!zone_.empty()) v.fluid.role = zone_.data();
   v.boundGrid = grid_;
   v.boundGrid.cellStart = bCellStart_.data();
   v.boundGrid.pos = bPos_.data();

@@ -78,7 +78,7 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
     rho_.push_back(p_.rho0);
     mk_.push_back(vresMk_);
     id_.push_back(first + k);
-    zone_.push_back(static_cast<std::uint8_t>(kVresRole + iface));
+    zone_.push_back(static_cast<std::uint8_t>(kVresMarginRole + iface));  // born at the margin's far edge
     if (opt_.integrator == Integrator::Verlet) velM1_.push_back(Real3{}), rhoM1_.push_back(p_.rho0);
   }
   sortStale_ = true;
@@ -86,16 +86,16 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
 
 std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface) {
   const int nf = static_cast<int>(pos_.size());
-  const std::uint8_t role = static_cast<std::uint8_t>(kVresRole + iface);
+  const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
   std::vector<char> out(nf, 0);
   int nOut = 0;
   dispatchKernel(partner.kernel, [&](auto kernelTag) {
     constexpr KernelType K = decltype(kernelTag)::value;
 #pragma omp parallel for reduction(+ : nOut) schedule(dynamic, 256) if (nf >= kOmpMinLight)
     for (int i = 0; i < nf; ++i) {
-      if (zone_[i] != role) continue;
-      const PointSample s =
-          samplePoint<K>(partner.grid, partner.rho, partner.vel, partner.params, pos_[i], partner.role);
+      if (!isVresRole(zone_[i]) || vresInterfaceOf(zone_[i]) != iface) continue;
+      const PointSample s = vresBufferSample<K>(zone_[i], shepardMargin, pos_[i], partner.grid, partner.rho,
+                                                partner.vel, partner.params, partner.role);
       if (!vresRefill(s, vel_[i], rho_[i])) out[i] = 1, ++nOut;
     }
   });

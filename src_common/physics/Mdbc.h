@@ -27,7 +27,9 @@ VRSPH_HD void mdbcBoundParticle(int a, const InteractionView& v, const Real3* gh
     return;
   }
   const Real3 xa = v.boundGrid.pos[a];
-  const PointSample s = samplePoint<K>(v.fluidGrid, v.fluid.rho, v.fluid.vel, p, xa + off, nullptr);
+  // Every fluid-array particle but a VRes margin's is a donor (the margin's values are Shepard's).
+  const PointSample s =
+      samplePoint<K>(v.fluidGrid, v.fluid.rho, v.fluid.vel, p, xa + off, v.fluid.role, kVresMarginRole);
   if (s.order < 0) {
     rhoOut[a] = p.rho0;
     viscVelOut[a] = vWall;

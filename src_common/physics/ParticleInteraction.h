@@ -13,7 +13,8 @@ struct ParticleFields {
   const real* rho = nullptr;
   const real* press = nullptr;
   int count = 0;
-  const Real3* viscVel = nullptr;  // walls: velocity for the viscous terms (fluid: vel)
+  const Real3* viscVel = nullptr;      // walls: velocity for the viscous terms (fluid: vel)
+  const std::uint8_t* role = nullptr;  // fluid, when it has roles (physics/BufferRole.h)
 };
 
 /// What the fluid interaction writes, indexed like the fluid particles.

@@ -14,8 +14,8 @@ namespace vrsph {
 
 /// Interpolated fluid state at a point: rho and velocity with their gradients.
 struct PointSample {
-  real shepard = 0;  // sum_j V_j W_j: about 1 inside the fluid, 0 away from it
-  int order = -1;    // 1 corrected, 0 Shepard, -1 no fluid within the support
+  real shepard = 0;              // sum_j V_j W_j: about 1 inside the fluid, 0 away from it
+  int order = -1;                // 1 corrected, 0 Shepard, -1 no fluid within the support
   real value[4] = {0, 0, 0, 0};  // rho, vx, vy, vz at the point
   Real3 grad[4];                 // their gradients (zero unless order == 1)
 
@@ -69,21 +69,21 @@ VRSPH_HD real solve4(real A[4][4], real B[4][4]) {
 constexpr real kCorrectionDetMin = real(1e-3);
 
 /// Samples the particles of grid g (fields f, mass massFluid) at point x. With zone set, only the
-/// particles whose zone is 0 (fluid, not an open-boundary buffer) take part.
+/// particles whose zone is below donorBelow take part (by default 0: fluid, no buffer particle).
 template <KernelType K>
 VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3* vel, const SimParams& p,
-                                 Real3 x, const std::uint8_t* zone) {
+                                 Real3 x, const std::uint8_t* zone, int donorBelow = 1) {
   // Rows: the Taylor expansion f_j = f + grad f . (x_j - x) weighted by V W and by V grad W.
   real A[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
   real B[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
   forEachNeighbour(g, x, [&](int j, Real3 rxj, real r2) {
-    if (zone && zone[j] != 0) return;
+    if (zone && zone[j] >= donorBelow) return;
     const real q = std::sqrt(r2) / p.h;
     const real V = p.massFluid / rho[j];
     const real w = Kernel<K>::w(q, p.kernelNorm) * V;
     const real fac = Kernel<K>::gradFactor(q, p.h, p.kernelNorm) * V;
     const real wv[4] = {w, fac * rxj.x, fac * rxj.y, fac * rxj.z};  // V W and V grad_x W
-    const real d[3] = {-rxj.x, -rxj.y, -rxj.z};                        // x_j - x
+    const real d[3] = {-rxj.x, -rxj.y, -rxj.z};                     // x_j - x
     const real f[4] = {rho[j], vel[j].x, vel[j].y, vel[j].z};
     for (int r = 0; r < 4; ++r) {
       A[r][0] += wv[r];
@@ -110,6 +110,26 @@ VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3
     s.order = 0;
     for (int k = 0; k < 4; ++k) s.value[k] = shep[k];
   }
+  return s;
+}
+
+/// Shepard's zeroth order alone (order 0, no gradients), donors as samplePoint's default: one
+/// kernel value and five sums per neighbour instead of a kernel value, its gradient and 32 sums.
+template <KernelType K>
+VRSPH_HD PointSample sampleShepard(const GridView& g, const real* rho, const Real3* vel, const SimParams& p,
+                                   Real3 x, const std::uint8_t* zone) {
+  real w0 = 0, f[4] = {0, 0, 0, 0};
+  forEachNeighbour(g, x, [&](int j, Real3, real r2) {
+    if (zone && zone[j] != 0) return;
+    const real w = Kernel<K>::w(std::sqrt(r2) / p.h, p.kernelNorm) * (p.massFluid / rho[j]);
+    w0 += w;
+    f[0] += w * rho[j], f[1] += w * vel[j].x, f[2] += w * vel[j].y, f[3] += w * vel[j].z;
+  });
+  PointSample s;
+  s.shepard = w0;
+  if (!(w0 > real(1e-6))) return s;
+  s.order = 0;
+  for (int k = 0; k < 4; ++k) s.value[k] = f[k] / w0;
   return s;
 }
 

@@ -129,11 +129,31 @@ VRSPH_HD bool vresRefill(const PointSample& s, Real3& vel, real& rho) {
   return true;
 }
 
+/// Whether the margin of interface b may take Shepard's values: no fluid particle's support (radius
+/// `support`) reaches past the buffer (to rounding: buffsizeh 2 is a support exactly).
+VRSPH_HD bool vresShepardMargin(const VresBox& b, real support) {
+  return b.width >= support * (1 - real(1e-9));
+}
+
+/// The partner's sample that refills the buffer or margin particle of role `role` at x: first-order
+/// corrected in the buffer, Shepard's zeroth order in the margin when `shepardMargin` (the
+/// buffer is at least a kernel support wide, so no fluid particle reaches the margin): a margin's
+/// values only carry its particles along and enter no integrated rate (a buffer particle takes
+/// only shifting from the interaction, the walls take no margin donors), and Shepard costs a
+/// quarter of the corrected form per neighbour for half of the buffers' particles.
+template <KernelType K>
+VRSPH_HD PointSample vresBufferSample(int role, bool shepardMargin, Real3 x, const GridView& g,
+                                      const real* rho, const Real3* vel, const SimParams& partner,
+                                      const std::uint8_t* donorRole) {
+  if (shepardMargin && isVresMarginRole(role)) return sampleShepard<K>(g, rho, vel, partner, x, donorRole);
+  return samplePoint<K>(g, rho, vel, partner, x, donorRole);
+}
+
 /// The shifting displacement d of a particle of role `role` at x (the step's start): a buffer
 /// particle of interface j is shifted along that interface only; any other particle as it is.
 VRSPH_HD Real3 vresShift(const VresBox* b, int role, Real3 x, int dim, Real3 d) {
   if (!isVresRole(role)) return d;
-  return vresTangential(d, vresNormal(b[role - kVresRole], x, dim));
+  return vresTangential(d, vresNormal(b[vresInterfaceOf(role)], x, dim));
 }
 
 /// What a step end does to a fluid-array particle against its subdomain's interfaces.
@@ -145,8 +165,15 @@ struct VresTransition {
   int role = 0;    // the particle's role afterwards (physics/BufferRole.h)
 };
 
+/// The role of place at (fluid, a buffer or a margin).
+VRSPH_HD int vresRoleOf(const VresPlace& at) {
+  if (at.kind == kVresFluid) return 0;
+  return (at.kind == kVresFixed ? kVresMarginRole : kVresRole) + at.iface;
+}
+
 /// The step-end rule of a particle of role `role` (not an open-boundary one) at x: past a
-/// margin's far edge it is removed, else it takes the role of the place it is in.
+/// margin's far edge it is removed, else it takes the role of the place it is in. Moving between
+/// an interface's buffer and its margin is no event.
 VRSPH_HD VresTransition vresTransition(const VresBox* b, int n, int role, Real3 x, int dim) {
   const VresPlace at = vresClassify(b, n, x, dim);
   VresTransition t;
@@ -156,10 +183,11 @@ VRSPH_HD VresTransition vresTransition(const VresBox* b, int n, int role, Real3 
     t.iface = at.iface;
     return t;
   }
-  t.role = at.kind == kVresFluid ? 0 : kVresRole + at.iface;
-  if (t.role == role) return t;
+  t.role = vresRoleOf(at);
+  const int was = role == 0 ? -1 : vresInterfaceOf(role);
+  if (t.role == role || (t.role != 0 && was == at.iface)) return t;
   t.event = t.role == 0 ? kVresToFluid : kVresToBuffer;
-  t.iface = role == 0 ? at.iface : role - kVresRole;
+  t.iface = role == 0 ? at.iface : was;
   return t;
 }
 
@@ -170,7 +198,7 @@ inline void vresAssignRoles(const VresBox* b, int n, int dim, const Real3* pos, 
   for (std::size_t i = 0; i < count; ++i) {
     if (isOpenRole(role[i])) continue;
     const VresPlace at = vresClassify(b, n, pos[i], dim);
-    role[i] = at.kind == kVresFluid ? 0 : static_cast<std::uint8_t>(kVresRole + at.iface);
+    role[i] = static_cast<std::uint8_t>(vresRoleOf(at));
   }
 }
 
