@@ -73,8 +73,8 @@ void VresCoupler::couple(const CouplingEvent& e) {
       const PointSample& s = at[q];
       if (!vresSampleUsable(s)) continue;  // no inflow is counted where the partner has no fluid
       const InterfacePoint& p = f.points[q];
-      const real dm =
-          interfaceMassFlux(s.value[0], s.vel(), Real3{}, p.normal, p.area, static_cast<real>(dt));
+      const real dm = interfaceMassFlux(s.value[0], s.vel(), Real3{}, p.normal, vresWettedShare(s) * p.area,
+                                        static_cast<real>(dt));
       (dm > 0 ? stats_[k].massIn : stats_[k].massOut) += std::abs(double(dm));
       (dm > 0 ? stats_[k].momentumIn : stats_[k].momentumOut) += std::abs(dm) * s.vel();
       f.mass[q] += dm;

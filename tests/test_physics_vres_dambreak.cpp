@@ -3,9 +3,10 @@
 // into a box at dp 0.005 that holds the right wall, and hits it. Against the uniform runs at dp
 // 0.005 and 0.01 (the same case without the box), the surge front once it is inside the box and
 // the peak pressure on the impact wall must be closer to the fine run's than the coarse run's are,
-// and no fluid may pass through a wall. The targets (front within 2%, peak within 10% of
-// the fine run) are not met yet: the front carries the coarse run's lag from upstream of the box
-// (-2.4% against the coarse run's -4.7%), the peak is -14% (coarse +49%); docs/results/vres.md.
+// and no fluid may pass through a wall, and the fluid mass must stay within 1%. The issue's
+// targets (front within 2%, peak within 10% of the fine run) are not met: the front carries the
+// coarse run's lag from upstream of the box (-4.3% against the coarse run's -4.7%), the 1 ms peak
+// is an acoustic spike (-36%; coarse +49%); docs/results/vres.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,7 +31,8 @@ const std::vector<double> kFrontT{2.8, 3.0, 3.2};
 
 struct DamBreak {
   std::vector<double> t, front, press;
-  std::size_t leaked = 0;  // fluid particles seen beyond a wall's back (through it)
+  std::size_t leaked = 0;           // fluid particles seen beyond a wall's back (through it)
+  double mass0 = 0, massDrift = 0;  // fluid mass (buffers excluded) at t = 0, largest |m - m0| / m0
 };
 
 DamBreak run(const char* label, bool vres, int refine) {
@@ -45,12 +47,13 @@ DamBreak run(const char* label, bool vres, int refine) {
     if (sim.time() < next) return;
     const auto c0 = std::chrono::steady_clock::now();
     next += 1e-3;
-    double front = 0, press = 0;
+    double front = 0, press = 0, mass = 0;
     int n = 0;
     for (const auto& sd : sim.solver.subdomains) {
       const SnapshotData p = sd->snapshot(sim.time(), 0);
       for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.type[i] != 1) continue;
+        mass += sd->params().massFluid;
         const double x = p.pos[i].x, z = p.pos[i].z;
         if (z < 0.1) front = std::max(front, x);
         if (x > 1.04 || x < -0.04 || z < -0.04) ++d.leaked;
@@ -58,6 +61,8 @@ DamBreak run(const char* label, bool vres, int refine) {
           press += p.press[i], ++n;
       }
     }
+    if (d.t.empty()) d.mass0 = mass;
+    d.massDrift = std::max(d.massDrift, std::abs(mass - d.mass0) / d.mass0);
     d.t.push_back(sim.time());
     d.front.push_back(front);
     d.press.push_back(n > 0 ? press / n : 0);
@@ -69,8 +74,10 @@ DamBreak run(const char* label, bool vres, int refine) {
   std::printf("dam break %s cost: %zu particles at the end, %lld steps, %.1f s solver wall time\n", label,
               particles, static_cast<long long>(s.solver.driver->globalSteps()), wall);
   const auto peak = std::max_element(d.press.begin(), d.press.end());
-  std::printf("dam break %s: %zu samples, peak wall pressure %.0f Pa at t = %.3f s, leaked %zu\n", label,
-              d.t.size(), *peak, d.t[peak - d.press.begin()], d.leaked);
+  std::printf(
+      "dam break %s: %zu samples, peak wall pressure %.0f Pa at t = %.3f s, leaked %zu, largest fluid mass "
+      "drift %.3f%%\n",
+      label, d.t.size(), *peak, d.t[peak - d.press.begin()], d.leaked, 100 * d.massDrift);
   return d;
 }
 
@@ -105,6 +112,9 @@ TEST(VresDamBreak, FrontAndImpactPressureCloserToTheFineRunThanTheCoarseRunIs) {
     EXPECT_LE(std::abs(zv - zf), std::abs(zc - zf) + 1e-9) << "front at T = " << T;
   }
   EXPECT_LT(std::abs(pv - pf), std::abs(pc - pf));
+  // Fluid mass (buffers excluded) through the surge across the interface: 0.69% at most. It was
+  // 8.2% before the interface points weighted their inflow by the wetted share (vresWettedShare).
+  EXPECT_LT(vres.massDrift, 0.01);
   EXPECT_EQ(vres.leaked, 0u);
   EXPECT_EQ(fine.leaked, 0u);
   EXPECT_EQ(coarse.leaked, 0u);

@@ -3,11 +3,13 @@
 // rounding inside the block, off the lattice and where the support is truncated near the block's
 // edge; it falls back to Shepard with too few donors, finds nothing beyond the support, and its
 // Shepard sum (the buffer-removal criterion of variable resolution) falls from 1 to below 0.05
-// across the edge. 2D (x-z) and 3D, Wendland and cubic kernels.
+// across the edge; the wetted share of variable resolution's interface points, summed across a
+// layer of fluid, is the layer's depth. 2D (x-z) and 3D, Wendland and cubic kernels.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "cpu/CellSort.h"
 #include "physics/Kernels.h"
 #include "physics/PointInterpolation.h"
+#include "physics/VresZone.h"
 
 namespace vrsph {
 namespace {
@@ -401,6 +404,37 @@ TEST(SamplePointShepard, DropsBelowTheRemovalThresholdBeyondTheEdge) {
   EXPECT_NEAR((shepardAcrossTheEdge<KernelType::Wendland>(3, 1.5, 0.82)), 0.80, 0.03);
   EXPECT_NEAR((shepardAcrossTheEdge<KernelType::Cubic>(2, 1.7, 0.92)), 0.90, 0.03);
   EXPECT_NEAR((shepardAcrossTheEdge<KernelType::Cubic>(3, 1.5, 0.88)), 0.86, 0.03);
+}
+
+/// The wetted shares of points spaced dp/4 on a line across a layer of fluid 12 dp deep (the
+/// block's z extent), summed times the spacing, from 3h below the layer to 3h above it: the
+/// layer's depth. Inside the layer the share is exactly 1.
+template <KernelType K>
+double wettedDepth(int dim, real hOverDp) {
+  const int n[3] = {24, dim == 2 ? 1 : 24, 12};
+  Block b;
+  b.build<K>(dim, n, 0.05, hOverDp, linearField(dim, true));
+  const real dp = b.p.dp, h = b.p.h, step = dp / 4;
+  const real x = real(10.3) * dp, y = dim == 2 ? 0 : real(11.6) * dp;
+  double depth = 0;
+  for (real z = -3 * h; z <= b.size.z + 3 * h; z += step) {
+    const PointSample s = samplePoint<K>(b.g, b.rho.data(), b.vel.data(), b.p, make3(x, y, z), nullptr);
+    const real share = vresWettedShare(s);
+    if (z > 3 * h && z < b.size.z - 3 * h) {
+      EXPECT_EQ(share, 1) << z / dp;
+    }
+    depth += share * step;
+  }
+  std::printf("wetted depth, %dD, h = %.1f dp: %.4f dp of 12\n", dim, double(hOverDp), depth / dp);
+  return depth / dp;
+}
+
+TEST(VresWettedShare, AddsUpToTheDepthAcrossAFreeSurface) {
+  // In dp, against 12: 12.0007, 12.0010, 12.0009, 12.0018 (a hundredth of a dp allowed).
+  EXPECT_NEAR((wettedDepth<KernelType::Wendland>(2, 1.7)), 12, 0.01);
+  EXPECT_NEAR((wettedDepth<KernelType::Wendland>(3, 1.5)), 12, 0.01);
+  EXPECT_NEAR((wettedDepth<KernelType::Cubic>(2, 1.7)), 12, 0.01);
+  EXPECT_NEAR((wettedDepth<KernelType::Cubic>(3, 1.5)), 12, 0.01);
 }
 
 }  // namespace
