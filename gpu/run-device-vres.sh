@@ -18,8 +18,10 @@ if [ "${BUILD_THERE:-0}" = 1 ]; then
   cmake -S . -B $B -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_WITH_VTK=OFF -DVRSPH_BUILD_BENCH=ON \
     -DCMAKE_CUDA_ARCHITECTURES=90 >$OUT/configure.log 2>&1 || { tail -20 $OUT/configure.log; exit 1; }
   t0=$(date +%s)
-  cmake --build $B -j16 --target vrsph vrsph-post vrsph-bench-gpu test_gpu_backend test_gpu_vres test_physics_vres \
-    test_physics_vres_taylor_green test_physics_restart test_physics_vres_acoustic >$OUT/build.log 2>&1 ||
+  # TARGETS narrows the build to what the stage runs (e.g. "test_gpu_vres test_physics_vres").
+  cmake --build $B -j16 --target ${TARGETS:-vrsph vrsph-post vrsph-bench-gpu test_gpu_backend test_gpu_vres \
+    test_physics_vres test_physics_vres_taylor_green test_physics_restart test_physics_vres_acoustic} \
+    >$OUT/build.log 2>&1 ||
     { grep -E "error" -A3 $OUT/build.log | head -40; exit 1; }
   echo "build there: $(( $(date +%s) - t0 )) s"
 fi
