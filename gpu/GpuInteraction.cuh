@@ -67,7 +67,7 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
       cor.rho0[a] = r;
     } else {
       interactParticle<F>(a, role, v, out);
-      // A buffer particle's acceleration is zeroed afterwards (zeroBufferKernel): 0 enters the max.
+      // A buffer particle's acceleration is 0 (VRes) or zeroed afterwards (open): 0 enters the max.
       c.aceMax = norm(out.ace[a]);
       if (buffer) c.aceMax = 0;
       c.viscDtMax = out.viscDt[a];
@@ -102,11 +102,11 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
 template <bool kShift>
 __global__ void zeroBufferKernel(const std::uint8_t* __restrict__ zone, FluidDerivatives out, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
-  if (a >= n || zone[a] == 0) return;
+  // An interface's buffer particles took no rates (interactVresBufferParticle) and are shifted.
+  if (a >= n || !isOpenRole(zone[a])) return;
   out.ace[a] = Real3{};
   out.drho[a] = 0;
-  if constexpr (kShift)  // an interface's buffer particles are shifted, along the interface (vresShift)
-    if (!isVresRole(zone[a])) out.gradC[a] = Real3{};
+  if constexpr (kShift) out.gradC[a] = Real3{};
 }
 
 template <class F>

@@ -45,7 +45,7 @@ template <KernelType K>
 __global__ void sampleKernel(CouplingSource s, int n, const Real3* __restrict__ points,
                              PointSample* __restrict__ out) {
   const int k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k < n) out[k] = samplePoint<K>(s.grid, s.rho, s.vel, s.params, points[k], s.role);
+  if (k < n) out[k] = samplePoint<K, true>(s.grid, s.rho, s.vel, s.params, points[k], s.role);
 }
 
 /// Refills the buffer particles of one role from the partner; keep[i] = 0 for those to remove.

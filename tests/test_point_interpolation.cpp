@@ -418,7 +418,7 @@ double wettedDepth(int dim, real hOverDp) {
   const real x = real(10.3) * dp, y = dim == 2 ? 0 : real(11.6) * dp;
   double depth = 0;
   for (real z = -3 * h; z <= b.size.z + 3 * h; z += step) {
-    const PointSample s = samplePoint<K>(b.g, b.rho.data(), b.vel.data(), b.p, make3(x, y, z), nullptr);
+    const PointSample s = samplePoint<K, true>(b.g, b.rho.data(), b.vel.data(), b.p, make3(x, y, z), nullptr);
     const real share = vresWettedShare(s);
     if (z > 3 * h && z < b.size.z - 3 * h) {
       EXPECT_EQ(share, 1) << z / dp;

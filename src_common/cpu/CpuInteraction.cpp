@@ -56,12 +56,11 @@ void CpuSubdomain::interactWith() {
   if (!zone_.empty()) {  // buffer particles move with their imposed or extrapolated velocity only
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
     for (int a = 0; a < nf; ++a) {
-      if (zone_[a] == 0) continue;
+      // An interface's buffer particles took no rates (interactVresBufferParticle) and are shifted.
+      if (!isOpenRole(zone_[a])) continue;
       ace_[a] = Real3{};
       drho_[a] = 0;
-      // An interface's buffer particles are shifted, along the interface (vresShift).
-      if constexpr (F::shifting)
-        if (!isVresRole(zone_[a])) gradC_[a] = Real3{};
+      if constexpr (F::shifting) gradC_[a] = Real3{};
     }
   }
   const bool forcePhase = phase_ == (opt_.integrator == Integrator::Symplectic ? Phase::IC : Phase::IP);

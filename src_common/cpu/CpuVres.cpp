@@ -64,7 +64,8 @@ std::vector<PointSample> CpuSubdomain::sampleFluid(const std::vector<Real3>& poi
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
     constexpr KernelType K = decltype(kernelTag)::value;
 #pragma omp parallel for schedule(static) if (n >= kOmpMinLight)
-    for (int k = 0; k < n; ++k) out[k] = samplePoint<K>(s.grid, s.rho, s.vel, s.params, points[k], s.role);
+    for (int k = 0; k < n; ++k)
+      out[k] = samplePoint<K, true>(s.grid, s.rho, s.vel, s.params, points[k], s.role);
   });
   return out;
 }

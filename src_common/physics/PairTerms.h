@@ -98,8 +98,8 @@ VRSPH_HD void fluidPair(const SimParams& p, Real3 rab, real r2, const PairSide& 
     if (vrVisc < 0) acc += b.mass * viscFactor * p.alpha * p.c0 * (2 * p.h * vrVisc * invE) * fac;
   }
   s.ace += acc * rab;
-  if constexpr (F::visco ==
-                ViscoType::Laminar) {  // Morris: 4 nu m_b r.grad W / ((rho_a + rho_b)(r^2 + eta^2))
+  // Morris: 4 nu m_b r.grad W / ((rho_a + rho_b)(r^2 + eta^2)).
+  if constexpr (F::visco == ViscoType::Laminar) {
     const real lam = b.mass * viscFactor * 4 * p.nu * fac * r2 * invE;
     s.ace += lam * vabVisc;
   }

@@ -14,9 +14,9 @@ namespace vrsph {
 
 /// Interpolated fluid state at a point: rho and velocity with their gradients.
 struct PointSample {
-  real shepard = 0;  // sum_j V_j W_j over the donors: about 1 inside the fluid, 0 away from it
-  real wet = 0;      // the same over every particle of the grid, donors or not (a fluid indicator)
-  int order = -1;    // 1 corrected, 0 Shepard, -1 no fluid within the support
+  real shepard = 0;              // sum_j V_j W_j over the donors: about 1 inside the fluid, 0 away from it
+  real wet = 0;                  // with samplePoint<K, true>: the same over every particle, donors or not
+  int order = -1;                // 1 corrected, 0 Shepard, -1 no fluid within the support
   real value[4] = {0, 0, 0, 0};  // rho, vx, vy, vz at the point
   Real3 grad[4];                 // their gradients (zero unless order == 1)
 
@@ -71,7 +71,9 @@ constexpr real kCorrectionDetMin = real(1e-3);
 
 /// Samples the particles of grid g (fields f, mass massFluid) at point x. With zone set, only the
 /// particles whose zone is below donorBelow take part (by default 0: fluid, no buffer particle).
-template <KernelType K>
+/// With kWet, the sample's wet sum counts the non-donors too (an interface point's fluid
+/// indicator); without, a non-donor costs nothing beyond its distance.
+template <KernelType K, bool kWet = false>
 VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3* vel, const SimParams& p,
                                  Real3 x, const std::uint8_t* zone, int donorBelow = 1) {
   // Rows: the Taylor expansion f_j = f + grad f . (x_j - x) weighted by V W and by V grad W.
@@ -79,11 +81,15 @@ VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3
   real B[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
   real wet = 0;
   forEachNeighbour(g, x, [&](int j, Real3 rxj, real r2) {
+    const bool donor = !(zone && zone[j] >= donorBelow);
+    if (!kWet && !donor) return;
     const real q = std::sqrt(r2) / p.h;
     const real V = p.massFluid / rho[j];
     const real w = Kernel<K>::w(q, p.kernelNorm) * V;
-    wet += w;
-    if (zone && zone[j] >= donorBelow) return;
+    if constexpr (kWet) {
+      wet += w;
+      if (!donor) return;
+    }
     const real fac = Kernel<K>::gradFactor(q, p.h, p.kernelNorm) * V;
     const real wv[4] = {w, fac * rxj.x, fac * rxj.y, fac * rxj.z};  // V W and V grad_x W
     const real d[3] = {-rxj.x, -rxj.y, -rxj.z};                     // x_j - x
@@ -122,17 +128,15 @@ VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3
 template <KernelType K>
 VRSPH_HD PointSample sampleShepard(const GridView& g, const real* rho, const Real3* vel, const SimParams& p,
                                    Real3 x, const std::uint8_t* zone) {
-  real w0 = 0, wet = 0, f[4] = {0, 0, 0, 0};
+  real w0 = 0, f[4] = {0, 0, 0, 0};
   forEachNeighbour(g, x, [&](int j, Real3, real r2) {
-    const real w = Kernel<K>::w(std::sqrt(r2) / p.h, p.kernelNorm) * (p.massFluid / rho[j]);
-    wet += w;
     if (zone && zone[j] != 0) return;
+    const real w = Kernel<K>::w(std::sqrt(r2) / p.h, p.kernelNorm) * (p.massFluid / rho[j]);
     w0 += w;
     f[0] += w * rho[j], f[1] += w * vel[j].x, f[2] += w * vel[j].y, f[3] += w * vel[j].z;
   });
   PointSample s;
   s.shepard = w0;
-  s.wet = wet;
   if (!(w0 > real(1e-6))) return s;
   s.order = 0;
   for (int k = 0; k < 4; ++k) s.value[k] = f[k] / w0;

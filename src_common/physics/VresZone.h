@@ -125,13 +125,13 @@ VRSPH_HD bool vresSampleUsable(const PointSample& s) {
 /// (Shepard sum >= 0.05), also above a free surface or inside a wall, so without a share every
 /// point within a support of the fluid counted a full point's inflow: a thin surge crossing an
 /// interface brought in 8% more mass than the dam break holds. The share is a ramp of the smoothed
-/// fluid indicator S (the Shepard sum over all the partner's fluid-array particles, its buffers
-/// too, since they continue its fluid toward a third subdomain): 0 below S = 1/4, 1 above 3/4,
-/// linear between. It is odd about the surface value S = 1/2 (share(S) + share(1 - S) = 1), so
-/// across a free surface, or a wall's face, where S falls symmetrically about 1/2, the points'
-/// shares add up to the wetted length (area in 3D); inside the fluid it is exactly 1, whatever
-/// the lattice's few per cent of Shepard error, so a full interface counts what it always did.
-/// A film thinner than about h never reaches S = 3/4 and is undercounted.
+/// fluid indicator S (samplePoint<K, true>'s wet sum over all the partner's fluid-array particles, its
+/// buffers too, since they continue its fluid toward a third subdomain): 0 below S = 1/4, 1 above 3/4, linear
+/// between. It is odd about the surface value S = 1/2 (share(S) + share(1 - S) = 1), so across a free
+/// surface, or a wall's face, where S falls symmetrically about 1/2, the points' shares add up to the wetted
+/// length (area in 3D); inside the fluid it is exactly 1, whatever the lattice's few per cent of Shepard
+/// error, so a full interface counts what it always did. A film thinner than about h never reaches S = 3/4
+/// and is undercounted.
 VRSPH_HD real vresWettedShare(const PointSample& s) {
   const real r = 2 * s.wet - real(0.5);
   return r < 0 ? real(0) : (r > 1 ? real(1) : r);
