@@ -1,8 +1,10 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- The 2D dam break of examples/dambreak2d (a 0.2 m x 0.4 m water column in a 1.0 m x 0.6 m tank)
-     at dp 0.01 m, with the impact corner refined (dpratio 2, dp 0.005 m): the box holds the right
-     wall, the bottom under it and the run-up, so the walls cross its interfaces and are mDBC at
-     both resolutions (DBC walls in a buffer are refused). The domain reaches past the walls by the
+     at dp 0.01 m, with the surge's path and the impact corner refined (dpratio 2, dp 0.005 m): the
+     box holds the right wall, the bottom from x = 0.4 m (where the surge front is at t = 0.2 s) and
+     the run-up, so the walls cross its interfaces and are mDBC at both resolutions (DBC walls in a
+     buffer are refused). A box that starts at the wall's side only (x = 0.7) gets the surge with the
+     coarse run's lag, and the impact 10 ms late and a third weaker (docs/results/vres.md). The domain reaches past the walls by the
      box's buffer and margin. Used by test_physics_vres_dambreak. -->
 <case>
   <casedef>
@@ -61,7 +63,7 @@
     <vres>
       <bufferbox>
         <dpratio v="2" />
-        <point x="0.7" y="0" z="-0.1" />
+        <point x="0.4" y="0" z="-0.1" />
         <endpoint x="1.1" y="0" z="0.5" />
       </bufferbox>
     </vres>
