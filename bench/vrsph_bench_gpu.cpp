@@ -96,6 +96,7 @@ class TimedSubdomain : public Subdomain {
   }
   StabilityCriteria criteria() const override { return s_.criteria(); }
   void resetCriteria() override { s_.resetCriteria(); }
+  void setReferenceStep(real dt) override { s_.setReferenceStep(dt); }
   std::size_t particleCount() const override { return s_.particleCount(); }
   std::size_t fluidCount() const override { return s_.fluidCount(); }
   std::uint64_t takePairCount() override { return s_.takePairCount(); }
@@ -112,8 +113,8 @@ class TimedSubdomain : public Subdomain {
   void addBufferParticles(const std::vector<Real3>& x, int iface) override {
     s_.addBufferParticles(x, iface);
   }
-  std::uint64_t fillBuffer(const CouplingSource& partner, int iface) override {
-    return s_.fillBuffer(partner, iface);
+  std::uint64_t fillBuffer(const CouplingSource& partner, int iface, bool midStep) override {
+    return s_.fillBuffer(partner, iface, midStep);
   }
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return s_.takeInterfaceEvents(); }
   void couplingWritten() override { s_.couplingWritten(); }

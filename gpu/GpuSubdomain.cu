@@ -104,7 +104,7 @@ struct VresShiftArgs {
 };
 
 template <bool kShift>
-__global__ void correctKernel(int n, real dt, SimParams p, VresShiftArgs vres,
+__global__ void correctKernel(int n, real dt, real stepShare, SimParams p, VresShiftArgs vres,
                               const StabilityCriteria* __restrict__ crit, Real3* __restrict__ pos,
                               Real3* __restrict__ vel, real* __restrict__ rho, const Real3* __restrict__ pos0,
                               const Real3* __restrict__ vel0, const real* __restrict__ rho0,
@@ -115,7 +115,8 @@ __global__ void correctKernel(int n, real dt, SimParams p, VresShiftArgs vres,
   if (i >= n) return;
   Real3 d;
   if constexpr (kShift) {
-    const real D = shiftingCoefficient(p.shiftModel, p.shiftA, p.h, dt, vel[i], p.cfl, crit->velMax, p.c0);
+    const real D =
+        shiftingCoefficient(p.shiftModel, p.shiftA, p.h, dt, stepShare, vel[i], p.cfl, crit->velMax, p.c0);
     d = shiftingDisplacement(D, p.shiftCap, p.shiftTFS, gradC[i], divR[i]);
     if (vres.zone) d = vresShift(vres.boxes.item, vres.zone[i], pos0[i], p.dim, d);
   }
@@ -298,7 +299,7 @@ void GpuSubdomain::predict(real dt) {
   const int nb = static_cast<int>(bPos_.size());
   const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
   dtStep_ = dt;
-  sortStale_ = true;
+  // The IP sort stays current for the predictor's half step (CpuSubdomain::predict says why).
   if (opt_.integrator == Integrator::Symplectic) {
     // Predict into the x^n arrays (sized at IP), then swap: pos0_ etc. hold x^n for COR and pos_
     // etc. the prediction, with 144 B per fluid particle moved instead of 200 for a copy.
@@ -375,12 +376,12 @@ void GpuSubdomain::correct(real dt, double tEnd) {
     }
     if (opt_.shifting) {
       correctKernel<true><<<blocksFor(nf), kBlock>>>(
-          nf, dt, p_, vres, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
-          rho0_.data(), ace_.data(), drho_.data(), gradC_.data(), divR_.data(), f, grid_, keys);
+          nf, dt, stepShare(dt), p_, vres, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(),
+          vel0_.data(), rho0_.data(), ace_.data(), drho_.data(), gradC_.data(), divR_.data(), f, grid_, keys);
     } else {
       correctKernel<false><<<blocksFor(nf), kBlock>>>(
-          nf, dt, p_, vres, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(), vel0_.data(),
-          rho0_.data(), ace_.data(), drho_.data(), nullptr, nullptr, f, grid_, keys);
+          nf, dt, real(1), p_, vres, crit_.data(), pos_.data(), vel_.data(), rho_.data(), pos0_.data(),
+          vel0_.data(), rho0_.data(), ace_.data(), drho_.data(), nullptr, nullptr, f, grid_, keys);
     }
     VRSPH_CUDA_LAUNCHED(correctKernel);
   }

@@ -49,9 +49,12 @@ __global__ void sampleKernel(CouplingSource s, int n, const Real3* __restrict__ 
 }
 
 /// Refills the buffer particles of one role from the partner; keep[i] = 0 for those to remove.
+/// velStart/rhoStart (the stored start of the step) are set only at a mid-step, where nothing is
+/// removed (vresRefillMidStep).
 template <KernelType K>
-__global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargin,
+__global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargin, int order,
                            const Real3* __restrict__ pos, Real3* __restrict__ vel, real* __restrict__ rho,
+                           Real3* __restrict__ velStart, real* __restrict__ rhoStart,
                            const std::uint8_t* __restrict__ zone, int* __restrict__ keep,
                            int* __restrict__ removed) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -60,8 +63,10 @@ __global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargi
   const int role = zone[i];
   if (!isVresRole(role) || vresInterfaceOf(role) != iface) return;
   const PointSample p =
-      vresBufferSample<K>(role, shepardMargin, pos[i], s.grid, s.rho, s.vel, s.params, s.role);
-  if (!vresRefill(p, vel[i], rho[i])) {
+      vresBufferSample<K>(role, shepardMargin, order, pos[i], s.grid, s.rho, s.vel, s.params, s.role);
+  if (velStart != nullptr) {
+    vresRefillMidStep(p, vel[i], rho[i], velStart[i], rhoStart[i]);
+  } else if (!vresRefill(p, vel[i], rho[i])) {
     keep[i] = 0;
     atomicAdd(removed, 1);
   }
@@ -137,7 +142,7 @@ void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   keysReady_ = false;
 }
 
-std::uint64_t GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface) {
+std::uint64_t GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, bool midStep) {
   const int nf = static_cast<int>(pos_.size());
   if (nf == 0) return 0;
   keep_.resize(nf);
@@ -146,9 +151,10 @@ std::uint64_t GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface)
   int* removed = vresCounts_.data() + kRemovedAt;
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
   dispatchKernel(partner.kernel, [&](auto kernelTag) {
-    fillKernel<decltype(kernelTag)::value><<<blocksFor(nf), kBlock>>>(partner, nf, iface, shepardMargin,
-                                                                      pos_.data(), vel_.data(), rho_.data(),
-                                                                      zone_.data(), keep_.data(), removed);
+    fillKernel<decltype(kernelTag)::value>
+        <<<blocksFor(nf), kBlock>>>(partner, nf, iface, shepardMargin, opt_.vresOrder, pos_.data(),
+                                    vel_.data(), rho_.data(), midStep ? vel0_.data() : nullptr,
+                                    midStep ? rho0_.data() : nullptr, zone_.data(), keep_.data(), removed);
   });
   VRSPH_CUDA_LAUNCHED(fillKernel);
   int nOut = 0;

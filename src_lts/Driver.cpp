@@ -17,7 +17,13 @@ Driver::Driver(std::vector<Subdomain*> subdomains, Coupler* coupler, DriverConfi
     if (s->stages() != stages_) throw std::invalid_argument("Driver: subdomains with different integrators");
   cfg_.dtMinPer.resize(sd_.size(), cfg_.dtMinPer.empty() ? 0.0 : cfg_.dtMinPer.back());
   st_.localSteps.assign(sd_.size(), 0);
+  st_.levelMin.assign(sd_.size(), 0);
+  st_.levelMax.assign(sd_.size(), 0);
+  st_.levelSum.assign(sd_.size(), 0);
   levels_.assign(sd_.size(), 0);
+  subdomainSeconds_.assign(sd_.size(), 0.0);
+  if (cfg_.lts && stages_ != 2)
+    throw std::invalid_argument("local time stepping needs the symplectic integrator (StepAlgorithm 2)");
 }
 
 std::vector<double> Driver::stableSteps() {
@@ -51,6 +57,16 @@ CouplingEvent Driver::couplingEvent(std::int64_t tick, double tickLen) const {
   return ev;
 }
 
+void Driver::recordLevels() {
+  st_.levelMin.resize(sd_.size(), 0), st_.levelMax.resize(sd_.size(), 0), st_.levelSum.resize(sd_.size(), 0);
+  for (std::size_t i = 0; i < sd_.size(); ++i) {
+    const int k = levels_[i];
+    if (st_.globalSteps == 0 || k < st_.levelMin[i]) st_.levelMin[i] = k;
+    if (st_.globalSteps == 0 || k > st_.levelMax[i]) st_.levelMax[i] = k;
+    st_.levelSum[i] += k;
+  }
+}
+
 double Driver::advance() {
   using Clock = std::chrono::steady_clock;
   if (!st_.primed) {
@@ -60,16 +76,21 @@ double Driver::advance() {
     st_.primed = true;
   }
   const std::vector<double> dt = stableSteps();
-  const double dtMin = *std::min_element(dt.begin(), dt.end());
-  levels_ = assignLevels(dt, cfg_.lts && stages_ == 2, cfg_.rule, cfg_.maxLevel);
+  levels_ = assignLevels(dt, cfg_.lts, cfg_.rule, cfg_.maxLevel);
+  limitLevelDifference(levels_, cfg_.coupled, cfg_.maxLevelDiff);
+  const int K = *std::max_element(levels_.begin(), levels_.end());
+  const double dtG = globalStepLength(dt, levels_);
+  recordLevels();
+  for (std::size_t i = 0; i < sd_.size(); ++i) sd_[i]->setReferenceStep(static_cast<real>(dt[i]));
   const std::vector<Event> events = buildSchedule(levels_, stages_, coupler_ != nullptr);
   for (Subdomain* s : sd_) s->resetCriteria();
 
-  const double tickLen = 0.5 * dtMin;
+  // Level k steps dt_g / 2^(K - k), 2^(k + 1) ticks; all are exact powers of two of dt_g.
+  const double tickLen = std::ldexp(dtG, -(K + 1));
   for (const Event& e : events) {
     const auto t0 = Clock::now();
     Subdomain* s = e.subdomain >= 0 ? sd_[e.subdomain] : nullptr;
-    const real dtLocal = static_cast<real>(dtMin * std::ldexp(1.0, e.level));
+    const real dtLocal = static_cast<real>(std::ldexp(dtG, e.level - K));
     switch (e.phase) {
       case Phase::IP:
       case Phase::IC:
@@ -78,19 +99,23 @@ double Driver::advance() {
       case Phase::PRE:
         s->predict(dtLocal);
         break;
-      case Phase::COR:
+      case Phase::COR: {
         particleSteps_ += static_cast<double>(s->particleCount());
-        s->correct(dtLocal, st_.time + tickLen * static_cast<double>(e.tick));
+        const double tEnd = st_.time + tickLen * static_cast<double>(e.tick);
+        s->correct(dtLocal, tEnd);
         ++st_.localSteps[e.subdomain];
+        if (onLocalStep_) onLocalStep_(e.subdomain, tEnd);
         break;
+      }
       case Phase::VR:
         coupler_->couple(couplingEvent(e.tick, tickLen));
         break;
     }
-    phaseSeconds_[static_cast<int>(e.phase)] += std::chrono::duration<double>(Clock::now() - t0).count();
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    phaseSeconds_[static_cast<int>(e.phase)] += seconds;
+    if (e.subdomain >= 0) subdomainSeconds_[static_cast<std::size_t>(e.subdomain)] += seconds;
   }
-  const double dtG = tickLen * static_cast<double>(ticksPerGlobalStep(levels_));
-  st_.time += dtG;
+  st_.time += tickLen * static_cast<double>(ticksPerGlobalStep(levels_));
   ++st_.globalSteps;
   st_.dtMinSeen = std::min(st_.dtMinSeen, dtG);
   st_.dtMaxSeen = std::max(st_.dtMaxSeen, dtG);

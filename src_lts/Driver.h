@@ -4,7 +4,9 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/Coupler.h"
@@ -15,10 +17,12 @@ namespace vrsph {
 
 struct DriverConfig {
   bool lts = false;
-  LevelRule rule = LevelRule::Floor;
+  LevelRule rule = LevelRule::Round;
   int maxLevel = 8;
-  double dtFixed = 0;            // > 0: every step uses it
-  std::vector<double> dtMinPer;  // lower bound on each subdomain's step (DualSPHysics DtMin)
+  int maxLevelDiff = 1;
+  std::vector<std::pair<int, int>> coupled;  // subdomains that share an interface
+  double dtFixed = 0;                        // > 0: every step uses it
+  std::vector<double> dtMinPer;              // lower bound on each subdomain's step (DualSPHysics DtMin)
 };
 
 /// What a checkpoint keeps of the driver.
@@ -31,6 +35,9 @@ struct DriverState {
   double dtSum = 0;  // over global steps (statistics only)
   std::int64_t dtMinHits = 0;
   bool primed = false;
+  // Per subdomain over the global steps: the lowest and highest level and the sum (for the mean).
+  std::vector<int> levelMin, levelMax;
+  std::vector<std::int64_t> levelSum;
 };
 
 class Driver {
@@ -45,14 +52,21 @@ class Driver {
   const DriverState& state() const { return st_; }
   void setState(const DriverState& s) { st_ = s; }
   const std::vector<int>& levels() const { return levels_; }
+  /// Called after every local step's corrector with the subdomain's index and the time it reached
+  /// (forces are recorded at each local step of the subdomain that holds the body, not once per
+  /// global step, which under LTS would alias a signal by 2^K).
+  void onLocalStep(std::function<void(int, double)> f) { onLocalStep_ = std::move(f); }
   /// Wall seconds spent in each phase, indexed by Phase.
   const std::array<double, kPhaseCount>& phaseSeconds() const { return phaseSeconds_; }
+  /// Wall seconds spent in each subdomain's own phases (IP, PRE, IC, COR), indexed by subdomain.
+  const std::vector<double>& subdomainSeconds() const { return subdomainSeconds_; }
   /// Particle-steps advanced by this object (not those before a restart): each subdomain's
   /// particle count at each of its local steps, so that inflow and outflow are counted as they happen.
   double particleSteps() const { return particleSteps_; }
 
  private:
   std::vector<double> stableSteps();
+  void recordLevels();
   CouplingEvent couplingEvent(std::int64_t tick, double tickLen) const;
 
   std::vector<Subdomain*> sd_;
@@ -61,7 +75,9 @@ class Driver {
   DriverState st_;
   int stages_ = 2;  // the same for every subdomain (checked)
   std::vector<int> levels_;
+  std::function<void(int, double)> onLocalStep_;
   std::array<double, kPhaseCount> phaseSeconds_{};
+  std::vector<double> subdomainSeconds_;
   double particleSteps_ = 0;
 };
 

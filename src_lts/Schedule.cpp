@@ -19,6 +19,31 @@ std::vector<int> assignLevels(const std::vector<double>& dt, bool lts, LevelRule
   return levels;
 }
 
+void limitLevelDifference(std::vector<int>& levels, const std::vector<std::pair<int, int>>& coupled,
+                          int maxDiff) {
+  if (maxDiff < 0) throw std::invalid_argument("limitLevelDifference: maxDiff must be >= 0");
+  // Each pass only lowers levels, and no level goes below its finest partner's + maxDiff >= 0, so
+  // this ends after at most (number of subdomains) passes.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& [a, b] : coupled) {
+      int& ka = levels.at(static_cast<std::size_t>(a));
+      int& kb = levels.at(static_cast<std::size_t>(b));
+      if (ka > kb + maxDiff) ka = kb + maxDiff, changed = true;
+      if (kb > ka + maxDiff) kb = ka + maxDiff, changed = true;
+    }
+  }
+}
+
+double globalStepLength(const std::vector<double>& dt, const std::vector<int>& levels) {
+  if (dt.empty() || dt.size() != levels.size())
+    throw std::invalid_argument("globalStepLength: one level per stable step");
+  const int K = *std::max_element(levels.begin(), levels.end());
+  double g = dt.front() * std::ldexp(1.0, K - levels.front());
+  for (std::size_t i = 1; i < dt.size(); ++i) g = std::min(g, dt[i] * std::ldexp(1.0, K - levels[i]));
+  return g;
+}
+
 std::int64_t ticksPerGlobalStep(const std::vector<int>& levels) {
   const int K = levels.empty() ? 0 : *std::max_element(levels.begin(), levels.end());
   return std::int64_t(2) << K;

@@ -2,23 +2,32 @@
 // out (DESIGN.md section 4). A pure function, tested on its own.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
+#include "case/LtsDef.h"
 #include "core/Phase.h"
 
 namespace vrsph {
 
-enum class LevelRule { Floor, Round };
-
 struct Event {
   Phase phase;
   int subdomain;      // -1 for VR
-  std::int64_t tick;  // time reached by this phase, in ticks of dt_min / 2 from the step start
+  std::int64_t tick;  // time reached by this phase, in ticks (half the finest local step) from the step start
   int level;          // level of the subdomain (VR: 0)
 };
 
 /// k_i = floor (or round) of log2(dt_i / dt_min), capped at maxLevel; 0 for all when lts is off.
 std::vector<int> assignLevels(const std::vector<double>& dt, bool lts, LevelRule rule, int maxLevel);
+
+/// Lowers the coarser of every coupled pair (subdomain indices) until the two differ by at most
+/// maxDiff levels; a subdomain lowered this way may lower its other partners in turn.
+void limitLevelDifference(std::vector<int>& levels, const std::vector<std::pair<int, int>>& coupled,
+                          int maxDiff);
+
+/// The global step dt_g = min_i dt_i 2^(K - k_i): every level's local step dt_g / 2^(K - k_i) is at
+/// most its stable step dt_i, whichever rule chose the levels. With one level, min_i dt_i.
+double globalStepLength(const std::vector<double>& dt, const std::vector<int>& levels);
 
 /// Events of one global step of dt_min * 2^K, K = max level. stages: 2 symplectic, 1 Verlet.
 /// With one level this is exactly the uniform loop: IP, PRE, IC, COR (and VR when coupled);

@@ -41,14 +41,14 @@ VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase
 
 void VresCoupler::prime(double t0) {
   lastTime_.assign(sd_.size(), t0);
-  fill(std::vector<int>(sd_.size(), 1));
+  fill(std::vector<int>(sd_.size(), 1), std::vector<int>(sd_.size(), 0));
 }
 
-void VresCoupler::fill(const std::vector<int>& atTick) {
+void VresCoupler::fill(const std::vector<int>& atTick, const std::vector<int>& predicted) {
   for (std::size_t k = 0; k < ifaces_.size(); ++k) {
     const Interface& f = ifaces_[k];
     if (!atTick[f.sd] || !atTick[f.partner]) continue;
-    stats_[k].removed += sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j);
+    stats_[k].removed += sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j, predicted[f.sd] != 0);
   }
   for (std::size_t s = 0; s < sd_.size(); ++s) {
     if (!atTick[s]) continue;
@@ -86,7 +86,7 @@ void VresCoupler::couple(const CouplingEvent& e) {
   }
   for (std::size_t s = 0; s < sd_.size(); ++s)
     if (e.atTick[s] && !e.predicted[s]) lastTime_[s] = e.time;
-  fill(e.atTick);
+  fill(e.atTick, e.predicted);
 }
 
 std::vector<double> VresCoupler::saveState() const {

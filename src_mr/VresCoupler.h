@@ -46,7 +46,7 @@ class VresCoupler : public Coupler {
     std::vector<Real3> pos;              // their positions, as sampleFluid takes them
     std::vector<real> mass;              // accumulated inflow per point
   };
-  void fill(const std::vector<int>& atTick);
+  void fill(const std::vector<int>& atTick, const std::vector<int>& predicted);
 
   std::vector<Subdomain*> sd_;
   std::vector<Interface> ifaces_;

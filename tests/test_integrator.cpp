@@ -223,7 +223,7 @@ TEST(Verlet, StepFormulas) {
 
 // The Fickian displacement as the solver composes it: coefficient A h |v| dt, then -D grad C.
 Real3 fickian(real A, real h, real dt, real cap, real tfs, Real3 vel, Real3 gradC, real divR) {
-  return shiftingDisplacement(shiftingCoefficient(0, A, h, dt, vel, 0, 0, 1), cap, tfs, gradC, divR);
+  return shiftingDisplacement(shiftingCoefficient(0, A, h, dt, 1, vel, 0, 0, 1), cap, tfs, gradC, divR);
 }
 
 TEST(Shifting, PstCoefficientUsesTheGlobalVelocityScale) {
@@ -231,8 +231,20 @@ TEST(Shifting, PstCoefficientUsesTheGlobalVelocityScale) {
   // (exact to rounding: relative 1e-14).
   const real h = 0.02, cfl = 0.2, vmax = 1.5, c0 = 15;
   const real expect = cfl * (vmax / c0) * 4 * h * h;
-  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, Real3{}, cfl, vmax, c0), expect, 1e-14 * expect);
-  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, make3(3, 0, 0), cfl, vmax, c0), expect, 1e-14 * expect);
+  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, 1, Real3{}, cfl, vmax, c0), expect, 1e-14 * expect);
+  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, 1, make3(3, 0, 0), cfl, vmax, c0), expect, 1e-14 * expect);
+}
+
+TEST(Shifting, PstRatePerUnitTimeDoesNotDependOnTheStepCount) {
+  // A step of half the reference length shifts half as far (the PST is written per reference
+  // step), so two such steps shift as one full one; a share of exactly 1 changes no bit. The
+  // Fickian coefficient carries dt itself and takes no share.
+  const real h = 0.02, cfl = 0.2, vmax = 1.5, c0 = 15;
+  const real full = shiftingCoefficient(1, 2, h, 2e-3, 1, Real3{}, cfl, vmax, c0);
+  EXPECT_NEAR(2 * shiftingCoefficient(1, 2, h, 1e-3, 0.5, Real3{}, cfl, vmax, c0), full, 1e-15 * full);
+  EXPECT_EQ(shiftingCoefficient(1, 2, h, 1e-3, 1, Real3{}, cfl, vmax, c0), cfl * (vmax / c0) * 4 * h * h);
+  EXPECT_EQ(shiftingCoefficient(0, 2, h, 1e-3, 0.5, make3(3, 0, 0), cfl, vmax, c0),
+            shiftingCoefficient(0, 2, h, 1e-3, 1, make3(3, 0, 0), cfl, vmax, c0));
 }
 
 TEST(Shifting, ZeroAtFreeSurface) {

@@ -103,12 +103,13 @@ TEST(Restart, BitIdenticalToUninterruptedRun) {
 // Variable resolution (either backend): buffers, interface masses and the coupler's counters come back from
 // the checkpoint, so a restarted run with particles created and removed at the interfaces ends
 // where the uninterrupted one does.
-TEST(Restart, VariableResolutionBitIdentical) {
-  const auto tmp = scratch("restart_vres");
+void variableResolutionRestart(const char* name, bool lts) {
+  const auto tmp = scratch(name);
   const std::string straight = (tmp / "straight").string(), split = (tmp / "split").string();
-  const auto vres = [](const std::string& out, double tmax) {
+  const auto vres = [lts](const std::string& out, double tmax) {
     RunOptions o = options(out, tmax);
     o.caseFile = test::sourcePath("examples/vres2d/vres_periodic2d.xml");
+    o.lts = lts;
     return o;
   };
   ASSERT_EQ(runCommand(vres(straight, 0.1)), 0);
@@ -121,7 +122,24 @@ TEST(Restart, VariableResolutionBitIdentical) {
   ASSERT_EQ(a.subdomains.size(), 2u);
   ASSERT_FALSE(a.coupler.empty());
   expectSameState(a, b);
+  EXPECT_EQ(a.driver.levelMax, b.driver.levelMax);
+  EXPECT_EQ(a.driver.levelSum, b.driver.levelSum);
+  // With LTS the root (coarse) subdomain steps at level 1 throughout: half the box's local steps.
+  EXPECT_EQ(a.driver.levelMax, (std::vector<int>{lts ? 1 : 0, 0}));
+  if (lts) {
+    EXPECT_EQ(2 * a.driver.localSteps[0], a.driver.localSteps[1]);
+  }
   std::filesystem::remove_all(tmp);
+}
+
+TEST(Restart, VariableResolutionBitIdentical) {
+  variableResolutionRestart("restart_vres", false);
+}
+
+// The same with local time stepping: checkpoints are at global step ends, where every level is
+// synchronised, and the levels come from the stability data the checkpoint keeps.
+TEST(Restart, VariableResolutionWithLocalTimeSteppingBitIdentical) {
+  variableResolutionRestart("restart_vres_lts", true);
 }
 
 TEST(Restart, WallLimitStopsWithACheckpointThatContinuesBitIdentically) {

@@ -437,5 +437,120 @@ TEST(VresWettedShare, AddsUpToTheDepthAcrossAFreeSurface) {
   EXPECT_NEAR((wettedDepth<KernelType::Cubic>(3, 1.5)), 12, 0.01);
 }
 
+// ---- second order (samplePointQuadratic) ---------------------------------------------------
+
+/// A quadratic field on the block's particles: f_k = linear part + (x - x0)^T H_k (x - x0).
+struct QuadraticField {
+  LinearField lin;
+  Real3 x0;
+  real hxx[4], hzz[4], hxz[4], hyy[4], hxy[4], hyz[4];
+  real at(int k, Real3 x) const {
+    const Real3 d = x - x0;
+    return lin.at(k, x) + hxx[k] * d.x * d.x + hzz[k] * d.z * d.z + hxz[k] * d.x * d.z + hyy[k] * d.y * d.y +
+           hxy[k] * d.x * d.y + hyz[k] * d.y * d.z;
+  }
+};
+
+template <KernelType K>
+void quadraticInterior(int dim, real hOverDp) {
+  SCOPED_TRACE(::testing::Message() << "dim " << dim << " h/dp " << hOverDp);
+  Block b;
+  const int n[3] = {dim == 2 ? 30 : 14, dim == 2 ? 1 : 13, dim == 2 ? 24 : 12};
+  b.build<K>(dim, n, 0.05, hOverDp, linearField(dim));
+  QuadraticField q{b.f,          centre(b),    {30, 4, -2, 3}, {-20, 2, 5, -1}, {10, -3, 1, 2},
+                   {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
+  if (dim == 3)
+    for (int k = 0; k < 4; ++k) q.hyy[k] = 5 - k, q.hxy[k] = 2 * k - 3, q.hyz[k] = 1.5;
+  for (std::size_t i = 0; i < b.pos.size(); ++i) {
+    b.rho[i] = q.at(0, b.pos[i]);
+    b.vel[i] = make3(q.at(1, b.pos[i]), q.at(2, b.pos[i]), q.at(3, b.pos[i]));
+  }
+  const real h = b.p.h;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<real> u(0, 1);
+  real worst2 = 0, worst1 = 0;
+  for (int t = 0; t < 100; ++t) {
+    Real3 x;
+    for (int a = 0; a < 3; ++a)
+      if (!(dim == 2 && a == 1)) setComponent(x, a, 2 * h + u(rng) * (component(b.size, a) - 4 * h));
+    const PointSample s2 = samplePointQuadratic<K>(b.g, b.rho.data(), b.vel.data(), b.p, x, nullptr);
+    const PointSample s1 = samplePoint<K>(b.g, b.rho.data(), b.vel.data(), b.p, x, nullptr);
+    ASSERT_EQ(s2.order, 2);
+    for (int k = 1; k < 4; ++k) {  // the velocities (scale about 1); rho's scale is 1000
+      worst2 = std::fmax(worst2, std::fabs(s2.value[k] - q.at(k, x)));
+      worst1 = std::fmax(worst1, std::fabs(s1.value[k] - q.at(k, x)));
+    }
+  }
+  // Exact to rounding for the quadratic (1e-9 of the O(1) velocities leaves room for a 10 x 10
+  // elimination); the first-order form misses the curvature term sigma^2 tr(H) (about 1e-2 here).
+  EXPECT_LT(worst2, 1e-9);
+  EXPECT_GT(worst1, 1e-3);
+  std::printf("quadratic field, dim %d h/dp %.1f: largest error, second order %.2e, first order %.2e\n", dim,
+              double(hOverDp), double(worst2), double(worst1));
+}
+
+TEST(SamplePointQuadratic, ReproducesQuadraticFields) {
+  quadraticInterior<KernelType::Wendland>(2, 1.7);
+  quadraticInterior<KernelType::Wendland>(3, 1.5);
+  quadraticInterior<KernelType::Cubic>(2, 1.7);
+}
+
+TEST(SamplePointQuadratic, NoSmoothingOfAVortexMode) {
+  // The Taylor-Green mode u = -cos(kx) sin(kz), w = sin(kx) cos(kz), k = 2 pi, on a 2D lattice of
+  // dp 0.02 and h = 1.7 dp (the coarse side of docs/results/vres.md, Taylor-Green): the
+  // first-order form returns the mode damped by about (1/2) sigma^2 |k|^2 = 1.3%; the quadratic fit
+  // leaves an O((kh)^4) error.
+  Block b;
+  const int n[3] = {50, 1, 50};
+  b.build<KernelType::Wendland>(2, n, 0.02, 1.697, linearField(2, true));
+  const real k = 2 * 3.14159265358979323846;
+  const auto mode = [&](Real3 x) {
+    return make3(-std::cos(k * x.x) * std::sin(k * x.z), 0, std::sin(k * x.x) * std::cos(k * x.z));
+  };
+  for (std::size_t i = 0; i < b.pos.size(); ++i) b.vel[i] = mode(b.pos[i]), b.rho[i] = 1000;
+  real num1 = 0, num2 = 0, den = 0;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<real> u(0.2, 0.8);
+  for (int t = 0; t < 400; ++t) {
+    const Real3 x = make3(u(rng), 0, u(rng)), m = mode(x);
+    const PointSample s1 =
+        samplePoint<KernelType::Wendland>(b.g, b.rho.data(), b.vel.data(), b.p, x, nullptr);
+    const PointSample s2 =
+        samplePointQuadratic<KernelType::Wendland>(b.g, b.rho.data(), b.vel.data(), b.p, x, nullptr);
+    num1 += dot(s1.vel(), m), num2 += dot(s2.vel(), m), den += dot(m, m);
+  }
+  const real a1 = num1 / den, a2 = num2 / den;
+  std::printf("vortex mode amplitude through the interpolation: first order %.5f, second order %.5f\n",
+              double(a1), double(a2));
+  EXPECT_NEAR(a1, 1 - 0.5 * 0.278 * b.p.h * b.p.h * 2 * k * k, 0.004);  // the second-moment estimate
+  EXPECT_NEAR(a2, 1, 5e-4);
+}
+
+TEST(SamplePointQuadratic, FallsBackToFirstOrderWhereTheFitIsIllPosed) {
+  // At the block's edge a quadratic is poorly seen from one side: the pivot test hands over to the
+  // first-order form, which is exact for the linear field there; beyond the support nothing.
+  Block b;
+  const int n[3] = {30, 1, 24};
+  b.build<KernelType::Wendland>(2, n, 0.05, 1.7, linearField(2));
+  const real h = b.p.h;
+  int second = 0, first = 0;
+  for (real z = b.size.z - 2 * h; z < b.size.z + 2.5 * h; z += 0.1 * h) {
+    const Real3 x = make3(0.5 * b.size.x, 0, z);
+    const PointSample s =
+        samplePointQuadratic<KernelType::Wendland>(b.g, b.rho.data(), b.vel.data(), b.p, x, nullptr);
+    if (s.order == 2) ++second;
+    if (s.order == 1) ++first;
+    if (s.order < 1) continue;
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(s.value[k], b.f.at(k, x), 1e-8 * b.scale(k)) << "z " << z;
+    }
+  }
+  EXPECT_GT(second, 5);
+  EXPECT_GT(first, 0);
+  const PointSample far = samplePointQuadratic<KernelType::Wendland>(
+      b.g, b.rho.data(), b.vel.data(), b.p, make3(0.5 * b.size.x, 0, b.size.z + 3 * h), nullptr);
+  EXPECT_EQ(far.order, -1);
+}
+
 }  // namespace
 }  // namespace vrsph

@@ -2,11 +2,14 @@
 // assignment. Ticks are integers, so every comparison here is exact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "src_lts/Schedule.h"
@@ -211,6 +214,59 @@ TEST(AssignLevels, FloorAndRound) {
   // A ratio that is 2 up to one ulp (0.6 / (0.1 + 0.2) = 2 - 2e-16): floor keeps level 1.
   EXPECT_EQ(assignLevels({0.1 + 0.2, 0.6}, true, LevelRule::Floor, 10), (std::vector<int>{0, 1}));
   EXPECT_TRUE(assignLevels({}, true, LevelRule::Floor, 3).empty());
+}
+
+TEST(LimitLevelDifference, LowersTheCoarserOfEachCoupledPair) {
+  // A chain 0 - 1 - 2 and an uncoupled subdomain 3.
+  const std::vector<std::pair<int, int>> chain{{0, 1}, {1, 2}};
+  std::vector<int> k{0, 3, 5, 4};
+  limitLevelDifference(k, chain, 1);
+  EXPECT_EQ(k, (std::vector<int>{0, 1, 2, 4}));
+  k = {0, 3, 5, 4};
+  limitLevelDifference(k, chain, 2);
+  EXPECT_EQ(k, (std::vector<int>{0, 2, 4, 4}));
+  // Lowering one side can lower its other partner: 2 is lowered through 1's new level.
+  k = {2, 0, 3, 0};
+  limitLevelDifference(k, chain, 1);
+  EXPECT_EQ(k, (std::vector<int>{1, 0, 1, 0}));
+  k = {1, 1, 1, 1};
+  limitLevelDifference(k, chain, 0);
+  EXPECT_EQ(k, (std::vector<int>{1, 1, 1, 1}));
+  EXPECT_THROW(limitLevelDifference(k, chain, -1), std::invalid_argument);
+}
+
+TEST(GlobalStepLength, NoLevelExceedsItsStableStepUnderEitherRule) {
+  // Ratios near 2^(n + 1/2) are where round would take a level's step past its stable one if the
+  // local step were dt_min 2^k (up to sqrt 2 too long); dt_g = min_i dt_i 2^(K - k_i) never does.
+  const std::vector<std::vector<double>> cases{
+      {1, 1.45, 2.9, 5.7}, {1, 1.999, 4.01}, {1, 2.001, 3.999}, {2.5, 1}, {1, 1, 1}, {1, 7.9, 1.3}};
+  for (const auto& dt : cases)
+    for (LevelRule rule : {LevelRule::Floor, LevelRule::Round}) {
+      std::vector<int> k = assignLevels(dt, true, rule, 10);
+      const int K = *std::max_element(k.begin(), k.end());
+      const double g = globalStepLength(dt, k);
+      const double dtMin = *std::min_element(dt.begin(), dt.end());
+      bool naiveExceeds = false;
+      for (std::size_t i = 0; i < dt.size(); ++i) {
+        const double local = std::ldexp(g, k[i] - K);
+        EXPECT_LE(local, dt[i] * (1 + 1e-15)) << "subdomain " << i;
+        naiveExceeds = naiveExceeds || dtMin * std::ldexp(1.0, k[i]) > dt[i] * (1 + 1e-12);
+      }
+      // The finest level's local step shrinks by at most sqrt 2 against dt_min.
+      EXPECT_GE(std::ldexp(g, -K), dtMin / std::sqrt(2.0) * (1 - 1e-12));
+      if (rule == LevelRule::Floor) {
+        EXPECT_FALSE(naiveExceeds);  // floor never needed the min
+      } else if (dt == cases[0]) {
+        EXPECT_TRUE(naiveExceeds);  // round did: 1.45 -> level 1 would step 2 > 1.45
+      }
+    }
+  // A coarse side at 1.999 dt_min: floor leaves it at level 0 (no gain), round takes level 1 and
+  // the fine level steps 0.9995 dt_min.
+  EXPECT_EQ(assignLevels({1, 1.999}, true, LevelRule::Floor, 10), (std::vector<int>{0, 0}));
+  EXPECT_EQ(assignLevels({1, 1.999}, true, LevelRule::Round, 10), (std::vector<int>{0, 1}));
+  EXPECT_DOUBLE_EQ(globalStepLength({1, 1.999}, {0, 1}), 1.999);
+  EXPECT_DOUBLE_EQ(globalStepLength({3, 2, 5}, {0, 0, 0}), 2);  // one level: the minimum
+  EXPECT_THROW(globalStepLength({1, 2}, {0}), std::invalid_argument);
 }
 
 }  // namespace

@@ -261,8 +261,11 @@ TEST_F(VresXmlTest, ReadsVresParameters) {
   EXPECT_EQ(def.vres.method, VresMethod::Mls);
   EXPECT_DOUBLE_EQ(def.vres.threshold, 50);
   EXPECT_TRUE(warned(def, "ignored: parameter VResFast"));
-  const std::string second = caseXml("", R"(<parameter key="VResOrder" value="2" />)");
-  expectError(second, "VResOrder", "not supported");
+  EXPECT_TRUE(warned(def, "parameter VResMethod is read but not applied"));
+  EXPECT_TRUE(warned(def, "parameter VResThreshold is read but not applied"));
+  EXPECT_EQ(read(caseXml("", R"(<parameter key="VResOrder" value="2" />)")).vres.order, 2);
+  const std::string third = caseXml("", R"(<parameter key="VResOrder" value="3" />)");
+  expectError(third, "VResOrder", "must be an integer in [0, 2]");
   const std::string zero = caseXml("", R"(<parameter key="VResThreshold" value="0" />)");
   expectError(zero, "VResThreshold", "must be > 0");
 }

@@ -310,5 +310,36 @@ TEST_F(XmlReaderTest, SyntaxErrorAndMissingFile) {
   }
 }
 
+TEST_F(XmlReaderTest, LocalTimeSteppingElement) {
+  {  // absent: off, with the defaults the driver uses when it is turned on
+    const CaseDef c = readCaseXml(write(caseXml()));
+    EXPECT_FALSE(c.lts.active);
+    EXPECT_EQ(c.lts.rule, LevelRule::Round);
+    EXPECT_EQ(c.lts.maxLevelDiff, 1);
+  }
+  const CaseDef c = readCaseXml(write(
+      caseXml("", "", "", "", R"(<lts active="true" levelrule="floor" maxleveldiff="2" maxlevel="4" />)")));
+  EXPECT_TRUE(c.lts.active);
+  EXPECT_EQ(c.lts.rule, LevelRule::Floor);
+  EXPECT_EQ(c.lts.maxLevelDiff, 2);
+  EXPECT_EQ(c.lts.maxLevel, 4);
+  EXPECT_FALSE(readCaseXml(write(caseXml("", "", "", "", R"(<lts active="false" />)"))).lts.active);
+  EXPECT_TRUE(readCaseXml(write(caseXml("", "", "", "", R"(<lts />)"))).lts.active);
+}
+
+TEST_F(XmlReaderTest, LocalTimeSteppingErrorsNameFileAndLine) {
+  for (const std::string bad :
+       {R"(<lts levelrule="ceil" />)", R"(<lts maxleveldiff="0" />)", R"(<lts maxlevel="1.5" />)",
+        R"(<lts active="yes" />)", R"(<lts rule="round" />)"}) {
+    const std::string text = caseXml("", "", "", "", bad);
+    const std::string msg = errorOf(text);
+    EXPECT_FALSE(msg.empty()) << bad;
+    expectAt(msg, text, "<lts");
+  }
+  const std::string text = caseXml("", "", "", "", R"(<lts levelrule="ceil" />)");
+  const std::string msg = errorOf(text);
+  EXPECT_NE(msg.find("bad levelrule 'ceil'; expected round or floor"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace vrsph

@@ -11,7 +11,8 @@ namespace vrsph {
 
 namespace {
 constexpr const char* kMagic = "VRSPHCKP";
-constexpr std::uint32_t kVersion = 4;  // 2: open-boundary state; 3: 64-bit particle ids; 4: coupler
+// 2: open-boundary state; 3: 64-bit particle ids; 4: coupler; 5: level history (local time stepping)
+constexpr std::uint32_t kVersion = 5;
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c) {
@@ -28,6 +29,9 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
     w.pod(d.dtSum);
     w.pod(d.dtMinHits);
     w.pod(static_cast<std::uint8_t>(d.primed));
+    w.vector(d.levelMin);
+    w.vector(d.levelMax);
+    w.vector(d.levelSum);
     w.pod(c.nextFrame);
     w.pod(c.excludedTotal);
     w.pod(static_cast<std::uint64_t>(c.excludedFirst.size()));
@@ -74,6 +78,9 @@ CheckpointData readCheckpoint(const std::string& path) {
   d.dtSum = r.pod<double>("dt sum");
   d.dtMinHits = r.pod<std::int64_t>("dtmin hits");
   d.primed = r.pod<std::uint8_t>("primed") != 0;
+  d.levelMin = r.vector<int>("level min");
+  d.levelMax = r.vector<int>("level max");
+  d.levelSum = r.vector<std::int64_t>("level sum");
   c.nextFrame = r.pod<int>("next frame");
   c.excludedTotal = r.pod<std::uint64_t>("excluded total");
   const auto ne = r.pod<std::uint64_t>("excluded count");

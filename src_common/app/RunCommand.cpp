@@ -173,6 +173,9 @@ int loop(RunContext& rc) {
   ForceOutput forces(rc.opt.outDir, rc.c);
   InterfaceOutput ifaces(rc.opt.outDir, dynamic_cast<const VresCoupler*>(rc.solver.coupler.get()));
   if (rc.solver.coupler) rc.interfaces = &ifaces;
+  // Each local step of the subdomain holding a body gives a row (under LTS a global step holds
+  // several); ForceOutput skips subdomains whose loads did not change.
+  if (forces.active()) drv.onLocalStep([&](int, double) { forces.record(rc.sds); });
   if (!rc.opt.restartDir.empty()) {
     restore(rc, frames);
     probes.resume(drv.time());
@@ -207,7 +210,6 @@ int loop(RunContext& rc) {
       stepStart = Clock::now();
       const std::uint64_t excludedBefore = rc.report.excludedTotal;
       drv.advance();
-      forces.record(rc.sds);
       rc.collectExcluded();
       checkExclusions(rc, fluid0, rc.report.excludedTotal - excludedBefore, fluidNow(rc.sds));
       probes.sampleIfDue(rc.sds, drv.time(), drv.globalSteps());
@@ -255,6 +257,7 @@ int loop(RunContext& rc) {
                           std::to_string(drv.globalSteps());
     rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
     rc.report.phaseSeconds = drv.phaseSeconds();
+    rc.report.subdomainSeconds = drv.subdomainSeconds();
     rc.report.particleSteps = drv.particleSteps();
     rc.report.framesWritten = frames.framesWritten();
     rc.log.error("run stopped, unstable: " + rc.report.diagnosis);
@@ -270,6 +273,7 @@ int loop(RunContext& rc) {
                           std::to_string(drv.globalSteps()) + "; continue with --restart " + rc.opt.outDir;
   rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   rc.report.phaseSeconds = drv.phaseSeconds();
+  rc.report.subdomainSeconds = drv.subdomainSeconds();
   rc.report.particleSteps = drv.particleSteps();
   rc.report.framesWritten = frames.framesWritten();
   rc.writeSummary();
@@ -297,6 +301,7 @@ int runCommand(const RunOptions& opt) {
     rc.log.open(opt.outDir + "/run.log", !opt.restartDir.empty());
     rc.c = readCaseXml(opt.caseFile);
     if (opt.timeMax) rc.c.params.timeMax = *opt.timeMax;
+    if (opt.lts) rc.c.lts.active = *opt.lts;
     rc.g = generateCase(rc.c);
     for (const auto* list : {&rc.c.warnings, &rc.g.warnings})
       for (const std::string& w : *list)

@@ -11,6 +11,7 @@ struct RunOptions {
   std::string restartDir;         // empty: fresh start
   int threads = 0;                // 0: OpenMP default
   std::optional<double> timeMax;  // overrides the case's TimeMax
+  std::optional<bool> lts;        // overrides <execution><lts active>: the run's uniform (off) or LTS twin
   double checkpointEvery = 600;   // wall seconds between checkpoints (one is always written at the end)
   double wallLimit = 0;           // > 0: stop with a checkpoint before this many wall seconds
   double progressEvery = 5;       // wall seconds between progress lines

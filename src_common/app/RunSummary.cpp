@@ -1,5 +1,7 @@
 #include "app/RunSummary.h"
 
+#include <algorithm>
+
 namespace vrsph {
 
 nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const DriverState& d,
@@ -30,17 +32,39 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   const double meanDt = d.globalSteps > 0 ? d.dtSum / static_cast<double>(d.globalSteps) : 0;
   if (g.subdomains.size() > 1) {
     json sds = json::array();
+    const auto at = [](const auto& v, std::size_t i) { return i < v.size() ? v[i] : 0; };
     for (std::size_t i = 0; i < g.subdomains.size(); ++i) {
       const SubdomainDef& s = g.subdomains[i];
+      const double levelMean =
+          d.globalSteps > 0 ? static_cast<double>(at(d.levelSum, i)) / static_cast<double>(d.globalSteps)
+                            : 0.0;
       sds.push_back({{"index", s.index},
                      {"parent", s.parent},
                      {"dp", s.params.dp},
                      {"h", s.params.h},
-                     {"particles", i < particlesPerSubdomain.size() ? particlesPerSubdomain[i] : 0},
-                     {"local_steps", i < d.localSteps.size() ? d.localSteps[i] : 0}});
+                     {"particles", at(particlesPerSubdomain, i)},
+                     {"local_steps", at(d.localSteps, i)},
+                     {"level", {{"min", at(d.levelMin, i)}, {"max", at(d.levelMax, i)}, {"mean", levelMean}}},
+                     {"wall_seconds", at(r.subdomainSeconds, i)}});
     }
     j["subdomains"] = sds;
   }
+  // The seed's step measure N_step = sum_i Np_i Nstep_i / sum_i Np_i (particles at the end), and
+  // the speed-up it promises against a uniform twin, estimated here by letting every subdomain take
+  // the most local steps any took (`vrsph-post compare` takes the twin's own count instead).
+  double np = 0, npSteps = 0;
+  std::int64_t mostSteps = 0;
+  for (std::size_t i = 0; i < particlesPerSubdomain.size() && i < d.localSteps.size(); ++i) {
+    np += static_cast<double>(particlesPerSubdomain[i]);
+    npSteps += static_cast<double>(particlesPerSubdomain[i]) * static_cast<double>(d.localSteps[i]);
+    mostSteps = std::max(mostSteps, d.localSteps[i]);
+  }
+  const double nStep = np > 0 ? npSteps / np : 0.0;
+  j["lts"] = {{"active", c.lts.active},
+              {"level_rule", c.lts.rule == LevelRule::Round ? "round" : "floor"},
+              {"max_level_diff", c.lts.maxLevelDiff},
+              {"n_step", nStep},
+              {"theoretical_speedup_estimate", nStep > 0 ? static_cast<double>(mostSteps) / nStep : 0.0}};
   j["steps"] = {{"global", d.globalSteps}, {"per_subdomain", d.localSteps}, {"simulated_time", d.time}};
   j["dt"] = {{"min", d.globalSteps > 0 ? d.dtMinSeen : 0.0},
              {"max", d.dtMaxSeen},

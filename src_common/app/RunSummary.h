@@ -20,6 +20,7 @@ struct RunReport {
   std::string diagnosis;
   double wallSeconds = 0;
   std::array<double, kPhaseCount> phaseSeconds{};
+  std::vector<double> subdomainSeconds;  // each subdomain's own phases (VR and output apart)
   double outputSeconds = 0;
   int framesWritten = 0;
   std::uint64_t excludedTotal = 0;

@@ -26,12 +26,22 @@ SolverOptions solverOptionsFor(const CaseDef& c, const SubdomainDef& sd) {
   o.bodies = sd.bodies;
   o.zones = sd.zones;
   o.interfaces = sd.interfaces;
+  o.vresOrder = c.vres.order;
   return o;
 }
 
 DriverConfig driverConfigFor(const CaseDef& c, const GeneratedCase& g) {
   DriverConfig d;
   d.dtFixed = c.params.dtFixed;
+  d.lts = c.lts.active;
+  d.rule = c.lts.rule;
+  d.maxLevel = c.lts.maxLevel;
+  d.maxLevelDiff = c.lts.maxLevelDiff;
+  for (const SubdomainDef& sd : g.subdomains)
+    for (const VresBox& b : sd.interfaces) {
+      const std::pair<int, int> pair{std::min(sd.index, b.partner), std::max(sd.index, b.partner)};
+      if (std::find(d.coupled.begin(), d.coupled.end(), pair) == d.coupled.end()) d.coupled.push_back(pair);
+    }
   // DualSPHysics' floor CoefDtMin * h / c0, taken against the viscous limit too where that is
   // the smaller one (low-Reynolds flows), so that the floor never overrides a stability bound.
   // Each subdomain's own h gives its own floor.

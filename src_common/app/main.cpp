@@ -32,6 +32,11 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   runCmd->add_flag("-q,--quiet", run.quiet, "No progress on the console (the log still gets it)");
   runCmd->add_flag("--gpu", run.gpu, "Run on the CUDA GPU backend (see vrsph info)");
+  std::string lts;
+  runCmd
+      ->add_option("--lts", lts,
+                   "Local time stepping on or off (overrides <execution><lts active>; nothing else changes)")
+      ->check(CLI::IsMember({"on", "off"}));
 
   std::string genCase, genOut;
   CLI::App* genCmd = app.add_subcommand("gencase", "Write a case's initial particles for inspection");
@@ -52,6 +57,7 @@ int main(int argc, char** argv) {
   }
   if (runCmd->parsed()) {
     if (timeMax > 0) run.timeMax = timeMax;
+    if (!lts.empty()) run.lts = lts == "on";
     if (run.gpu) {
       const std::string why = vrsph::gpuUnavailableReason();
       if (!why.empty()) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "case/BoundaryDef.h"
+#include "case/LtsDef.h"
 #include "case/ProbeDef.h"
 #include "case/SourceLoc.h"
 #include "case/VresDef.h"
@@ -175,6 +176,7 @@ struct CaseDef {
   std::vector<BodyDef> bodies;        // <special><forces>
   std::vector<InoutZoneDef> inout;    // <special><inout>
   VresDef vres;                       // <casedef><vres>
+  LtsDef lts;                         // <execution><lts>
   std::vector<std::string> warnings;  // ignored DualSPHysics elements and keys
 };
 

@@ -28,7 +28,7 @@ struct VresDef {
   bool present = false;  // a <vres> with at least one active <bufferbox>
   real buffSizeH = 2;    // <vres><buffsizeh>: the buffer of the holes cut in the root subdomain
   std::vector<VresBoxDef> boxes;
-  int order = 1;  // 0: Shepard; 1: first-order corrected
+  int order = 1;  // 0: Shepard; 1: first-order corrected; 2: quadratic (moving least squares)
   VresMethod method = VresMethod::Liu;
   real threshold = 100;  // condition number of the correction matrix above which order 0 is used
   SourceLoc loc;

@@ -410,8 +410,26 @@ class CaseReader {
   void readExecution(const XMLElement* ex) {
     r_.forChildren(ex, {{"special", [&](const XMLElement* sp) { readSpecial(sp); }},
                         {"parameters", [&](const XMLElement* e) { readParameters(e); }},
-                        // Local time stepping options: read by the LTS layer, not part of CaseDef.
-                        {"lts", [](const XMLElement*) {}}});
+                        {"lts", [&](const XMLElement* e) { readLts(e); }}});
+  }
+
+  /// <lts active="true" levelrule="round|floor" maxleveldiff="1" maxlevel="8" />
+  void readLts(const XMLElement* e) {
+    r_.checkAttributes(e, {"active", "levelrule", "maxleveldiff", "maxlevel", "comment"});
+    LtsDef& l = def_.lts;
+    l.loc = r_.loc(e);
+    l.active = r_.flag(e, "active", true);
+    if (r_.has(e, "levelrule")) {
+      const std::string rule = lower(trim(r_.text(e, "levelrule")));
+      if (rule == "round")
+        l.rule = LevelRule::Round;
+      else if (rule == "floor")
+        l.rule = LevelRule::Floor;
+      else
+        r_.fail(e, "bad levelrule '" + r_.text(e, "levelrule") + "'; expected round or floor");
+    }
+    if (r_.has(e, "maxleveldiff")) l.maxLevelDiff = r_.integer(e, "maxleveldiff", 1, 8);
+    if (r_.has(e, "maxlevel")) l.maxLevel = r_.integer(e, "maxlevel", 0, 16);
   }
 
   /// <special>: the VRSPH sections are read by their own files (case/*Xml.cpp); other
@@ -525,13 +543,21 @@ void CaseReader::readParameter(const XMLElement* e) {
          p.domain.posMax[2] = DomainBound{true, nonNeg() * 100, true};
        }},
       // VRSPH spellings of DualSPHysics's -vres_order, -vres_method, -vres_threshold options.
-      {"VResOrder",
+      {"VResOrder", [&] { def_.vres.order = integer(0, 2); }},
+      // Read and checked, not applied: the correction is Liu-Liu's, trusted where |det| >= 1e-3
+      // (physics/PointInterpolation.h), so a case is told rather than silently run otherwise.
+      {"VResMethod",
        [&] {
-         def_.vres.order = integer(0, 2);
-         if (def_.vres.order == 2) r_.fail(e, "VResOrder 2 (second order) is not supported; use 0 or 1");
+         def_.vres.method = static_cast<VresMethod>(integer(0, 1));
+         r_.warn(e, "parameter VResMethod is read but not applied (the Liu-Liu correction is used)");
        }},
-      {"VResMethod", [&] { def_.vres.method = static_cast<VresMethod>(integer(0, 1)); }},
-      {"VResThreshold", [&] { def_.vres.threshold = positive(); }},
+      {"VResThreshold",
+       [&] {
+         def_.vres.threshold = positive();
+         r_.warn(e,
+                 "parameter VResThreshold is read but not applied (the correction is trusted where |det| >= "
+                 "1e-3)");
+       }},
       {"DtFixedFile",
        [&] {
          if (lower(trim(r_.text(e, "value"))) != "none") r_.ignore(e, "parameter DtFixedFile");

@@ -22,6 +22,7 @@ struct SolverOptions {
   std::vector<BodySpec> bodies;
   std::vector<OpenZoneSpec> zones;
   std::vector<VresBox> interfaces;  // variable resolution: the subdomain's region (empty: none)
+  int vresOrder = 1;                // buffer interpolation (VResOrder): 2 quadratic, 1 first order, 0 Shepard
 };
 
 }  // namespace vrsph

@@ -35,6 +35,12 @@ class Subdomain {
   /// Max of the stability data over the interactions since the last reset.
   virtual StabilityCriteria criteria() const = 0;
   virtual void resetCriteria() = 0;
+  /// This global step's stable step of the subdomain (or DtFixed), set by the driver before its
+  /// first phase. A term written per step rather than per unit time (the PST shifting of
+  /// delta+-SPH) scales by the step's share of it, so that its rate does not depend on how many
+  /// steps the subdomain takes: a coarse level stepping at the finest level's dt (uniform
+  /// stepping) or at its own (local time stepping) shifts alike.
+  virtual void setReferenceStep(real dt) { refStep_ = dt; }
 
   virtual std::size_t particleCount() const = 0;
   virtual std::size_t fluidCount() const = 0;
@@ -64,8 +70,10 @@ class Subdomain {
   virtual void addBufferParticles(const std::vector<Real3>& points, int iface) = 0;
   /// Sets velocity and density of the buffer particles of interface iface by corrected
   /// interpolation of partner's fluid at their positions; removes those whose Shepard sum is
-  /// below 0.05. Returns how many it removed.
-  virtual std::uint64_t fillBuffer(const CouplingSource& partner, int iface) = 0;
+  /// below 0.05. Returns how many it removed. midStep: this subdomain is between its predictor and
+  /// corrector (local time stepping); the stored start of the step takes the values too and
+  /// nothing is removed (physics/VresZone.h, vresRefillMidStep).
+  virtual std::uint64_t fillBuffer(const CouplingSource& partner, int iface, bool midStep) = 0;
   /// What the last step ends did at each interface: conversions and removals (then reset).
   struct InterfaceEvents {
     std::uint64_t toBuffer = 0, toFluid = 0, removed = 0;
@@ -78,6 +86,13 @@ class Subdomain {
   virtual SnapshotData snapshot(double time, std::int64_t step) const = 0;
   virtual SubdomainState saveState() const = 0;
   virtual void loadState(const SubdomainState& s) = 0;
+
+ protected:
+  /// dt's share of the reference step: 1 (exactly) when they are equal or no reference was set.
+  real stepShare(real dt) const { return refStep_ > 0 && dt != refStep_ ? dt / refStep_ : real(1); }
+
+ private:
+  real refStep_ = 0;
 };
 
 }  // namespace vrsph

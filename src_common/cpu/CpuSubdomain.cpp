@@ -119,7 +119,9 @@ void CpuSubdomain::computePressure() {
 }
 
 void CpuSubdomain::predict(real dt) {
-  sortStale_ = true;
+  // The cell slack covers the predictor's half step, so the IP sort stays current until the
+  // corrector: a partner read at its mid-step (local time stepping) is not re-sorted, which would
+  // leave the stored start arrays (pos0_ etc.) in the old order.
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
   const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
@@ -163,12 +165,13 @@ void CpuSubdomain::correct(real dt, double tEnd) {
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
   const bool shift = opt_.shifting;
+  const real share = stepShare(dt);
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i) {
     Real3 d;
     if (shift) {
-      const real D =
-          shiftingCoefficient(p_.shiftModel, p_.shiftA, p_.h, dt, vel_[i], p_.cfl, crit_.velMax, p_.c0);
+      const real D = shiftingCoefficient(p_.shiftModel, p_.shiftA, p_.h, dt, share, vel_[i], p_.cfl,
+                                         crit_.velMax, p_.c0);
       d = shiftingDisplacement(D, p_.shiftCap, p_.shiftTFS, gradC_[i], divR_[i]);
       if (!opt_.interfaces.empty()) d = vresShift(opt_.interfaces.data(), zone_[i], pos0_[i], p_.dim, d);
     }

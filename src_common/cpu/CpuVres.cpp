@@ -85,7 +85,7 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   sortStale_ = true;
 }
 
-std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface) {
+std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, bool midStep) {
   const int nf = static_cast<int>(pos_.size());
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
   std::vector<char> out(nf, 0);
@@ -95,9 +95,13 @@ std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface)
 #pragma omp parallel for reduction(+ : nOut) schedule(dynamic, 256) if (nf >= kOmpMinLight)
     for (int i = 0; i < nf; ++i) {
       if (!isVresRole(zone_[i]) || vresInterfaceOf(zone_[i]) != iface) continue;
-      const PointSample s = vresBufferSample<K>(zone_[i], shepardMargin, pos_[i], partner.grid, partner.rho,
-                                                partner.vel, partner.params, partner.role);
-      if (!vresRefill(s, vel_[i], rho_[i])) out[i] = 1, ++nOut;
+      const PointSample s =
+          vresBufferSample<K>(zone_[i], shepardMargin, opt_.vresOrder, pos_[i], partner.grid, partner.rho,
+                              partner.vel, partner.params, partner.role);
+      if (midStep)
+        vresRefillMidStep(s, vel_[i], rho_[i], vel0_[i], rho0_[i]);
+      else if (!vresRefill(s, vel_[i], rho_[i]))
+        out[i] = 1, ++nOut;
     }
   });
   if (nOut > 0) {

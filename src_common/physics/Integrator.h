@@ -70,9 +70,11 @@ VRSPH_HD void verletUpdate(real dt, bool eulerStep, Real3 ace, real drho, Real3&
 /// Shifting displacement -D grad C, capped, and zero at the free surface (div r below the
 /// threshold). D = A h |v| dt (Fickian, Skillen et al. 2013) or, with the PST of delta+-SPH
 /// (Sun et al. 2017), D = CFL Ma (2h)^2 with Ma = max|v| / c0: active where |v| vanishes too.
-VRSPH_HD real shiftingCoefficient(int model, real A, real h, real dt, Real3 vel, real cfl, real velMax,
-                                  real c0) {
-  return model == 0 ? A * h * norm(vel) * dt : cfl * (velMax / c0) * 4 * h * h;
+/// The PST is written per step of the subdomain's stable length; stepShare (dt over that length,
+/// Subdomain::setReferenceStep) keeps its rate per unit time when the step is shorter.
+VRSPH_HD real shiftingCoefficient(int model, real A, real h, real dt, real stepShare, Real3 vel, real cfl,
+                                  real velMax, real c0) {
+  return model == 0 ? A * h * norm(vel) * dt : cfl * (velMax / c0) * 4 * h * h * stepShare;
 }
 
 VRSPH_HD Real3 shiftingDisplacement(real D, real cap, real tfs, Real3 gradC, real divR) {

@@ -16,9 +16,9 @@ namespace vrsph {
 struct PointSample {
   real shepard = 0;              // sum_j V_j W_j over the donors: about 1 inside the fluid, 0 away from it
   real wet = 0;                  // with samplePoint<K, true>: the same over every particle, donors or not
-  int order = -1;                // 1 corrected, 0 Shepard, -1 no fluid within the support
+  int order = -1;                // 2 quadratic, 1 corrected, 0 Shepard, -1 no fluid within the support
   real value[4] = {0, 0, 0, 0};  // rho, vx, vy, vz at the point
-  Real3 grad[4];                 // their gradients (zero unless order == 1)
+  Real3 grad[4];                 // their gradients (zero for order 0)
 
   /// Linear extrapolation to the point + dx.
   VRSPH_HD real rhoAt(Real3 dx) const { return value[0] + dot(grad[0], dx); }
@@ -119,6 +119,106 @@ VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3
   } else {
     s.order = 0;
     for (int k = 0; k < 4; ++k) s.value[k] = shep[k];
+  }
+  return s;
+}
+
+namespace detail {
+/// Solves the symmetric N x N system A X = B (4 right-hand sides) in place by Gaussian elimination
+/// with partial pivoting. Returns the smallest |pivot| over the largest (a cheap inverse condition
+/// estimate, dimensionless for a scaled basis), 0 for a singular matrix.
+template <int N>
+VRSPH_HD real solveN(real A[N][N], real B[N][4]) {
+  real pmin = 0, pmax = 0;
+  for (int c = 0; c < N; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < N; ++r)
+      if (fabs(A[r][c]) > fabs(A[piv][c])) piv = r;
+    if (A[piv][c] == 0) return 0;
+    if (piv != c) {
+      for (int k = 0; k < N; ++k) {
+        const real t = A[c][k];
+        A[c][k] = A[piv][k], A[piv][k] = t;
+      }
+      for (int k = 0; k < 4; ++k) {
+        const real t = B[c][k];
+        B[c][k] = B[piv][k], B[piv][k] = t;
+      }
+    }
+    const real a = fabs(A[c][c]);
+    pmin = c == 0 ? a : fmin(pmin, a);
+    pmax = fmax(pmax, a);
+    const real inv = 1 / A[c][c];
+    for (int r = c + 1; r < N; ++r) {
+      const real f = A[r][c] * inv;
+      for (int k = c; k < N; ++k) A[r][k] -= f * A[c][k];
+      for (int k = 0; k < 4; ++k) B[r][k] -= f * B[c][k];
+    }
+  }
+  for (int c = N - 1; c >= 0; --c)
+    for (int k = 0; k < 4; ++k) {
+      real s = B[c][k];
+      for (int j = c + 1; j < N; ++j) s -= A[c][j] * B[j][k];
+      B[c][k] = s / A[c][c];
+    }
+  return pmin / pmax;
+}
+}  // namespace detail
+
+/// Smallest pivot over the largest below which the quadratic fit is not trusted: a full support
+/// keeps it, a support cut short at a free surface hands over to the first-order form before the
+/// fit degrades (test_point_interpolation, FallsBackToFirstOrderWhereTheFitIsIllPosed).
+constexpr real kQuadraticPivotMin = real(1e-3);
+
+/// Second-order moving least squares: the value and gradient of the quadratic that fits the donors
+/// best in the kernel-weighted sense, exact for quadratic fields. The first-order form above is
+/// exact for linear ones but keeps the kernel's second moment: it smooths a mode of wavenumber k by
+/// about (1/2) sigma^2 k^2 (sigma^2 = 0.278 h^2 per axis for the 2D Wendland kernel), which a
+/// buffer refilled every step passes to the fluid beside it (docs/results/vres.md, Taylor-Green).
+/// The basis is scaled by h so that the pivot test is dimensionless; where it fails, the
+/// first-order form decides. Costs about twice its per-neighbour sums in 3D.
+template <KernelType K>
+VRSPH_HD PointSample samplePointQuadratic(const GridView& g, const real* rho, const Real3* vel,
+                                          const SimParams& p, Real3 x, const std::uint8_t* zone) {
+  constexpr int N = 10;  // 1, x, y, z, xx, yy, zz, xy, xz, yz (in units of h)
+  real A[N][N], B[N][4];
+  for (int r = 0; r < N; ++r) {
+    for (int k = 0; k < N; ++k) A[r][k] = 0;
+    for (int k = 0; k < 4; ++k) B[r][k] = 0;
+  }
+  const real invH = 1 / p.h;
+  real w0 = 0;
+  forEachNeighbour(g, x, [&](int j, Real3 rxj, real r2) {
+    if (zone && zone[j] != 0) return;
+    const real w = Kernel<K>::w(std::sqrt(r2) * invH, p.kernelNorm) * (p.massFluid / rho[j]);
+    w0 += w;
+    const real dx = -rxj.x * invH, dy = -rxj.y * invH, dz = -rxj.z * invH;  // (x_j - x) / h
+    const real b[N] = {1, dx, dy, dz, dx * dx, dy * dy, dz * dz, dx * dy, dx * dz, dy * dz};
+    const real f[4] = {rho[j], vel[j].x, vel[j].y, vel[j].z};
+    for (int r = 0; r < N; ++r) {
+      const real wb = w * b[r];
+      for (int k = r; k < N; ++k) A[r][k] += wb * b[k];
+      for (int k = 0; k < 4; ++k) B[r][k] += wb * f[k];
+    }
+  });
+  if (!(w0 > real(1e-6)))
+    return samplePoint<K>(g, rho, vel, p, x, zone);  // no donor: the first-order form reports it
+  for (int r = 0; r < N; ++r)
+    for (int k = 0; k < r; ++k) A[r][k] = A[k][r];
+  if (p.dim == 2) {  // the flat axis (y) carries nothing: identity rows and columns for y, yy, xy, yz
+    for (const int q : {2, 5, 7, 9}) {
+      for (int k = 0; k < N; ++k) A[q][k] = A[k][q] = 0;
+      for (int k = 0; k < 4; ++k) B[q][k] = 0;
+      A[q][q] = 1;
+    }
+  }
+  if (detail::solveN<N>(A, B) < kQuadraticPivotMin) return samplePoint<K>(g, rho, vel, p, x, zone);
+  PointSample s;
+  s.shepard = w0;
+  s.order = 2;
+  for (int k = 0; k < 4; ++k) {
+    s.value[k] = B[0][k];
+    s.grad[k] = make3(B[1][k] * invH, B[2][k] * invH, B[3][k] * invH);
   }
   return s;
 }

@@ -137,6 +137,15 @@ VRSPH_HD real vresWettedShare(const PointSample& s) {
   return r < 0 ? real(0) : (r > 1 ? real(1) : r);
 }
 
+/// The refill of a buffer particle whose subdomain is at its own mid-step (local time stepping: a
+/// coarse predictor meets a finer level's step end). The symplectic corrector rebuilds the step
+/// from the stored start values with the buffer's zero rates, so those take the sample too, and the
+/// step ends with v = the mid-step sample and x = x^n + dt v (the midpoint rule); written to the
+/// predicted values alone the refill would be lost at COR. Nothing is removed at a mid-step (the
+/// stored start arrays are not compacted there): a particle whose sample fails keeps its values
+/// until the fill at its step end decides.
+VRSPH_HD void vresRefillMidStep(const PointSample& s, Real3& vel, real& rho, Real3& velStart, real& rhoStart);
+
 /// A buffer particle's refill from its partner's sample: its velocity and density, or false when
 /// it is to be removed (then nothing is written).
 VRSPH_HD bool vresRefill(const PointSample& s, Real3& vel, real& rho) {
@@ -146,23 +155,31 @@ VRSPH_HD bool vresRefill(const PointSample& s, Real3& vel, real& rho) {
   return true;
 }
 
+VRSPH_HD void vresRefillMidStep(const PointSample& s, Real3& vel, real& rho, Real3& velStart,
+                                real& rhoStart) {
+  if (vresRefill(s, vel, rho)) velStart = vel, rhoStart = rho;
+}
+
 /// Whether the margin of interface b may take Shepard's values: no fluid particle's support (radius
 /// `support`) reaches past the buffer (to rounding: buffsizeh 2 is a support exactly).
 VRSPH_HD bool vresShepardMargin(const VresBox& b, real support) {
   return b.width >= support * (1 - real(1e-9));
 }
 
-/// The partner's sample that refills the buffer or margin particle of role `role` at x: first-order
-/// corrected in the buffer, Shepard's zeroth order in the margin when `shepardMargin` (the
-/// buffer is at least a kernel support wide, so no fluid particle reaches the margin): a margin's
-/// values only carry its particles along and enter no integrated rate (a buffer particle takes
-/// only shifting from the interaction, the walls take no margin donors), and Shepard costs a
-/// quarter of the corrected form per neighbour for half of the buffers' particles.
+/// The partner's sample that refills the buffer or margin particle of role `role` at x: in the
+/// buffer, of the case's order (VResOrder: 2 quadratic, 1 first-order corrected, 0 Shepard); in the
+/// margin, Shepard's zeroth order when `shepardMargin` (the buffer is at least a kernel support
+/// wide, so no fluid particle reaches the margin), else first order: a margin's values only carry
+/// its particles along and enter no integrated rate (a buffer particle takes only shifting from the
+/// interaction, the walls take no margin donors), and Shepard costs a quarter of the corrected form
+/// per neighbour for half of the buffers' particles.
 template <KernelType K>
-VRSPH_HD PointSample vresBufferSample(int role, bool shepardMargin, Real3 x, const GridView& g,
+VRSPH_HD PointSample vresBufferSample(int role, bool shepardMargin, int order, Real3 x, const GridView& g,
                                       const real* rho, const Real3* vel, const SimParams& partner,
                                       const std::uint8_t* donorRole) {
-  if (shepardMargin && isVresMarginRole(role)) return sampleShepard<K>(g, rho, vel, partner, x, donorRole);
+  const bool margin = isVresMarginRole(role);
+  if (order == 0 || (shepardMargin && margin)) return sampleShepard<K>(g, rho, vel, partner, x, donorRole);
+  if (order == 2 && !margin) return samplePointQuadratic<K>(g, rho, vel, partner, x, donorRole);
   return samplePoint<K>(g, rho, vel, partner, x, donorRole);
 }
 

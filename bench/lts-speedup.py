@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Local time stepping against uniform stepping on one case: runs `vrsph run CASE --lts off` and
+`--lts on` one after the other on the same machine (timings are compared only as ratios of one
+invocation) and prints, from the two run.json files, each subdomain's particles, local steps and
+wall time, the seed's N_step = sum_i Np_i Nstep_i / sum_i Np_i, and three speed-ups:
+
+  measured     wall(off) / wall(on), the solver's phases (output excluded);
+  theoretical  N_step(off) / N_step(on), the seed's Table II measure;
+  achievable   sum_i n_i(off) t_i / sum_i n_i(on) t_i + the VR phase, with t_i each subdomain's
+               wall time per local step in the off run, and the VR phase's time taken as in the off
+               run scaled by the number of finest-level steps (one VR after each; it does not
+               shrink with LTS).
+
+Usage: bench/lts-speedup.py CASE.xml [--vrsph build/vrsph] [--timemax T] [--threads N] [--out DIR]
+       [--json FILE]
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def run(vrsph, case, out, lts, timemax, threads):
+    cmd = [vrsph, "run", case, "-o", out, "--lts", lts, "-q"]
+    if timemax:
+        cmd += ["--timemax", str(timemax)]
+    if threads:
+        cmd += ["--threads", str(threads)]
+    r = subprocess.run(cmd)
+    if r.returncode != 0:
+        sys.exit(f"lts-speedup: {' '.join(cmd)} exited with {r.returncode}")
+    with open(os.path.join(out, "run.json")) as f:
+        return json.load(f)
+
+
+def solver_seconds(j):
+    phases = j["wall_seconds"]["per_phase"]
+    return sum(v for k, v in phases.items() if k != "output")
+
+
+def subdomains(j):
+    sds = j.get("subdomains")
+    if sds:
+        return sds
+    # A single-resolution case: one subdomain, its steps the global ones.
+    return [{"index": 0, "particles": j["particles"]["final_total"], "local_steps": j["steps"]["global"],
+             "wall_seconds": solver_seconds(j), "level": {"min": 0, "max": 0, "mean": 0}}]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("case")
+    ap.add_argument("--vrsph", default="build/vrsph")
+    ap.add_argument("--timemax", type=float)
+    ap.add_argument("--threads", type=int)
+    ap.add_argument("--out", help="folder for the two runs (default: a temporary one)")
+    ap.add_argument("--json", help="write the table as JSON here too")
+    a = ap.parse_args()
+    root = a.out or tempfile.mkdtemp(prefix="vrsph_lts_")
+    off = run(a.vrsph, a.case, os.path.join(root, "off"), "off", a.timemax, a.threads)
+    on = run(a.vrsph, a.case, os.path.join(root, "on"), "on", a.timemax, a.threads)
+    so, sn = subdomains(off), subdomains(on)
+    np_ = [s["particles"] for s in so]
+    nstep = {k: sum(p * s["local_steps"] for p, s in zip(np_, v)) / sum(np_) for k, v in (("off", so), ("on", sn))}
+    t_step = [s["wall_seconds"] / max(s["local_steps"], 1) for s in so]
+    vr_off = off["wall_seconds"]["per_phase"].get("VR", 0.0)
+    finest = min(range(len(so)), key=lambda i: sn[i]["level"]["max"])
+    vr_on = vr_off * sn[finest]["local_steps"] / max(so[finest]["local_steps"], 1)
+    achievable = (sum(s["local_steps"] * t for s, t in zip(so, t_step)) + vr_off) / (
+        sum(s["local_steps"] * t for s, t in zip(sn, t_step)) + vr_on)
+    w_off, w_on = solver_seconds(off), solver_seconds(on)
+    rows = []
+    print(f"case {a.case}, t = {off['steps']['simulated_time']:.6g} s, runs in {root}")
+    print("| subdomain | particles | steps off | steps on | level on (min/mean/max) | wall off (s) | wall on (s) |")
+    print("|---|---|---|---|---|---|---|")
+    for s0, s1 in zip(so, sn):
+        lv = s1["level"]
+        print(f"| {s0['index']} | {s0['particles']} | {s0['local_steps']} | {s1['local_steps']} | "
+              f"{lv['min']}/{lv['mean']:.2f}/{lv['max']} | {s0['wall_seconds']:.2f} | {s1['wall_seconds']:.2f} |")
+        rows.append({"subdomain": s0["index"], "particles": s0["particles"], "steps_off": s0["local_steps"],
+                     "steps_on": s1["local_steps"], "level_on": lv, "wall_off": s0["wall_seconds"],
+                     "wall_on": s1["wall_seconds"]})
+    res = {"case": a.case, "n_step_off": nstep["off"], "n_step_on": nstep["on"],
+           "wall_off": w_off, "wall_on": w_on, "vr_off": vr_off, "vr_on": on["wall_seconds"]["per_phase"].get("VR", 0.0),
+           "measured": w_off / w_on, "theoretical": nstep["off"] / nstep["on"], "achievable": achievable,
+           "subdomains": rows}
+    print(f"N_step off {nstep['off']:.1f}, on {nstep['on']:.1f}; solver wall off {w_off:.2f} s, on {w_on:.2f} s "
+          f"(VR {res['vr_off']:.2f} / {res['vr_on']:.2f} s)")
+    print(f"speed-up measured {res['measured']:.3f}, theoretical {res['theoretical']:.3f}, achievable "
+          f"{achievable:.3f}; measured / achievable {res['measured'] / achievable:.3f}, measured / theoretical "
+          f"{res['measured'] / res['theoretical']:.3f}")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(res, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
