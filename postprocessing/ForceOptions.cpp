@@ -9,7 +9,8 @@ void addForceOptions(CLI::App& cmd, ForceOptions& opt) {
   CLI::Option* velocity = cmd.add_option("--velocity", opt.velocity, "Reference velocity U for St = f L / U");
   length->needs(velocity);
   velocity->needs(length);
-  cmd.add_option("--nseg", opt.nseg, "Welch segment length (default: largest power of two <= n/4, >= 64)");
+  cmd.add_option("--nseg", opt.nseg,
+                 "Welch segment length (default: the whole window as one zero-padded Hann segment)");
 }
 
 ForceAnalysis analyseForcesFile(const std::string& file, const ForceOptions& opt) {

@@ -17,7 +17,15 @@ nlohmann::ordered_json statsJson(const ForceStats& st) {
   j["cl_amplitude"] = st.clAmplitude;
   j["st_frequency"] = st.stFrequency;
   if (st.st) j["st"] = *st.st;
-  j["psd"] = {{"dt", st.dt}, {"segment_length", st.segmentLength}, {"segments", st.segmentCount}};
+  j["psd"] = {{"dt", st.dt},
+              {"segment_length", st.segmentLength},
+              {"segments", st.segmentCount},
+              {"frequency_resolution", st.frequencyResolution},
+              {"periods_in_window", st.periods}};
+  if (st.stFrequency > 0 && st.frequencyResolution > st.stFrequency / kFewPeriods)
+    j["warning"] = "the PSD's frequency resolution (" + std::to_string(st.frequencyResolution) +
+                   " Hz) is coarse against its peak (" + std::to_string(st.stFrequency) +
+                   " Hz): use a longer window, or a larger --nseg";
   return j;
 }
 

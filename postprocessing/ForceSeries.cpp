@@ -170,7 +170,8 @@ ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
   st.clRms = rmsAboutMean(series.cl);
   Psd psd;
   try {
-    psd = welchPsd(series.time, series.cl, nseg);
+    psd = nseg == 0 ? paddedPeriodogram(resampleUniform(series.time, series.cl))
+                    : welchPsd(series.time, series.cl, nseg);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("PSD: ") + e.what());
   }
@@ -189,6 +190,8 @@ ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
   st.segmentLength = psd.segmentLength;
   st.segmentCount = psd.segmentCount;
   st.dt = psd.dt;
+  st.frequencyResolution = psd.resolution;
+  st.periods = st.stFrequency * (st.tEnd - st.tStart);
   if (length && velocity && *velocity != 0.0) st.st = st.stFrequency * *length / *velocity;
   return st;
 }

@@ -46,14 +46,22 @@ struct ForceStats {
   double tStart = 0.0, tEnd = 0.0;
   double cdMean = 0.0, cdRms = 0.0;
   double clMean = 0.0, clRms = 0.0, clAmplitude = 0.0;
-  double stFrequency = 0.0;  // Hz, peak of the Welch PSD of Cl
+  double stFrequency = 0.0;  // Hz, peak of the PSD of Cl
   std::optional<double> st;  // stFrequency * length / velocity
   std::size_t segmentLength = 0, segmentCount = 0;
-  double dt = 0.0;  // spacing of the uniform grid the PSD used
+  double dt = 0.0;                   // spacing of the uniform grid the PSD used
+  double frequencyResolution = 0.0;  // Hz, 1 / (segment length): the PSD's resolution
+  double periods = 0.0;              // stFrequency times the window's length
 };
 
+/// Fewer shedding periods in the window than this and the frequency's resolution is coarse (an
+/// eighth of the frequency or worse): the report warns.
+constexpr double kFewPeriods = 8.0;
+
 // Statistics of an already trimmed series; length/velocity give the Strouhal number when both set.
-// nseg = 0 picks the default Welch segment length. Throws InputError for too few samples.
+// nseg = 0 (the default) takes the whole window as one zero-padded Hann segment
+// (paddedPeriodogram); nseg > 0 Welch's method with segments of nseg samples. Throws InputError for
+// too few samples.
 ForceStats computeStats(const ForceSeries& series, std::optional<double> length = std::nullopt,
                         std::optional<double> velocity = std::nullopt, std::size_t nseg = 0);
 

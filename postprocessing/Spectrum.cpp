@@ -56,7 +56,8 @@ std::size_t defaultSegmentLength(std::size_t n) {
   return nseg;
 }
 
-Psd welchPsd(const UniformSeries& series, std::size_t nseg) {
+namespace {
+Psd welchPsdPadded(const UniformSeries& series, std::size_t nseg, std::size_t nfft) {
   const std::size_t n = series.values.size();
   if (nseg == 0) nseg = defaultSegmentLength(n);
   if (nseg < 4) throw std::invalid_argument("Welch segment length must be at least 4");
@@ -73,10 +74,11 @@ Psd welchPsd(const UniformSeries& series, std::size_t nseg) {
     windowPower += window[i] * window[i];
   }
 
-  const std::size_t nbins = nseg / 2 + 1;
-  std::vector<double> in(nseg);
+  nfft = std::max(nfft, nseg);
+  const std::size_t nbins = nfft / 2 + 1;
+  std::vector<double> in(nfft, 0.0);  // zero beyond the segment
   std::vector<std::complex<double>> out(nbins);
-  fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(nseg), in.data(),
+  fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(nfft), in.data(),
                                         reinterpret_cast<fftw_complex*>(out.data()), FFTW_ESTIMATE);
   if (plan == nullptr) throw std::runtime_error("FFTW could not create a plan");
 
@@ -98,14 +100,29 @@ Psd welchPsd(const UniformSeries& series, std::size_t nseg) {
 
   // One-sided density: |X|^2 dt / sum(w^2), doubled except at DC and (even nseg) Nyquist.
   const double scale = series.dt / (windowPower * static_cast<double>(psd.segmentCount));
-  const double df = 1.0 / (static_cast<double>(nseg) * series.dt);
+  const double df = 1.0 / (static_cast<double>(nfft) * series.dt);
+  psd.fftLength = nfft;
+  psd.resolution = 1.0 / (static_cast<double>(nseg) * series.dt);
   psd.frequency.resize(nbins);
   for (std::size_t k = 0; k < nbins; ++k) {
-    const bool edge = k == 0 || (nseg % 2 == 0 && k == nbins - 1);
+    const bool edge = k == 0 || (nfft % 2 == 0 && k == nbins - 1);
     psd.power[k] *= scale * (edge ? 1.0 : 2.0);
     psd.frequency[k] = static_cast<double>(k) * df;
   }
   return psd;
+}
+
+}  // namespace
+
+Psd welchPsd(const UniformSeries& series, std::size_t nseg) {
+  if (nseg == 0) nseg = defaultSegmentLength(series.values.size());
+  return welchPsdPadded(series, nseg, nseg);
+}
+
+Psd paddedPeriodogram(const UniformSeries& series, std::size_t pad) {
+  std::size_t nfft = 1;
+  while (nfft < series.values.size()) nfft *= 2;
+  return welchPsdPadded(series, series.values.size(), std::max<std::size_t>(pad, 1) * nfft);
 }
 
 Psd welchPsd(const std::vector<double>& time, const std::vector<double>& values, std::size_t nseg) {

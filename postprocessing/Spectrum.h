@@ -19,7 +19,9 @@ struct Psd {
   std::vector<double> power;
   std::size_t segmentLength = 0;
   std::size_t segmentCount = 0;
+  std::size_t fftLength = 0;  // segmentLength, or more with zero padding (finer bins, same resolution)
   double dt = 0.0;
+  double resolution = 0.0;  // 1 / (segmentLength dt): two tones closer than this are not told apart
 };
 
 // Median of the spacings of increasing sample times (throws std::invalid_argument for < 2 samples).
@@ -38,6 +40,12 @@ Psd welchPsd(const UniformSeries& series, std::size_t nseg = 0);
 
 // Convenience: resample (uneven) samples, then welchPsd.
 Psd welchPsd(const std::vector<double>& time, const std::vector<double>& values, std::size_t nseg = 0);
+
+// The whole series as one Hann-windowed segment, zero-padded to `pad` times the next power of two:
+// the frequency resolution of the full window, and bins fine enough for the peak refinement to
+// place a tone to a small fraction of it. The default for a Strouhal frequency, where Welch's
+// shorter segments trade resolution (0.117 Hz for an 8.6 s segment) for a smoother spectrum.
+Psd paddedPeriodogram(const UniformSeries& series, std::size_t pad = 8);
 
 // Frequency of the PSD maximum (DC bin excluded), refined by fitting a parabola to the log-PSD of the
 // maximum bin and its two neighbours. Returns 0 for a flat or empty spectrum.

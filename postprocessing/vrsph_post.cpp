@@ -10,7 +10,9 @@
 //   cd_mean, cd_rms, cl_mean, cl_rms  (rms = root mean square of the fluctuation about the mean)
 //   cl_amplitude                      (half the mean peak-to-peak of Cl: (mean of local maxima -
 //                                      mean of local minima) / 2)
-//   st_frequency                      (Hz: peak of the Welch PSD of Cl, parabolic on the log-PSD)
+//   st_frequency                      (Hz: peak of the PSD of Cl, parabolic on the log-PSD; the
+//                                      whole window as one zero-padded Hann segment, or Welch with
+//                                      --nseg; psd.frequency_resolution beside it)
 //   st                                (st_frequency * L / U, only with --length and --velocity)
 // compare prints the same quantities of two runs side by side with (B-A)/A in %.
 // probes prints, per probe, the extremes along it of the time mean and rms of vx, vy, vz, p, rho;
@@ -62,7 +64,8 @@ struct ForcesCommand {
     std::cout << j.dump(2) << "\n";
     if (!jsonOut.empty()) writeJson(jsonOut, j);
     if (!psdOut.empty()) {
-      const Psd psd = welchPsd(a.kept.time, a.kept.cl, opt.nseg);
+      const Psd psd = opt.nseg == 0 ? paddedPeriodogram(resampleUniform(a.kept.time, a.kept.cl))
+                                    : welchPsd(a.kept.time, a.kept.cl, opt.nseg);
       writeFile(psdOut, [&](std::ostream& out) { writeNormalisedPsd(out, psd); });
     }
     return 0;

@@ -153,6 +153,34 @@ TEST(PostForces, WelchPeakOfPureSineOnUniformGrid) {
   EXPECT_EQ(defaultSegmentLength(1024), 256u);
 }
 
+// The default example's situation (issue "Local time stepping", section 4): a cylinder's lift at
+// St 0.187 sampled every 2.1 ms over a 20 s window, with SPH-like noise. Welch's default
+// segments (a quarter of the window) put bins 0.195 Hz apart and miss the peak by a sixth; the
+// default, the whole window as one zero-padded segment, finds it within 0.5% and reports its
+// resolution (1 / 20 s) beside it.
+TEST(PostForces, StrouhalOfAShortWindowWithTheDefaults) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  ForceSeries s;
+  const double f = 0.187;
+  for (double t = 30; t < 50; t += 0.0021) {
+    s.time.push_back(t);
+    s.cl.push_back(0.33 * std::sin(2.0 * kPi * f * t + 0.4) + noise(rng));
+    s.cd.push_back(1.56);
+    s.fx.push_back(0), s.fy.push_back(0), s.fz.push_back(0);
+  }
+  const ForceStats st = computeStats(s, 1.0, 1.0);
+  std::printf("short window: St %.4f (resolution %.4f Hz, %.2f periods), Welch default %.4f\n",
+              st.stFrequency, st.frequencyResolution, st.periods, peakFrequency(welchPsd(s.time, s.cl)));
+  EXPECT_NEAR(st.stFrequency, f, 0.005 * f);
+  EXPECT_EQ(st.segmentCount, 1u);
+  EXPECT_NEAR(st.frequencyResolution, 1.0 / 20.0, 1e-3);
+  EXPECT_NEAR(st.periods, f * 20.0, 0.02);
+  EXPECT_GT(std::abs(peakFrequency(welchPsd(s.time, s.cl)) - f), 0.05 * f);  // what the old default gave
+  // --nseg keeps Welch's method.
+  EXPECT_GT(computeStats(s, 1.0, 1.0, 2048).segmentCount, 1u);
+}
+
 TEST(PostForces, MultipleBodiesNeedSelection) {
   std::istringstream in(syntheticCsv());
   EXPECT_THROW(readForcesCsv(in, "synthetic.csv"), InputError);
