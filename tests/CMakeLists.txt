@@ -22,12 +22,16 @@ foreach(src ${VRSPH_TEST_SOURCES})
       target_link_libraries(${name} PRIVATE vrsph_post_lib)  # St from the same Welch PSD as vrsph-post
     endif()
   endif()
+  # COST: a fresh clone has no timing history, so ctest -j would start the minute-long physics
+  # runs last, in file order, one after another; a higher cost starts them first.
   if(name MATCHES "^test_physics_")
     set(label physics)
+    set(cost 100)
   else()
     set(label unit)
+    set(cost 1)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${cost} DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # The plot scripts, end to end on synthetic CSVs through vrsph-post (the copies next to it in the
