@@ -29,39 +29,56 @@ struct PointSample {
 };
 
 namespace detail {
-/// Solves A X = B in place (4x4, 4 right-hand sides in B's columns) by Gaussian elimination with
-/// partial pivoting; returns det(A).
-VRSPH_HD real solve4(real A[4][4], real B[4][4]) {
-  real det = 1;
-  for (int c = 0; c < 4; ++c) {
+/// What an elimination found: det(A), and its smallest |pivot| over the largest (a cheap inverse
+/// condition estimate, dimensionless for a scaled basis); both 0 for a singular matrix.
+struct Elimination {
+  real det = 0, pivotRatio = 0;
+};
+
+/// Solves A X = B in place (N x N, 4 right-hand sides in B's columns) by Gaussian elimination with
+/// partial pivoting.
+template <int N>
+VRSPH_HD Elimination solveN(real A[N][N], real B[N][4]) {
+  real det = 1, pmin = 0, pmax = 0;
+  for (int c = 0; c < N; ++c) {
     int piv = c;
-    for (int r = c + 1; r < 4; ++r)
+    for (int r = c + 1; r < N; ++r)
       if (fabs(A[r][c]) > fabs(A[piv][c])) piv = r;
-    if (A[piv][c] == 0) return 0;
+    if (A[piv][c] == 0) return {};
     if (piv != c) {
       det = -det;
+      for (int k = 0; k < N; ++k) {
+        const real t = A[c][k];
+        A[c][k] = A[piv][k], A[piv][k] = t;
+      }
       for (int k = 0; k < 4; ++k) {
-        const real ta = A[c][k], tb = B[c][k];
-        A[c][k] = A[piv][k], B[c][k] = B[piv][k];
-        A[piv][k] = ta, B[piv][k] = tb;
+        const real t = B[c][k];
+        B[c][k] = B[piv][k], B[piv][k] = t;
       }
     }
     det *= A[c][c];
+    const real a = fabs(A[c][c]);
+    pmin = c == 0 ? a : fmin(pmin, a);
+    pmax = fmax(pmax, a);
     const real inv = 1 / A[c][c];
-    for (int r = c + 1; r < 4; ++r) {
+    for (int r = c + 1; r < N; ++r) {
       const real f = A[r][c] * inv;
-      for (int k = c; k < 4; ++k) A[r][k] -= f * A[c][k];
+      for (int k = c; k < N; ++k) A[r][k] -= f * A[c][k];
       for (int k = 0; k < 4; ++k) B[r][k] -= f * B[c][k];
     }
   }
-  for (int c = 3; c >= 0; --c) {
+  for (int c = N - 1; c >= 0; --c)
     for (int k = 0; k < 4; ++k) {
       real s = B[c][k];
-      for (int j = c + 1; j < 4; ++j) s -= A[c][j] * B[j][k];
+      for (int j = c + 1; j < N; ++j) s -= A[c][j] * B[j][k];
       B[c][k] = s / A[c][c];
     }
-  }
-  return det;
+  return {det, pmin / pmax};
+}
+
+/// The 4x4 system of the first-order correction; returns det(A).
+VRSPH_HD real solve4(real A[4][4], real B[4][4]) {
+  return solveN<4>(A, B).det;
 }
 }  // namespace detail
 
@@ -123,48 +140,6 @@ VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3
   return s;
 }
 
-namespace detail {
-/// Solves the symmetric N x N system A X = B (4 right-hand sides) in place by Gaussian elimination
-/// with partial pivoting. Returns the smallest |pivot| over the largest (a cheap inverse condition
-/// estimate, dimensionless for a scaled basis), 0 for a singular matrix.
-template <int N>
-VRSPH_HD real solveN(real A[N][N], real B[N][4]) {
-  real pmin = 0, pmax = 0;
-  for (int c = 0; c < N; ++c) {
-    int piv = c;
-    for (int r = c + 1; r < N; ++r)
-      if (fabs(A[r][c]) > fabs(A[piv][c])) piv = r;
-    if (A[piv][c] == 0) return 0;
-    if (piv != c) {
-      for (int k = 0; k < N; ++k) {
-        const real t = A[c][k];
-        A[c][k] = A[piv][k], A[piv][k] = t;
-      }
-      for (int k = 0; k < 4; ++k) {
-        const real t = B[c][k];
-        B[c][k] = B[piv][k], B[piv][k] = t;
-      }
-    }
-    const real a = fabs(A[c][c]);
-    pmin = c == 0 ? a : fmin(pmin, a);
-    pmax = fmax(pmax, a);
-    const real inv = 1 / A[c][c];
-    for (int r = c + 1; r < N; ++r) {
-      const real f = A[r][c] * inv;
-      for (int k = c; k < N; ++k) A[r][k] -= f * A[c][k];
-      for (int k = 0; k < 4; ++k) B[r][k] -= f * B[c][k];
-    }
-  }
-  for (int c = N - 1; c >= 0; --c)
-    for (int k = 0; k < 4; ++k) {
-      real s = B[c][k];
-      for (int j = c + 1; j < N; ++j) s -= A[c][j] * B[j][k];
-      B[c][k] = s / A[c][c];
-    }
-  return pmin / pmax;
-}
-}  // namespace detail
-
 /// Smallest pivot over the largest below which the quadratic fit is not trusted: a full support
 /// keeps it, a support cut short at a free surface hands over to the first-order form before the
 /// fit degrades (test_point_interpolation, FallsBackToFirstOrderWhereTheFitIsIllPosed).
@@ -212,7 +187,7 @@ VRSPH_HD PointSample samplePointQuadratic(const GridView& g, const real* rho, co
       A[q][q] = 1;
     }
   }
-  if (detail::solveN<N>(A, B) < kQuadraticPivotMin) return samplePoint<K>(g, rho, vel, p, x, zone);
+  if (detail::solveN<N>(A, B).pivotRatio < kQuadraticPivotMin) return samplePoint<K>(g, rho, vel, p, x, zone);
   PointSample s;
   s.shepard = w0;
   s.order = 2;
