@@ -10,7 +10,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <thread>
 
 #include "SimHarness.h"
@@ -140,6 +142,32 @@ TEST(Restart, VariableResolutionBitIdentical) {
 // synchronised, and the levels come from the stability data the checkpoint keeps.
 TEST(Restart, VariableResolutionWithLocalTimeSteppingBitIdentical) {
   variableResolutionRestart("restart_vres_lts", true);
+}
+
+// --lts on with the Verlet integrator is a case error (exit code 2) that names the file, before
+// anything is written.
+TEST(RunCommandLts, VerletWithLocalTimeSteppingIsACaseError) {
+  const auto tmp = scratch("lts_verlet");
+  std::filesystem::create_directories(tmp);
+  std::ifstream in(test::sourcePath("examples/dambreak2d/dambreak2d.xml"));
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = R"(key="StepAlgorithm" value="2")";
+  ASSERT_NE(xml.find(key), std::string::npos);
+  xml.replace(xml.find(key), key.size(), R"(key="StepAlgorithm" value="1")");
+  const std::string file = (tmp / "verlet.xml").string();
+  std::ofstream(file) << xml;
+  RunOptions o = options((tmp / "out").string(), 0.01);
+  o.caseFile = file;
+  o.lts = true;
+  EXPECT_EQ(runCommand(o), 2);
+  std::ifstream log(tmp / "out" / "run.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(file + ": local time stepping needs the symplectic integrator"), std::string::npos)
+      << text;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "out" / "checkpoint.vrc"));
+  o.lts = false;
+  EXPECT_EQ(runCommand(o), 0);
+  std::filesystem::remove_all(tmp);
 }
 
 TEST(Restart, WallLimitStopsWithACheckpointThatContinuesBitIdentically) {

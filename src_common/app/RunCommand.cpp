@@ -302,6 +302,10 @@ int runCommand(const RunOptions& opt) {
     rc.c = readCaseXml(opt.caseFile);
     if (opt.timeMax) rc.c.params.timeMax = *opt.timeMax;
     if (opt.lts) rc.c.lts.active = *opt.lts;
+    if (rc.c.lts.active && rc.c.params.stepAlgorithm == StepAlgorithm::Verlet)
+      throw CaseError(rc.c.lts.loc.file.empty() ? SourceLoc{rc.c.file, 0, ""} : rc.c.lts.loc,
+                      "local time stepping needs the symplectic integrator (StepAlgorithm 2); this case uses "
+                      "Verlet (StepAlgorithm 1)");
     rc.g = generateCase(rc.c);
     for (const auto* list : {&rc.c.warnings, &rc.g.warnings})
       for (const std::string& w : *list)
