@@ -23,10 +23,18 @@ foreach(src ${VRSPH_TEST_SOURCES})
     endif()
   endif()
   # COST: a fresh clone has no timing history, so ctest -j would start the minute-long physics
-  # runs last, in file order, one after another; a higher cost starts them first.
+  # runs last, in file order, one after another; a higher cost starts them first, the longest
+  # (the reduced cylinder, about 4 minutes on 2 cores; the dam break against its fine run, 3)
+  # before the rest so that they do not end the run alone.
   if(name MATCHES "^test_physics_")
     set(label physics)
-    set(cost 100)
+    if(name STREQUAL "test_physics_cylinder")
+      set(cost 1000)
+    elseif(name STREQUAL "test_physics_vres_dambreak")
+      set(cost 500)
+    else()
+      set(cost 100)
+    endif()
   else()
     set(label unit)
     set(cost 1)

@@ -1,10 +1,11 @@
 // The reduced cylinder at Re = 100 (examples/cylinder2d/cylinder2d_ci.xml, D/dx = 10): it must
-// shed vortices at a Strouhal number within 15% of 0.165 at this resolution (the Welch PSD of Cl
-// over t in [15, 30], one segment, as vrsph-post computes it), keep a drag coefficient of the
-// right size, and let no fluid particle through the cylinder wall. The test stops at t = 30, not
-// at the example's 60, since CI's time goes mostly to this test: the wake sheds from t = 10 at a
-// Strouhal number that still rises by a few per cent (from the example's forces.csv: St 0.1745
-// over [10, 30], 0.1804 over [15, 30], 0.1855 over [20, 40], 0.1871 over [30, 60]).
+// shed vortices at a Strouhal number within 15% of 0.165 at this resolution (the PSD of Cl over
+// t in [12, 24], as vrsph-post computes it: the whole window, Hann, zero-padded), keep a drag
+// coefficient of the right size, and let no fluid particle through the cylinder wall. The test
+// stops at t = 24, not at the example's 60, since CI's time goes mostly to this test: the wake
+// sheds from t = 10 at a Strouhal number that still rises (the padded periodogram of the
+// example's forces.csv: St 0.167 over [12, 24], 0.183 over [15, 30]; 0.187 over [30, 60], what
+// the README's example reports).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +23,7 @@ TEST(Cylinder, ReducedCaseShedsAndDoesNotLeak) {
   post::ForceSeries series;
   std::size_t leaked = 0;
   double nextCheck = 1;
-  const double from = 15, to = 30;
+  const double from = 12, to = 24;
   ASSERT_GE(s.c.params.timeMax, to);
   s.runTo(to, [&](test::Sim& sim) {
     const BodyLoad l = sim.sd().bodyLoads().at(0);
@@ -39,8 +40,7 @@ TEST(Cylinder, ReducedCaseShedsAndDoesNotLeak) {
       leaked += p.type[i] == 1 && std::hypot(d.x, d.z) < R - 0.5 * dp;
     }
   });
-  // One PSD segment over the window (the uniform resampling may hold a few samples fewer).
-  const post::ForceStats st = post::computeStats(series, 1.0, 1.0, series.size() * 99 / 100);
+  const post::ForceStats st = post::computeStats(series, 1.0, 1.0);
   std::printf(
       "reduced cylinder (D/dx = 10, lateral period 8 D): Cd %.3f, Cl rms %.3f, St %.4f (%+.1f%% of 0.165), "
       "fluid inside the wall: %zu\n",

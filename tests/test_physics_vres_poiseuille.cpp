@@ -90,21 +90,21 @@ double boxError(int refine, bool vres, bool lts = false) {
 
 }  // namespace
 
-TEST(VresPoiseuille, ErrorInTheBoxWithinOneAndAHalfTimesTheUniformFineRun) {
+// One test for both comparisons, so that the uniform-stepping VRes run serves both (each ctest
+// test is its own process).
+//
+// Local time stepping on the same case: the viscous limit gives the coarse side 4x the box's
+// step, held to one level above it (maxleveldiff 1). The error in the box must not exceed uniform
+// stepping's by more than 5% (the LTS issue's tolerance). It is 9% smaller when measured (0.299%
+// against 0.330%): the two-sided 5% is not met on the good side (docs/results/lts.md).
+TEST(VresPoiseuille, ErrorInTheBoxAgainstTheUniformRunsAndWithLocalTimeStepping) {
   const double vres = boxError(1, true), coarse = boxError(1, false), fine = boxError(2, false);
   std::printf("poiseuille in the box: VRes %.3f%% = %.2fx the uniform fine run's (%.3f%%), coarse %.3f%%\n",
               100 * vres, vres / fine, 100 * fine, 100 * coarse);
   EXPECT_LT(vres, 1.5 * fine);
   EXPECT_LT(vres, coarse);
-}
-
-// Local time stepping on the same case: the viscous limit gives the coarse side 4x the box's
-// step, held to one level above it (maxleveldiff 1). The error in the box must not exceed uniform
-// stepping's by more than 5% (the LTS issue's tolerance). It is 9% smaller when measured (0.299%
-// against 0.330%): the two-sided 5% is not met on the good side (docs/results/lts.md).
-TEST(VresPoiseuille, LocalTimeSteppingGivesTheUniformSteppingError) {
-  const double uniform = boxError(1, true, false), lts = boxError(1, true, true);
+  const double lts = boxError(1, true, true);
   std::printf("poiseuille in the box: LTS %.3f%%, uniform stepping %.3f%% (ratio %.4f)\n", 100 * lts,
-              100 * uniform, lts / uniform);
-  EXPECT_LT(lts, 1.05 * uniform);
+              100 * vres, lts / vres);
+  EXPECT_LT(lts, 1.05 * vres);
 }

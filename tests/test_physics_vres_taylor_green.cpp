@@ -114,35 +114,35 @@ BoxErrors boxErrors(int nx, bool refined, double tEnd, bool lts = false) {
 
 }  // namespace
 
-TEST(VresTaylorGreen, RefinedBoxErrorAgainstTheUniformRuns) {
+// One test for both comparisons, so that the uniform-stepping VRes run serves both (each ctest
+// test is its own process).
+//
+// Against the uniform runs: L1 within 10% of the coarse run's (a regression bound, see the file
+// header), the decay rate inside the box, fitted over [0, 0.5], within 1.5x of the fine run's
+// error (1.3% when measured; the coarse run's was 0.1%: over this window the fit sees the start-up).
+//
+// Local time stepping: the coarse region steps twice as long as the box (the viscous and sound
+// limits both grow with h). The L1 in the box must be uniform stepping's within 5% (the LTS
+// issue's tolerance; 4.8% when measured), and the fitted decay rates within 0.5% of the exact rate
+// of each other (0.23%): the decay *error* is itself a 1.5% difference, of which 5% would be 0.07%
+// of the rate. The PST shifting's rate per unit time does not depend on the step count
+// (Subdomain::setReferenceStep); written per step, it made the LTS run's L1 1.74x uniform
+// stepping's.
+TEST(VresTaylorGreen, RefinedBoxAgainstTheUniformRunsAndLocalTimeStepping) {
   const double tEnd = 0.5;
   const BoxErrors coarse = boxErrors(50, false, tEnd);
   const BoxErrors fine = boxErrors(100, false, tEnd);
   const BoxErrors vres = boxErrors(50, true, tEnd);
+  const BoxErrors lts = boxErrors(50, true, tEnd, true);
   std::printf("Taylor-Green in the box: VRes L1 %.4g = %.2fx the fine run's, %.2fx the coarse run's\n",
               vres.l1, vres.l1 / fine.l1, vres.l1 / coarse.l1);
   EXPECT_LE(vres.l1, 1.10 * coarse.l1);
-  // The decay rate inside the box, fitted over [0, 0.5]: within 1.5x of the fine run's error
-  // (1.3% when measured; the coarse run's was 0.1%: over this window the fit sees the start-up).
   EXPECT_LE(vres.decayError, 1.5 * fine.decayError);
   EXPECT_LT(vres.decayError, 0.02);
-}
-
-// Local time stepping on the same case: the coarse region steps twice as long as the box (the
-// viscous and sound limits both grow with h). The L1 in the box must be uniform stepping's within
-// 5% (the LTS issue's tolerance; 4.8% when measured), and the fitted decay rates within 0.5% of
-// the exact rate of each other (0.23%): the decay *error* is itself a 1.5% difference, of which 5%
-// would be 0.07% of the rate. The PST shifting's rate per unit time does not depend on the step
-// count (Subdomain::setReferenceStep); written per step, it made the LTS run's L1 1.74x uniform
-// stepping's.
-TEST(VresTaylorGreen, LocalTimeSteppingGivesTheUniformSteppingErrors) {
-  const double tEnd = 0.5;
-  const BoxErrors uniform = boxErrors(50, true, tEnd, false);
-  const BoxErrors lts = boxErrors(50, true, tEnd, true);
   const double exact = 8 * kPi * kPi / 100;
   std::printf(
       "Taylor-Green LTS / uniform stepping: L1 %.4f, decay rate %.5f / %.5f (%.3f%% of the exact rate)\n",
-      lts.l1 / uniform.l1, lts.rate, uniform.rate, 100 * std::abs(lts.rate - uniform.rate) / exact);
-  EXPECT_NEAR(lts.l1, uniform.l1, 0.05 * uniform.l1);
-  EXPECT_NEAR(lts.rate, uniform.rate, 0.005 * exact);
+      lts.l1 / vres.l1, lts.rate, vres.rate, 100 * std::abs(lts.rate - vres.rate) / exact);
+  EXPECT_NEAR(lts.l1, vres.l1, 0.05 * vres.l1);
+  EXPECT_NEAR(lts.rate, vres.rate, 0.005 * exact);
 }
