@@ -12,7 +12,7 @@ endif()
 
 add_library(vrsph_post_lib STATIC
   CsvReader.cpp ForceComparison.cpp ForceOptions.cpp ForceReport.cpp ForceSeries.cpp ProbeSeries.cpp
-  ProbeStats.cpp Spectrum.cpp)
+  ProbeStats.cpp RunComparison.cpp Spectrum.cpp)
 target_include_directories(vrsph_post_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(vrsph_post_lib PRIVATE ${VRSPH_WARNINGS})
 target_link_libraries(vrsph_post_lib PUBLIC PkgConfig::FFTW3 CLI11::CLI11 nlohmann_json::nlohmann_json)

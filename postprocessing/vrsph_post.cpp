@@ -4,6 +4,7 @@
 //                          [--json OUT.json] [--psd OUT.csv]
 //   vrsph-post compare A.csv B.csv --from T0 [--labels A,B] [--body MK] [--length L --velocity U]
 //                          [--nseg N] [--json OUT.json] [--csv OUT.csv]
+//   vrsph-post compare RUN_A RUN_B --from T0 [the same options] [--md OUT.md]
 //   vrsph-post probes FILE --from T0 [--probe NAME] [--csv OUT.csv] [--json OUT.json]
 //
 // forces prints JSON statistics of the drag and lift coefficients for time >= T0:
@@ -14,12 +15,16 @@
 //                                      whole window as one zero-padded Hann segment, or Welch with
 //                                      --nseg; psd.frequency_resolution beside it)
 //   st                                (st_frequency * L / U, only with --length and --velocity)
-// compare prints the same quantities of two runs side by side with (B-A)/A in %.
+// compare prints the same quantities of two runs side by side with (B-A)/A in %. Given two run
+// folders it compares their forces.csv and probes.csv (where both have them) and their run.json:
+// particles, steps, N_step, fluid mass drift, wall time, and the speed-ups of B over A
+// (RunComparison.h), as a Markdown table.
 // probes prints, per probe, the extremes along it of the time mean and rms of vx, vy, vz, p, rho;
 // --csv writes one row per point.
 // Exit codes: 0 success, 1 other failure (e.g. unwritable output), 2 bad input (unreadable file,
 // missing column, malformed row, too few samples), CLI11's own (e.g. 114) for a bad command line.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -32,6 +37,7 @@
 #include "ForceReport.h"
 #include "ProbeSeries.h"
 #include "ProbeStats.h"
+#include "RunComparison.h"
 #include "Spectrum.h"
 
 namespace vrsph::post {
@@ -76,9 +82,15 @@ struct CompareCommand {
   std::vector<std::string> files;
   std::vector<std::string> labels{"A", "B"};
   ForceOptions opt;
-  std::string jsonOut, csvOut;
+  std::string jsonOut, csvOut, mdOut;
 
   int run() const {
+    const bool dirA = std::filesystem::is_directory(files[0]), dirB = std::filesystem::is_directory(files[1]);
+    if (dirA != dirB)
+      throw InputError("compare takes two forces CSVs or two run folders, not one of each: " + files[0] +
+                       ", " + files[1]);
+    if (dirA) return runFolders();
+    if (!mdOut.empty()) throw InputError("--md is for two run folders");
     const ForceAnalysis a = analyseForcesFile(files[0], opt);
     const ForceAnalysis b = analyseForcesFile(files[1], opt);
     const ForceComparison cmp({labels[0], labels[1]}, {files[0], files[1]}, {a.stats, b.stats});
@@ -91,6 +103,31 @@ struct CompareCommand {
       writeJson(jsonOut, j);
     }
     if (!csvOut.empty()) writeFile(csvOut, [&](std::ostream& out) { cmp.writeCsv(out); });
+    return 0;
+  }
+
+  int runFolders() const {
+    const RunComparison cmp({files[0], files[1]}, {labels[0], labels[1]}, opt);
+    const std::string md = cmp.markdown();
+    std::cout << md;
+    if (!mdOut.empty()) writeFile(mdOut, [&](std::ostream& out) { out << md; });
+    if (!jsonOut.empty()) {
+      nlohmann::ordered_json j;
+      j["from"] = opt.from;
+      if (opt.body) j["body"] = *opt.body;
+      j.update(cmp.json());
+      writeJson(jsonOut, j);
+    }
+    if (!csvOut.empty())
+      writeFile(csvOut, [&](std::ostream& out) {
+        out << "section,quantity," << labels[0] << "," << labels[1] << ",rel_diff_percent\n";
+        out.precision(10);
+        for (const auto& [section, r] : cmp.rows()) {
+          out << section << "," << r.quantity << "," << r.a << "," << r.b << ",";
+          if (r.relDiffPercent) out << *r.relDiffPercent;
+          out << "\n";
+        }
+      });
     return 0;
   }
 };
@@ -134,13 +171,16 @@ int main(int argc, char** argv) {
 
   CompareCommand compare;
   CLI::App* compareCmd = app.add_subcommand("compare", "Force statistics of two runs side by side");
-  compareCmd->add_option("files", compare.files, "Forces CSVs A and B")->required()->expected(2);
+  compareCmd->add_option("files", compare.files, "Forces CSVs A and B, or run folders A and B")
+      ->required()
+      ->expected(2);
   addForceOptions(*compareCmd, compare.opt);
   compareCmd->add_option("--labels", compare.labels, "Column names for A and B (default A,B)")
       ->delimiter(',')
       ->expected(2);
   compareCmd->add_option("--json", compare.jsonOut, "Write the comparison as JSON");
   compareCmd->add_option("--csv", compare.csvOut, "Write the comparison as CSV");
+  compareCmd->add_option("--md", compare.mdOut, "Run folders: write the Markdown table to this file");
 
   ProbesCommand probes;
   CLI::App* probesCmd = app.add_subcommand("probes", "Time mean and rms of each probe point of probes.csv");

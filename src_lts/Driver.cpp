@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
+#include "core/InstabilityError.h"
 #include "physics/TimeStep.h"
 
 namespace vrsph {
@@ -26,18 +28,19 @@ Driver::Driver(std::vector<Subdomain*> subdomains, Coupler* coupler, DriverConfi
     throw std::invalid_argument("local time stepping needs the symplectic integrator (StepAlgorithm 2)");
 }
 
+double Driver::stableStep(std::size_t i, bool* floored) const {
+  if (cfg_.dtFixed > 0) return cfg_.dtFixed;
+  const double dt = stableTimeStep(sd_[i]->params(), sd_[i]->criteria());
+  if (floored) *floored = dt < cfg_.dtMinPer[i];
+  return std::max(dt, cfg_.dtMinPer[i]);
+}
+
 std::vector<double> Driver::stableSteps() {
   std::vector<double> dt(sd_.size());
   for (std::size_t i = 0; i < sd_.size(); ++i) {
-    if (cfg_.dtFixed > 0) {
-      dt[i] = cfg_.dtFixed;
-      continue;
-    }
-    dt[i] = stableTimeStep(sd_[i]->params(), sd_[i]->criteria());
-    if (dt[i] < cfg_.dtMinPer[i]) {
-      dt[i] = cfg_.dtMinPer[i];
-      ++st_.dtMinHits;
-    }
+    bool floored = false;
+    dt[i] = stableStep(i, &floored);
+    st_.dtMinHits += floored;
   }
   return dt;
 }
@@ -67,30 +70,34 @@ void Driver::recordLevels() {
   }
 }
 
-double Driver::advance() {
-  using Clock = std::chrono::steady_clock;
-  if (!st_.primed) {
-    // The first step's stability comes from an interaction at t = 0; later steps use the data
-    // gathered during the previous global step (restored from a checkpoint on restart).
-    for (Subdomain* s : sd_) s->interact(Phase::IP);
-    st_.primed = true;
-  }
-  const std::vector<double> dt = stableSteps();
-  levels_ = assignLevels(dt, cfg_.lts, cfg_.rule, cfg_.maxLevel);
-  limitLevelDifference(levels_, cfg_.coupled, cfg_.maxLevelDiff);
-  const int K = *std::max_element(levels_.begin(), levels_.end());
-  const double dtG = globalStepLength(dt, levels_);
-  recordLevels();
-  for (std::size_t i = 0; i < sd_.size(); ++i) sd_[i]->setReferenceStep(static_cast<real>(dt[i]));
-  const std::vector<Event> events = buildSchedule(levels_, stages_, coupler_ != nullptr);
-  for (Subdomain* s : sd_) s->resetCriteria();
+void Driver::keepStartState() {
+  keptDriver_ = st_;
+  keptParticleSteps_ = particleSteps_;
+  for (Subdomain* s : sd_) s->keepState();
+  if (coupler_) keptCoupler_ = coupler_->saveState();
+}
 
+void Driver::restoreStartState() {
+  for (Subdomain* s : sd_) {
+    // What the abandoned attempt left for the observers and the coupler goes with it.
+    s->takeExcluded();
+    s->takeInterfaceEvents();
+    s->restoreKeptState();
+  }
+  if (coupler_) coupler_->loadState(keptCoupler_);
+  st_ = keptDriver_;
+  particleSteps_ = keptParticleSteps_;
+}
+
+std::optional<StepRepeat> Driver::runEvents(const std::vector<Event>& events, int K, double dtG, bool guard) {
+  using Clock = std::chrono::steady_clock;
   // Level k steps dt_g / 2^(K - k), 2^(k + 1) ticks; all are exact powers of two of dt_g.
   const double tickLen = std::ldexp(dtG, -(K + 1));
   for (const Event& e : events) {
     const auto t0 = Clock::now();
     Subdomain* s = e.subdomain >= 0 ? sd_[e.subdomain] : nullptr;
     const real dtLocal = static_cast<real>(std::ldexp(dtG, e.level - K));
+    std::optional<StepRepeat> failed;
     switch (e.phase) {
       case Phase::IP:
       case Phase::IC:
@@ -105,6 +112,11 @@ double Driver::advance() {
         s->correct(dtLocal, tEnd);
         ++st_.localSteps[e.subdomain];
         if (onLocalStep_) onLocalStep_(e.subdomain, tEnd);
+        if (guard) {
+          const double stable = stableStep(static_cast<std::size_t>(e.subdomain));
+          if (dtLocal > cfg_.repeatMargin * stable)
+            failed = StepRepeat{st_.time, st_.globalSteps, e.subdomain, e.level, dtLocal, stable, tEnd};
+        }
         break;
       }
       case Phase::VR:
@@ -114,13 +126,67 @@ double Driver::advance() {
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     phaseSeconds_[static_cast<int>(e.phase)] += seconds;
     if (e.subdomain >= 0) subdomainSeconds_[static_cast<std::size_t>(e.subdomain)] += seconds;
+    if (failed) return failed;
   }
-  st_.time += tickLen * static_cast<double>(ticksPerGlobalStep(levels_));
-  ++st_.globalSteps;
-  st_.dtMinSeen = std::min(st_.dtMinSeen, dtG);
-  st_.dtMaxSeen = std::max(st_.dtMaxSeen, dtG);
-  st_.dtSum += dtG;
-  return dtG;
+  return std::nullopt;
+}
+
+double Driver::advance() {
+  using Clock = std::chrono::steady_clock;
+  if (!st_.primed) {
+    // The first step's stability comes from an interaction at t = 0; later steps use the data
+    // gathered during the previous global step (restored from a checkpoint on restart).
+    for (Subdomain* s : sd_) s->interact(Phase::IP);
+    st_.primed = true;
+  }
+  std::vector<double> dt = stableSteps();
+  bool kept = false;
+  for (int attempt = 0;; ++attempt) {
+    levels_ = assignLevels(dt, cfg_.lts, cfg_.rule, cfg_.maxLevel);
+    limitLevelDifference(levels_, cfg_.coupled, cfg_.maxLevelDiff);
+    const int K = *std::max_element(levels_.begin(), levels_.end());
+    const double dtG = globalStepLength(dt, levels_);
+    // A global step of one local step per subdomain is uniform stepping's step, with nothing to
+    // guard; a fixed dt is the user's.
+    const bool guard = cfg_.lts && K > 0 && cfg_.dtFixed <= 0;
+    if (guard && !kept) {
+      const auto t0 = Clock::now();
+      keepStartState();
+      kept = true;
+      keepSeconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    for (std::size_t i = 0; i < sd_.size(); ++i) sd_[i]->setReferenceStep(static_cast<real>(dt[i]));
+    const std::vector<Event> events = buildSchedule(levels_, stages_, coupler_ != nullptr);
+    for (Subdomain* s : sd_) s->resetCriteria();
+    const auto t0 = Clock::now();
+    const std::optional<StepRepeat> failed = runEvents(events, K, dtG, guard);
+    if (!failed) {
+      recordLevels();
+      st_.time += std::ldexp(dtG, -(K + 1)) * static_cast<double>(ticksPerGlobalStep(levels_));
+      ++st_.globalSteps;
+      st_.dtMinSeen = std::min(st_.dtMinSeen, dtG);
+      st_.dtMaxSeen = std::max(st_.dtMaxSeen, dtG);
+      st_.dtSum += dtG;
+      return dtG;
+    }
+    if (attempt == cfg_.maxRepeats) {
+      std::ostringstream m;
+      m << "local time stepping: global step " << failed->globalStep << " at t=" << failed->time
+        << " repeated " << cfg_.maxRepeats << " times and subdomain " << failed->subdomain << " (level "
+        << failed->level << ") still steps dt=" << failed->dtInUse << " against a stable step of "
+        << failed->dtStable << " at t=" << failed->reachedTime
+        << "; the flow changes faster than a global step can follow (run with --lts off, or lower "
+           "CFLnumber)";
+      throw InstabilityError(m.str());
+    }
+    // The criteria of the abandoned attempt (the largest so far) set the new steps; a subdomain
+    // that had not stepped yet keeps its own.
+    for (std::size_t i = 0; i < sd_.size(); ++i) dt[i] = std::min(dt[i], stableStep(i));
+    restoreStartState();
+    ++st_.repeats;
+    repeatSeconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (onRepeat_) onRepeat_(*failed);
+  }
 }
 
 }  // namespace vrsph

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -23,6 +24,22 @@ struct DriverConfig {
   std::vector<std::pair<int, int>> coupled;  // subdomains that share an interface
   double dtFixed = 0;                        // > 0: every step uses it
   std::vector<double> dtMinPer;              // lower bound on each subdomain's step (DualSPHysics DtMin)
+  // Local time stepping's guard inside a global step (docs/design.md, "Local time stepping:
+  // stability inside a global step"): after each local step, a subdomain whose step in use exceeds
+  // repeatMargin times the stable step of the criteria gathered so far makes the global step
+  // start again from the state kept at its start; more than maxRepeats repeats of one global
+  // step stop the run.
+  double repeatMargin = 1.25;
+  int maxRepeats = 8;
+};
+
+/// Why a global step was repeated: the first subdomain whose check failed.
+struct StepRepeat {
+  double time = 0;              // the global step's start
+  std::int64_t globalStep = 0;  // its index
+  int subdomain = 0, level = 0;
+  double dtInUse = 0, dtStable = 0;  // its local step and the stable step of its criteria
+  double reachedTime = 0;            // the time that subdomain had reached when checked
 };
 
 /// What a checkpoint keeps of the driver.
@@ -38,6 +55,7 @@ struct DriverState {
   // Per subdomain over the global steps: the lowest and highest level and the sum (for the mean).
   std::vector<int> levelMin, levelMax;
   std::vector<std::int64_t> levelSum;
+  std::int64_t repeats = 0;  // global steps started again (local time stepping's guard)
 };
 
 class Driver {
@@ -56,6 +74,13 @@ class Driver {
   /// (forces are recorded at each local step of the subdomain that holds the body, not once per
   /// global step, which under LTS would alias a signal by 2^K).
   void onLocalStep(std::function<void(int, double)> f) { onLocalStep_ = std::move(f); }
+  /// Called when a global step starts again from its kept state, after the restore: an observer
+  /// drops what it recorded at the local steps of the abandoned attempt.
+  void onRepeat(std::function<void(const StepRepeat&)> f) { onRepeat_ = std::move(f); }
+  /// Wall seconds spent keeping the state at global step starts and in abandoned attempts
+  /// (restores included).
+  double keepSeconds() const { return keepSeconds_; }
+  double repeatSeconds() const { return repeatSeconds_; }
   /// Wall seconds spent in each phase, indexed by Phase.
   const std::array<double, kPhaseCount>& phaseSeconds() const { return phaseSeconds_; }
   /// Wall seconds spent in each subdomain's own phases (IP, PRE, IC, COR), indexed by subdomain.
@@ -65,8 +90,15 @@ class Driver {
   double particleSteps() const { return particleSteps_; }
 
  private:
+  /// Subdomain i's stable step from its criteria so far, at least its floor (floored: it was below).
+  double stableStep(std::size_t i, bool* floored = nullptr) const;
   std::vector<double> stableSteps();
   void recordLevels();
+  /// Runs the events of one global step; with guard, stops at the first local step that fails
+  /// the check and returns it.
+  std::optional<StepRepeat> runEvents(const std::vector<Event>& events, int K, double dtG, bool guard);
+  void keepStartState();
+  void restoreStartState();
   CouplingEvent couplingEvent(std::int64_t tick, double tickLen) const;
 
   std::vector<Subdomain*> sd_;
@@ -76,6 +108,12 @@ class Driver {
   int stages_ = 2;  // the same for every subdomain (checked)
   std::vector<int> levels_;
   std::function<void(int, double)> onLocalStep_;
+  std::function<void(const StepRepeat&)> onRepeat_;
+  // The state at the start of the global step, kept while the guard is on.
+  DriverState keptDriver_;
+  double keptParticleSteps_ = 0;
+  std::vector<double> keptCoupler_;
+  double keepSeconds_ = 0, repeatSeconds_ = 0;
   std::array<double, kPhaseCount> phaseSeconds_{};
   std::vector<double> subdomainSeconds_;
   double particleSteps_ = 0;

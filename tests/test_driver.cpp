@@ -1,15 +1,19 @@
 // The driver running the local-time-stepping schedule across subdomains (docs/design.md, "Local
 // time stepping"): recording subdomains whose stable step is their h (c0 = 1, CFL 1, no
-// criteria), and a recording coupler. Checks the order of the phases, each local step's dt and end
-// time, which subdomains each VR sees at its tick and in which state, and the level rules.
+// criteria unless a test gives them), and a recording coupler. Checks the order of the phases, each
+// local step's dt and end time, which subdomains each VR sees at its tick and in which state, the
+// level rules, and the guard that starts a global step again when a level turns unstable inside it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/InstabilityError.h"
 #include "src_lts/Driver.h"
 
 namespace vrsph {
@@ -40,13 +44,18 @@ class RecordingSubdomain : public Subdomain {
   int index() const override { return index_; }
   const SimParams& params() const override { return p_; }
   int stages() const override { return 2; }
-  void interact(Phase phase) override { log_.lines.push_back(std::string(phaseName(phase)) + " " + id()); }
+  void interact(Phase phase) override {
+    log_.lines.push_back(std::string(phaseName(phase)) + " " + id());
+    // The stable step is h / (1 + viscDtMax) (c0 = 1, CFL 1).
+    if (visc) crit_.viscDtMax = std::max(crit_.viscDtMax, static_cast<real>(visc(t_)));
+  }
   void predict(real dt) override { log_.lines.push_back("PRE " + id() + " dt " + fmt(double(dt))); }
   void correct(real dt, double tEnd) override {
     log_.lines.push_back("COR " + id() + " dt " + fmt(double(dt)) + " t " + fmt(tEnd));
+    t_ = tEnd;
   }
-  StabilityCriteria criteria() const override { return {}; }
-  void resetCriteria() override {}
+  StabilityCriteria criteria() const override { return crit_; }
+  void resetCriteria() override { crit_ = {}; }
   std::size_t particleCount() const override { return 1; }
   std::size_t fluidCount() const override { return 1; }
   std::uint64_t takePairCount() override { return 0; }
@@ -62,10 +71,26 @@ class RecordingSubdomain : public Subdomain {
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return {}; }
   void couplingWritten() override {}
   SnapshotData snapshot(double, std::int64_t) const override { return {}; }
-  SubdomainState saveState() const override { return {}; }
-  void loadState(const SubdomainState&) override {}
+  SubdomainState saveState() const override {
+    ++saves;
+    SubdomainState st;
+    st.time = t_;
+    st.criteria = crit_;
+    return st;
+  }
+  void loadState(const SubdomainState& st) override {
+    log_.lines.push_back("RESTORE " + id() + " t " + fmt(st.time));
+    t_ = st.time;
+    crit_ = st.criteria;
+  }
+
+  /// The viscous criterion an interaction finds at the time the subdomain has reached.
+  std::function<double(double)> visc;
+  mutable int saves = 0;
 
  private:
+  double t_ = 0;
+  StabilityCriteria crit_;
   std::string id() const { return std::to_string(index_); }
   int index_;
   SimParams p_;
@@ -222,6 +247,70 @@ TEST(DriverLts, NeedsTheSymplecticIntegrator) {
   VerletSubdomain a(0, 1e-3, log), b(1, 2e-3, log);
   EXPECT_THROW(Driver({&a, &b}, nullptr, ltsConfig({})), std::invalid_argument);
   EXPECT_NO_THROW(Driver({&a, &b}, nullptr, DriverConfig{}));
+}
+
+// The fine side's criterion jumps (its stable step halves) from t = 2.5 ms, inside the second
+// global step: its local step at 3 -> 4 ms, taken with 1 ms, is over 1.25 x the stable 0.5 ms,
+// so the step starts again from 2 ms with the fine side at 0.5 ms (and the coarse side lowered
+// to one level above it, 1 ms). The abandoned attempt's local steps are not counted.
+TEST(DriverLts, AnUnstableLocalStepStartsTheGlobalStepAgainWithNewLevels) {
+  Rig r({1e-3, 2e-3}, ltsConfig({{0, 1}}));
+  r.sds[0]->visc = [](double t) { return t >= 2.5e-3 ? 1.0 : 0.0; };
+  std::vector<StepRepeat> repeats;
+  std::vector<std::string> seen;
+  r.driver->onLocalStep([&](int s, double t) { seen.push_back(std::to_string(s) + "@" + fmt(t)); });
+  r.driver->onRepeat([&](const StepRepeat& x) {
+    repeats.push_back(x);
+    seen.clear();  // as ForceOutput::discard does
+  });
+  r.step();
+  EXPECT_TRUE(repeats.empty());
+  seen.clear();
+  const std::vector<std::string> l = r.step();
+  ASSERT_EQ(repeats.size(), 1u) << r.log.str();
+  EXPECT_EQ(repeats[0].globalStep, 1);
+  EXPECT_DOUBLE_EQ(repeats[0].time, 2e-3);
+  EXPECT_EQ(repeats[0].subdomain, 0);
+  EXPECT_EQ(repeats[0].level, 0);
+  EXPECT_DOUBLE_EQ(repeats[0].dtInUse, 1e-3);
+  EXPECT_NEAR(repeats[0].dtStable, 0.5e-3, 1e-12);
+  EXPECT_DOUBLE_EQ(repeats[0].reachedTime, 4e-3);
+  EXPECT_EQ(r.driver->state().repeats, 1);
+  EXPECT_NE(std::find(l.begin(), l.end(), "RESTORE 0 t 0.002"), l.end());
+  EXPECT_NE(std::find(l.begin(), l.end(), "RESTORE 1 t 0.002"), l.end());
+  EXPECT_EQ(l.back(), "VR 4 t 0.003: e e");  // the repeated step: ticks of 0.25 ms, to 3 ms
+  EXPECT_EQ(r.driver->levels(), (std::vector<int>{0, 1}));
+  EXPECT_DOUBLE_EQ(r.driver->time(), 3e-3);
+  EXPECT_EQ(r.driver->state().localSteps, (std::vector<std::int64_t>{4, 2}));
+  EXPECT_EQ(seen, (std::vector<std::string>{"0@0.0025", "1@0.003", "0@0.003"}));
+  // The state is kept once per global step of more than one level, not per attempt.
+  EXPECT_EQ(r.sds[0]->saves, 2);
+}
+
+TEST(DriverLts, UniformSteppingKeepsNoStateAndRepeatsNothing) {
+  DriverConfig c;  // lts off: the uniform loop, which takes each step's dt from the step before
+  Rig r({1e-3, 2e-3}, c);
+  r.sds[0]->visc = [](double t) { return t >= 2.5e-3 ? 1.0 : 0.0; };
+  for (int k = 0; k < 4; ++k) r.step();
+  EXPECT_EQ(r.sds[0]->saves, 0);
+  EXPECT_EQ(r.driver->state().repeats, 0);
+}
+
+TEST(DriverLts, AFlowFasterThanAnyGlobalStepStopsTheRunWithADiagnosis) {
+  DriverConfig c = ltsConfig({{0, 1}});
+  c.maxRepeats = 3;
+  Rig r({1e-3, 2e-3}, c);
+  int calls = 0;  // each interaction finds a criterion twice the last one's
+  r.sds[0]->visc = [&](double t) { return t >= 2.5e-3 ? std::ldexp(1.0, ++calls) : 0.0; };
+  std::string message;
+  try {
+    for (int k = 0; k < 10; ++k) r.step();
+  } catch (const InstabilityError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("repeated 3 times"), std::string::npos) << message;
+  EXPECT_NE(message.find("subdomain 0"), std::string::npos) << message;
+  EXPECT_GE(r.driver->state().repeats, 3);
 }
 
 }  // namespace

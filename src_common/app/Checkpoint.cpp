@@ -11,8 +11,9 @@ namespace vrsph {
 
 namespace {
 constexpr const char* kMagic = "VRSPHCKP";
-// 2: open-boundary state; 3: 64-bit particle ids; 4: coupler; 5: level history (local time stepping)
-constexpr std::uint32_t kVersion = 5;
+// 2: open-boundary state; 3: 64-bit particle ids; 4: coupler; 5: level history (local time stepping);
+// 6: repeated global steps (local time stepping's guard)
+constexpr std::uint32_t kVersion = 6;
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c) {
@@ -32,6 +33,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
     w.vector(d.levelMin);
     w.vector(d.levelMax);
     w.vector(d.levelSum);
+    w.pod(d.repeats);
     w.pod(c.nextFrame);
     w.pod(c.excludedTotal);
     w.pod(static_cast<std::uint64_t>(c.excludedFirst.size()));
@@ -81,6 +83,7 @@ CheckpointData readCheckpoint(const std::string& path) {
   d.levelMin = r.vector<int>("level min");
   d.levelMax = r.vector<int>("level max");
   d.levelSum = r.vector<std::int64_t>("level sum");
+  d.repeats = r.pod<std::int64_t>("repeated global steps");
   c.nextFrame = r.pod<int>("next frame");
   c.excludedTotal = r.pod<std::uint64_t>("excluded total");
   const auto ne = r.pod<std::uint64_t>("excluded count");

@@ -5,7 +5,10 @@
 namespace vrsph {
 
 ForceOutput::ForceOutput(const std::string& outDir, const CaseDef& c)
-    : bodies_(c.bodies), rho0_(c.constants.rho0), lastTime_(c.bodies.size(), -1.0) {
+    : bodies_(c.bodies),
+      rho0_(c.constants.rho0),
+      lastTime_(c.bodies.size(), -1.0),
+      committedTime_(lastTime_) {
   if (!bodies_.empty()) csv_ = std::make_unique<CsvLog>(outDir + "/forces.csv", kHeader);
 }
 
@@ -32,17 +35,32 @@ void ForceOutput::record(const std::vector<Subdomain*>& sds) {
                   component(f, b.liftAxis) / q);
     rows += line;
   }
-  if (!rows.empty()) csv_->append(rows);
+  pending_ += rows;
+}
+
+void ForceOutput::commit() {
+  if (!csv_) return;
+  if (!pending_.empty()) csv_->append(pending_);
+  pending_.clear();
+  committedTime_ = lastTime_;
+}
+
+void ForceOutput::discard() {
+  pending_.clear();
+  lastTime_ = committedTime_;
 }
 
 void ForceOutput::resume(double t) {
   if (!csv_) return;
   csv_->resume(t);
   lastTime_.assign(bodies_.size(), t);
+  committedTime_ = lastTime_;
 }
 
 void ForceOutput::flush() {
-  if (csv_) csv_->flush();
+  if (!csv_) return;
+  commit();  // a run that stops inside a global step keeps what it reached
+  csv_->flush();
 }
 
 }  // namespace vrsph

@@ -19,15 +19,21 @@ class ForceOutput {
   ForceOutput(const std::string& outDir, const CaseDef& c);
 
   bool active() const { return csv_ != nullptr; }
-  /// Appends each body's load from the subdomain that holds it, when that subdomain has stepped.
+  /// Appends each body's load from the subdomain that holds it, when that subdomain has stepped;
+  /// the rows wait for commit() (the end of the global step), or go with discard().
   void record(const std::vector<Subdomain*>& sds);
+  void commit();
+  /// Drops the rows recorded since the last commit (a global step that starts again).
+  void discard();
   void resume(double t);
   void flush();
 
  private:
   std::vector<BodyDef> bodies_;
   real rho0_ = 0;
-  std::vector<double> lastTime_;  // per body: the time of the last row written
+  std::vector<double> lastTime_;       // per body: the time of the last row recorded
+  std::vector<double> committedTime_;  // ... and of the last row committed
+  std::string pending_;
   std::unique_ptr<CsvLog> csv_;
 };
 

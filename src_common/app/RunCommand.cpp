@@ -176,6 +176,29 @@ int loop(RunContext& rc) {
   // Each local step of the subdomain holding a body gives a row (under LTS a global step holds
   // several); ForceOutput skips subdomains whose loads did not change.
   if (forces.active()) drv.onLocalStep([&](int, double) { forces.record(rc.sds); });
+  // A global step that starts again (local time stepping's guard) takes back the rows of its
+  // abandoned attempt; the first few are logged, run.json counts them all.
+  drv.onRepeat([&](const StepRepeat& r) {
+    forces.discard();
+    if (drv.state().repeats > 10) return;
+    char line[300];
+    std::snprintf(
+        line, sizeof line,
+        "global step %lld at t=%.6g repeated: subdomain %d (level %d) stepped dt=%.4g at t=%.6g, over "
+        "%.3g x its stable step %.4g%s",
+        static_cast<long long>(r.globalStep), r.time, r.subdomain, r.level, r.dtInUse, r.reachedTime,
+        rc.c.lts.repeatMargin, r.dtStable, drv.state().repeats == 10 ? " (further repeats not logged)" : "");
+    rc.log.info(line);
+  });
+  const auto timings = [&] {
+    rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+    rc.report.phaseSeconds = drv.phaseSeconds();
+    rc.report.subdomainSeconds = drv.subdomainSeconds();
+    rc.report.keepSeconds = drv.keepSeconds();
+    rc.report.repeatSeconds = drv.repeatSeconds();
+    rc.report.particleSteps = drv.particleSteps();
+    rc.report.framesWritten = frames.framesWritten();
+  };
   if (!rc.opt.restartDir.empty()) {
     restore(rc, frames);
     probes.resume(drv.time());
@@ -210,6 +233,7 @@ int loop(RunContext& rc) {
       stepStart = Clock::now();
       const std::uint64_t excludedBefore = rc.report.excludedTotal;
       drv.advance();
+      forces.commit();
       rc.collectExcluded();
       checkExclusions(rc, fluid0, rc.report.excludedTotal - excludedBefore, fluidNow(rc.sds));
       probes.sampleIfDue(rc.sds, drv.time(), drv.globalSteps());
@@ -255,11 +279,7 @@ int loop(RunContext& rc) {
     rc.report.status = "unstable";
     rc.report.diagnosis = std::string(e.what()) + " at t=" + std::to_string(drv.time()) + ", global step " +
                           std::to_string(drv.globalSteps());
-    rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
-    rc.report.phaseSeconds = drv.phaseSeconds();
-    rc.report.subdomainSeconds = drv.subdomainSeconds();
-    rc.report.particleSteps = drv.particleSteps();
-    rc.report.framesWritten = frames.framesWritten();
+    timings();
     rc.log.error("run stopped, unstable: " + rc.report.diagnosis);
     rc.log.error("the output written so far is kept in " + rc.opt.outDir);
     rc.writeSummary();
@@ -271,11 +291,7 @@ int loop(RunContext& rc) {
   if (stopCode)
     rc.report.diagnosis = stopReason + " at t=" + std::to_string(drv.time()) + ", global step " +
                           std::to_string(drv.globalSteps()) + "; continue with --restart " + rc.opt.outDir;
-  rc.report.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
-  rc.report.phaseSeconds = drv.phaseSeconds();
-  rc.report.subdomainSeconds = drv.subdomainSeconds();
-  rc.report.particleSteps = drv.particleSteps();
-  rc.report.framesWritten = frames.framesWritten();
+  timings();
   rc.writeSummary();
   char line[200];
   std::snprintf(line, sizeof line,

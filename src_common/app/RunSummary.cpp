@@ -63,6 +63,10 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   j["lts"] = {{"active", c.lts.active},
               {"level_rule", c.lts.rule == LevelRule::Round ? "round" : "floor"},
               {"max_level_diff", c.lts.maxLevelDiff},
+              {"repeat_margin", c.lts.repeatMargin},
+              {"repeated_global_steps", d.repeats},
+              {"keep_state_seconds", r.keepSeconds},
+              {"repeated_attempt_seconds", r.repeatSeconds},
               {"n_step", nStep},
               {"theoretical_speedup_estimate", nStep > 0 ? static_cast<double>(mostSteps) / nStep : 0.0}};
   j["steps"] = {{"global", d.globalSteps}, {"per_subdomain", d.localSteps}, {"simulated_time", d.time}};

@@ -20,7 +20,8 @@ struct RunReport {
   std::string diagnosis;
   double wallSeconds = 0;
   std::array<double, kPhaseCount> phaseSeconds{};
-  std::vector<double> subdomainSeconds;  // each subdomain's own phases (VR and output apart)
+  std::vector<double> subdomainSeconds;       // each subdomain's own phases (VR and output apart)
+  double keepSeconds = 0, repeatSeconds = 0;  // local time stepping's guard (src_lts/Driver)
   double outputSeconds = 0;
   int framesWritten = 0;
   std::uint64_t excludedTotal = 0;

@@ -37,6 +37,7 @@ DriverConfig driverConfigFor(const CaseDef& c, const GeneratedCase& g) {
   d.rule = c.lts.rule;
   d.maxLevel = c.lts.maxLevel;
   d.maxLevelDiff = c.lts.maxLevelDiff;
+  d.repeatMargin = c.lts.repeatMargin;
   for (const SubdomainDef& sd : g.subdomains)
     for (const VresBox& b : sd.interfaces) {
       const std::pair<int, int> pair{std::min(sd.index, b.partner), std::max(sd.index, b.partner)};

@@ -13,6 +13,9 @@ struct LtsDef {
   LevelRule rule = LevelRule::Round;
   int maxLevelDiff = 1;  // subdomains that share an interface differ by at most this many levels
   int maxLevel = 8;      // no subdomain takes a step longer than 2^maxLevel times the finest one's
+  // A global step starts again when a subdomain's step in use exceeds its stable step (from the
+  // criteria gathered since the step began) by this factor (src_lts/Driver, the guard).
+  double repeatMargin = 1.25;
   SourceLoc loc;
 };
 

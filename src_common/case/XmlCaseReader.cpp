@@ -413,9 +413,9 @@ class CaseReader {
                         {"lts", [&](const XMLElement* e) { readLts(e); }}});
   }
 
-  /// <lts active="true" levelrule="round|floor" maxleveldiff="1" maxlevel="8" />
+  /// <lts active="true" levelrule="round|floor" maxleveldiff="1" maxlevel="8" repeatmargin="1.25" />
   void readLts(const XMLElement* e) {
-    r_.checkAttributes(e, {"active", "levelrule", "maxleveldiff", "maxlevel", "comment"});
+    r_.checkAttributes(e, {"active", "levelrule", "maxleveldiff", "maxlevel", "repeatmargin", "comment"});
     LtsDef& l = def_.lts;
     l.loc = r_.loc(e);
     l.active = r_.flag(e, "active", true);
@@ -430,6 +430,10 @@ class CaseReader {
     }
     if (r_.has(e, "maxleveldiff")) l.maxLevelDiff = r_.integer(e, "maxleveldiff", 1, 8);
     if (r_.has(e, "maxlevel")) l.maxLevel = r_.integer(e, "maxlevel", 0, 16);
+    if (r_.has(e, "repeatmargin")) {
+      l.repeatMargin = r_.number(e, "repeatmargin");
+      r_.require(e, l.repeatMargin >= 1, "repeatmargin must be >= 1 (a factor on the stable step)");
+    }
   }
 
   /// <special>: the VRSPH sections are read by their own files (case/*Xml.cpp); other

@@ -86,6 +86,11 @@ class Subdomain {
   virtual SnapshotData snapshot(double time, std::int64_t step) const = 0;
   virtual SubdomainState saveState() const = 0;
   virtual void loadState(const SubdomainState& s) = 0;
+  /// Local time stepping keeps the state at a global step's start so that the step can start
+  /// again (src_lts/Driver, the guard): by default a saveState() copy in host memory; a backend
+  /// may keep it where its data lives.
+  virtual void keepState() { kept_ = saveState(); }
+  virtual void restoreKeptState() { loadState(kept_); }
 
  protected:
   /// dt's share of the reference step: 1 (exactly) when they are equal or no reference was set.
@@ -93,6 +98,7 @@ class Subdomain {
 
  private:
   real refStep_ = 0;
+  SubdomainState kept_;
 };
 
 }  // namespace vrsph
