@@ -57,11 +57,21 @@ if(VRSPH_WERROR)
 endif()
 
 # One library for the solver; layering (physics <- case <- core <- cpu/io/mr <- lts <- app) is kept
-# by what each file includes, see DESIGN.md section 5.
+# by what each file includes, see docs/design.md.
 file(GLOB VRSPH_SOURCES CONFIGURE_DEPENDS
   src_common/case/*.cpp src_common/core/*.cpp src_common/cpu/*.cpp src_common/io/*.cpp
   src_mr/*.cpp src_lts/*.cpp)
-add_library(vrsph_lib STATIC ${VRSPH_SOURCES})
+# The CPU interaction loop: one generated file per kernel x viscosity pair (as gpu/ does), so that
+# a parallel build compiles its 48 instantiations side by side.
+set(VRSPH_CPU_VARIANT_SOURCES)
+foreach(VRSPH_K Wendland Cubic)
+  foreach(VRSPH_V None Artificial Laminar)
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/cpu_variants/CpuInteraction${VRSPH_K}${VRSPH_V}.cpp)
+    configure_file(src_common/cpu/CpuInteractionVariant.cpp.in ${out} @ONLY)
+    list(APPEND VRSPH_CPU_VARIANT_SOURCES ${out})
+  endforeach()
+endforeach()
+add_library(vrsph_lib STATIC ${VRSPH_SOURCES} ${VRSPH_CPU_VARIANT_SOURCES})
 target_include_directories(vrsph_lib PUBLIC ${PROJECT_SOURCE_DIR}/src_common ${PROJECT_SOURCE_DIR})
 target_compile_options(vrsph_lib PRIVATE ${VRSPH_WARNINGS})
 target_compile_definitions(vrsph_lib PUBLIC VRSPH_VERSION="${PROJECT_VERSION}")

@@ -1,4 +1,4 @@
-# The CUDA backend (DESIGN.md section 5): library vrsph_gpu, linked into vrsph_app when
+# The CUDA backend (docs/design.md): library vrsph_gpu, linked into vrsph_app when
 # VRSPH_HAVE_CUDA. The interaction kernels are templates over Features; each kernel x viscosity
 # pair gets its own generated .cu file (8 density-diffusion x shifting variants each) so that a
 # parallel build compiles them side by side.

@@ -1,5 +1,5 @@
 // Local time stepping as data: levels in, the ordered list of phase events of one global step
-// out (DESIGN.md section 4). A pure function, tested on its own.
+// out (docs/design.md). A pure function, tested on its own.
 #pragma once
 #include <cstdint>
 #include <utility>

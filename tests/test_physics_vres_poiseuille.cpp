@@ -18,20 +18,23 @@ using namespace vrsph;
 namespace {
 
 constexpr double kF = 1e-4, kNu = 1e-6, kL = 1e-3;
-constexpr real kLength = real(1e-3);                // the channel: twice the example's period
+constexpr real kLength = real(1e-3);  // the channel with the box: twice the example's period
+// The uniform runs' channel: the flow does not depend on x, so a shorter period (16 coarse dp, the
+// box's width) gives the same error over its whole length at 40% of the cost.
+constexpr real kUniformLength = real(0.4e-3);
 constexpr double kBoxLo = 0.3e-3, kBoxHi = 0.7e-3;  // the box in x, as given
 constexpr double kEnd = 0.05;  // 37% of the steady centre velocity (docs/results/vres.md: also 0.1, 0.25)
 
 /// mDBC no-slip walls one layer deeper than the example's (the support at 3.4 dp), the channel
-/// lengthened, at dp = example dp / refine.
-void channel(CaseDef& c, int refine) {
+/// `length` long, at dp = example dp / refine.
+void channel(CaseDef& c, int refine, real length) {
   c.params.boundary = BoundaryMethod::MDBC;
   c.params.slipMode = 2;
   c.params.wallNoSlip = false;
   const real dp0 = c.dp;
   for (GeoCommand& g : c.commands) {
     if (g.kind != GeoCommandKind::DrawBox) continue;
-    g.size.x = kLength;
+    g.size.x = length;
     if (!(g.faces & kFaceSolid) || (g.point.z >= 0 && g.point.z < real(1e-3) - dp0 / 4)) continue;
     if (g.point.z < 0)
       g.point.z -= dp0, g.size.z += dp0;  // bottom wall
@@ -41,13 +44,14 @@ void channel(CaseDef& c, int refine) {
   c.dp = dp0 / refine;
   c.pointMin.z = -4 * dp0 - c.dp / 2;              // the lattice half a dp off the plates: z = +-dp/2, ...
   c.pointMax.z = real(1e-3) + 4 * dp0 + c.dp / 2;  // room above the top wall for the box's margin
-  c.pointMax.x = kLength - c.dp;                   // the period is kLength
+  c.pointMax.x = length - c.dp;                    // the period is length
 }
 
-/// L2 error of u_x over the fluid particles inside the box's x range, all subdomains.
+/// L2 error of u_x over the fluid particles inside the box's x range, all subdomains (uniform
+/// runs: over the whole, shorter channel).
 double boxError(int refine, bool vres, bool lts = false) {
   test::Sim s = test::makeSim("examples/poiseuille2d/poiseuille2d.xml", [&](CaseDef& c) {
-    channel(c, refine);
+    channel(c, refine, vres ? kLength : kUniformLength);
     c.lts.active = lts;
     if (!vres) return;
     VresBoxDef b;
@@ -73,7 +77,7 @@ double boxError(int refine, bool vres, bool lts = false) {
   for (const auto& sd : s.solver.subdomains) {
     const SnapshotData p = sd->snapshot(s.time(), 0);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.type[i] != 1 || p.pos[i].x < kBoxLo || p.pos[i].x > kBoxHi) continue;
+      if (p.type[i] != 1 || (vres && (p.pos[i].x < kBoxLo || p.pos[i].x > kBoxHi))) continue;
       const double ue = test::poiseuilleSeries(p.pos[i].z, s.time(), kF, kNu, kL);
       num += (p.vel[i].x - ue) * (p.vel[i].x - ue), den += ue * ue, ++n;
       if (std::abs(p.pos[i].z - kL / 2) < 1e-4) uc += p.vel[i].x, ucExact += ue;

@@ -1,4 +1,4 @@
-// The local-time-stepping schedule as data (DESIGN.md section 4): event order and ticks, level
+// The local-time-stepping schedule as data (docs/design.md): event order and ticks, level
 // assignment. Ticks are integers, so every comparison here is exact.
 #include <gtest/gtest.h>
 
@@ -68,7 +68,7 @@ TEST(Schedule, OneLevelSeveralSubdomains) {
 }
 
 TEST(Schedule, TwoLevelsAsInDesign) {
-  // Subdomain 0 coarse (level 1), subdomain 1 fine (level 0); DESIGN.md section 4.
+  // Subdomain 0 coarse (level 1), subdomain 1 fine (level 0); docs/design.md.
   const auto ev = buildSchedule({1, 0}, 2, true);
   expectEvents(ev, {{Phase::IP, 0, 0},
                     {Phase::PRE, 0, 2},
@@ -156,7 +156,7 @@ TEST(Schedule, ThreeLevels) {
       // A subdomain of level k holds a state exactly at the VR time whenever the VR tick is a
       // multiple of its half step 2^k (its predicted or corrected state); in between (only the
       // coarsest level here, at ticks 2 and 6) the VR time lies between its last two states, where
-      // the coupler interpolates in time (DESIGN.md section 4).
+      // the coupler interpolates in time (docs/design.md).
       const std::int64_t half = std::int64_t(1) << levels[s];
       if (e.tick % half == 0) {
         EXPECT_EQ(st.latest, e.tick) << "subdomain " << s << " at VR " << e.tick << ": " << describe(ev);

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make pkg-config libtinyxml2-dev libvtk9-dev libgtest-dev libbenchmark-dev libfftw3-dev
+packages=(cmake g++ make ninja-build pkg-config libtinyxml2-dev libvtk9-dev libgtest-dev libbenchmark-dev libfftw3-dev
           libcli11-dev nlohmann-json3-dev python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
@@ -24,5 +24,14 @@ if ! command -v nvcc >/dev/null 2>&1 && [ -x /usr/local/cuda/bin/nvcc ]; then
   cuda_args+=(-DCMAKE_CUDA_COMPILER=/usr/local/cuda/bin/nvcc)
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DVRSPH_WERROR=ON "${cuda_args[@]}" "$@"
+# Ninja for a new build folder: it compiles a target's files while the libraries it links are still
+# being built, where make waits for each library first (on 2 cores the build took 10 minutes
+# with make, most of it one core idle behind the longest file). An existing folder keeps its
+# generator.
+gen_args=()
+if [ ! -f build/CMakeCache.txt ] && command -v ninja >/dev/null 2>&1; then
+  gen_args+=(-G Ninja)
+fi
+
+cmake -S . -B build "${gen_args[@]}" -DCMAKE_BUILD_TYPE=Release -DVRSPH_WERROR=ON "${cuda_args[@]}" "$@"
 cmake --build build -j"$(nproc)"

@@ -180,6 +180,7 @@ int loop(RunContext& rc) {
   // abandoned attempt; the first few are logged, run.json counts them all.
   drv.onRepeat([&](const StepRepeat& r) {
     forces.discard();
+    if (rc.report.repeatsFirst.size() < RunReport::kRepeatsKept) rc.report.repeatsFirst.push_back(r);
     if (drv.state().repeats > 10) return;
     char line[300];
     std::snprintf(

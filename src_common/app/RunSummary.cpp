@@ -4,6 +4,21 @@
 
 namespace vrsph {
 
+namespace {
+nlohmann::json repeatsJson(const std::vector<StepRepeat>& repeats) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const StepRepeat& r : repeats)
+    a.push_back({{"global_step", r.globalStep},
+                 {"time", r.time},
+                 {"subdomain", r.subdomain},
+                 {"level", r.level},
+                 {"dt_in_use", r.dtInUse},
+                 {"dt_stable", r.dtStable},
+                 {"checked_at", r.reachedTime}});
+  return a;
+}
+}  // namespace
+
 nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const DriverState& d,
                               const std::vector<std::size_t>& particlesPerSubdomain, const RunReport& r) {
   using nlohmann::json;
@@ -67,6 +82,7 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
               {"repeated_global_steps", d.repeats},
               {"keep_state_seconds", r.keepSeconds},
               {"repeated_attempt_seconds", r.repeatSeconds},
+              {"repeats_first", repeatsJson(r.repeatsFirst)},
               {"n_step", nStep},
               {"theoretical_speedup_estimate", nStep > 0 ? static_cast<double>(mostSteps) / nStep : 0.0}};
   j["steps"] = {{"global", d.globalSteps}, {"per_subdomain", d.localSteps}, {"simulated_time", d.time}};

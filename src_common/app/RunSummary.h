@@ -22,6 +22,8 @@ struct RunReport {
   std::array<double, kPhaseCount> phaseSeconds{};
   std::vector<double> subdomainSeconds;       // each subdomain's own phases (VR and output apart)
   double keepSeconds = 0, repeatSeconds = 0;  // local time stepping's guard (src_lts/Driver)
+  std::vector<StepRepeat> repeatsFirst;       // the first kRepeatsKept repeated global steps
+  static constexpr std::size_t kRepeatsKept = 100;
   double outputSeconds = 0;
   int framesWritten = 0;
   std::uint64_t excludedTotal = 0;

@@ -1,4 +1,4 @@
-// Reads a DualSPHysics-style case XML into a CaseDef (DESIGN.md section 6).
+// Reads a DualSPHysics-style case XML into a CaseDef (docs/design.md).
 // Unsupported DualSPHysics elements and keys become warnings in CaseDef::warnings; anything
 // unknown, misspelled or out of range is a CaseError naming the file, line and element.
 #pragma once

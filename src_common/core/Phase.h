@@ -1,4 +1,4 @@
-// The step phases of DESIGN.md section 4 (and of the seed paper).
+// The step phases of docs/design.md (and of the seed paper).
 #pragma once
 
 namespace vrsph {

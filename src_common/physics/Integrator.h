@@ -1,4 +1,4 @@
-// Per-particle updates of the time integrators (DESIGN.md section 2), called by both backends.
+// Per-particle updates of the time integrators (docs/design.md), called by both backends.
 #pragma once
 #include "physics/Real3.h"
 

@@ -1,4 +1,4 @@
-// The pair terms of the WCSPH equations (DESIGN.md section 2), for one particle a and one
+// The pair terms of the WCSPH equations (docs/design.md), for one particle a and one
 // neighbour b, accumulated into a's sums. r_ab = r_a - r_b, v_ab = v_a - v_b,
 // grad_a W_ab = fac * r_ab.
 #pragma once

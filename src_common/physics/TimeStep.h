@@ -1,4 +1,4 @@
-// Stable time step from the criteria gathered during an interaction (DESIGN.md section 2).
+// Stable time step from the criteria gathered during an interaction (docs/design.md).
 #pragma once
 #include <cmath>
 
