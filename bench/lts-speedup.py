@@ -8,8 +8,9 @@ wall time, the seed's N_step = sum_i Np_i Nstep_i / sum_i Np_i, and three speed-
   theoretical  N_step(off) / N_step(on), the seed's Table II measure;
   achievable   sum_i n_i(off) t_i / sum_i n_i(on) t_i + the VR phase, with t_i each subdomain's
                wall time per local step in the off run, and the VR phase's time taken as in the off
-               run scaled by the number of finest-level steps (one VR after each; it does not
-               shrink with LTS).
+               run scaled by the interfaces' exchanges: each parent-child interface exchanges once
+               per step of its child (all weighted alike), so a coarse interface exchanges less
+               often under LTS.
 
 Usage: bench/lts-speedup.py CASE.xml [--vrsph build/vrsph] [--timemax T] [--threads N] [--out DIR]
        [--json FILE]
@@ -66,8 +67,10 @@ def main():
     nstep = {k: sum(p * s["local_steps"] for p, s in zip(np_, v)) / sum(np_) for k, v in (("off", so), ("on", sn))}
     t_step = [s["wall_seconds"] / max(s["local_steps"], 1) for s in so]
     vr_off = off["wall_seconds"]["per_phase"].get("VR", 0.0)
-    finest = min(range(len(so)), key=lambda i: sn[i]["level"]["max"])
-    vr_on = vr_off * sn[finest]["local_steps"] / max(so[finest]["local_steps"], 1)
+    # Each parent-child interface exchanges once per step of its child, all weighted alike.
+    children = [i for i, s in enumerate(so) if s.get("parent", -1) >= 0]
+    ex_off = sum(so[i]["local_steps"] for i in children)
+    vr_on = vr_off * sum(sn[i]["local_steps"] for i in children) / ex_off if ex_off else 0.0
     achievable = (sum(s["local_steps"] * t for s, t in zip(so, t_step)) + vr_off) / (
         sum(s["local_steps"] * t for s, t in zip(sn, t_step)) + vr_on)
     w_off, w_on = solver_seconds(off), solver_seconds(on)

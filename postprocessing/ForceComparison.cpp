@@ -9,15 +9,12 @@
 #include "ForceReport.h"
 
 namespace vrsph::post {
-namespace {
 
 std::string formatNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
-
-}  // namespace
 
 ForceComparison::ForceComparison(std::array<std::string, 2> labels, std::array<std::string, 2> files,
                                  std::array<ForceStats, 2> stats)

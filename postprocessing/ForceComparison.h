@@ -19,6 +19,9 @@ struct ComparisonRow {
   std::optional<double> relDiffPercent;  // 100 (b - a) / a; none when a == 0
 };
 
+/// A table cell: %.6g.
+std::string formatNumber(double v);
+
 class ForceComparison {
  public:
   // Rows cd_mean, cd_rms, cl_mean, cl_rms, cl_amplitude, st_frequency, then st when both runs have it.

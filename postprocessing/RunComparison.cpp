@@ -43,6 +43,7 @@ double number(const Json& j, std::initializer_list<const char*> keys, const std:
 
 struct RunFacts {
   std::vector<double> particles, localSteps, wall;  // per subdomain
+  std::vector<int> parent;                           // per subdomain; -1 for the root
   double solverSeconds = 0, vrSeconds = 0, globalSteps = 0, particlesFinal = 0;
   std::optional<double> massDrift, repeats;
 };
@@ -62,11 +63,13 @@ RunFacts facts(const Json& j, const std::string& file) {
       f.particles.push_back(number(s, {"particles"}, file));
       f.localSteps.push_back(number(s, {"local_steps"}, file));
       f.wall.push_back(number(s, {"wall_seconds"}, file));
+      f.parent.push_back(s.contains("parent") ? static_cast<int>(number(s, {"parent"}, file)) : -1);
     }
   } else {  // one resolution: one subdomain, its steps the global ones
     f.particles = {f.particlesFinal};
     f.localSteps = {f.globalSteps};
     f.wall = {f.solverSeconds};
+    f.parent = {-1};
   }
   if (j.contains("fluid_mass")) f.massDrift = number(j, {"fluid_mass", "relative_drift"}, file);
   if (j.contains("lts") && j["lts"].contains("repeated_global_steps"))
@@ -87,14 +90,16 @@ RunSpeedup speedupOf(const RunFacts& a, const RunFacts& b) {
   s.theoretical = nStep(b) > 0 ? nStep(a) / nStep(b) : 0;
   const std::size_t n = a.localSteps.size();
   double costA = a.vrSeconds, costB = 0;
-  std::size_t finest = 0;
+  // VR: each parent-child interface exchanges once per step of its finer side (the child), all
+  // interfaces weighted alike.
+  double exchangesA = 0, exchangesB = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = a.localSteps[i] > 0 ? a.wall[i] / a.localSteps[i] : 0;
     costA += a.localSteps[i] * t;
     costB += b.localSteps[i] * t;
-    if (b.localSteps[i] > b.localSteps[finest]) finest = i;
+    if (a.parent[i] >= 0) exchangesA += a.localSteps[i], exchangesB += b.localSteps[i];
   }
-  if (a.localSteps[finest] > 0) costB += a.vrSeconds * b.localSteps[finest] / a.localSteps[finest];
+  if (exchangesA > 0) costB += a.vrSeconds * exchangesB / exchangesA;
   s.achievable = costB > 0 ? costA / costB : 0;
   return s;
 }
@@ -103,12 +108,6 @@ ComparisonRow makeRow(const std::string& q, double a, double b, bool relative = 
   ComparisonRow r{q, a, b, std::nullopt};
   if (relative && a != 0) r.relDiffPercent = 100 * (b - a) / a;
   return r;
-}
-
-std::string formatNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
 }
 
 }  // namespace

@@ -18,8 +18,8 @@ struct RunSpeedup {
   double measured = 0;     // solver wall time (output excluded) of A over B's
   double theoretical = 0;  // the seed's N_step(A) / N_step(B), N_step = sum_i Np_i Nstep_i / sum_i Np_i
   // sum_i n_i(A) t_i / sum_i n_i(B) t_i, t_i subdomain i's wall time per local step in A, plus the
-  // VR phase: A's, and for B A's time per finest-level step times B's finest-level steps (one VR
-  // after each; it does not shrink with local time stepping).
+  // VR phase: A's, and for B A's scaled by the interfaces' exchanges (each parent-child interface
+  // exchanges once per step of its child, all weighted alike): sum over children of n(B) / n(A).
   double achievable = 0;
 };
 

@@ -95,15 +95,19 @@ struct CompareCommand {
     const ForceAnalysis b = analyseForcesFile(files[1], opt);
     const ForceComparison cmp({labels[0], labels[1]}, {files[0], files[1]}, {a.stats, b.stats});
     std::cout << cmp.table();
-    if (!jsonOut.empty()) {
-      nlohmann::ordered_json j;
-      j["from"] = opt.from;
-      if (opt.body) j["body"] = *opt.body;
-      j.update(cmp.json());
-      writeJson(jsonOut, j);
-    }
+    writeComparisonJson(cmp.json());
     if (!csvOut.empty()) writeFile(csvOut, [&](std::ostream& out) { cmp.writeCsv(out); });
     return 0;
+  }
+
+  /// --json: the options' window and body, then the comparison.
+  void writeComparisonJson(const nlohmann::ordered_json& body) const {
+    if (jsonOut.empty()) return;
+    nlohmann::ordered_json j;
+    j["from"] = opt.from;
+    if (opt.body) j["body"] = *opt.body;
+    j.update(body);
+    writeJson(jsonOut, j);
   }
 
   int runFolders() const {
@@ -111,13 +115,7 @@ struct CompareCommand {
     const std::string md = cmp.markdown();
     std::cout << md;
     if (!mdOut.empty()) writeFile(mdOut, [&](std::ostream& out) { out << md; });
-    if (!jsonOut.empty()) {
-      nlohmann::ordered_json j;
-      j["from"] = opt.from;
-      if (opt.body) j["body"] = *opt.body;
-      j.update(cmp.json());
-      writeJson(jsonOut, j);
-    }
+    writeComparisonJson(cmp.json());
     if (!csvOut.empty())
       writeFile(csvOut, [&](std::ostream& out) {
         out << "section,quantity," << labels[0] << "," << labels[1] << ",rel_diff_percent\n";

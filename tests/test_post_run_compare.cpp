@@ -28,9 +28,9 @@ void writeRun(const std::filesystem::path& dir, const Run& r, bool probes = true
   std::filesystem::create_directories(dir);
   std::ofstream j(dir / "run.json");
   j << R"({"status": "done", "particles": {"final_total": 5000, "per_subdomain": [1000, 4000]},
-  "subdomains": [{"index": 0, "particles": 1000, "local_steps": )"
+  "subdomains": [{"index": 0, "parent": -1, "particles": 1000, "local_steps": )"
     << r.steps0 << R"(, "wall_seconds": )" << r.wall0 << R"(},
-                 {"index": 1, "particles": 4000, "local_steps": )"
+                 {"index": 1, "parent": 0, "particles": 4000, "local_steps": )"
     << r.steps1 << R"(, "wall_seconds": )" << r.wall1 << R"(}],
   "steps": {"global": 50}, "fluid_mass": {"relative_drift": )"
     << r.drift << R"(}, "lts": {"repeated_global_steps": 0},
@@ -94,8 +94,9 @@ TEST_F(PostRunCompare, ForcesProbesStepsAndTheThreeSpeedups) {
   EXPECT_NEAR(c.speedup().theoretical, 100.0 / 90, 1e-12);
   // Solver seconds without output: 5.5 and 4.92.
   EXPECT_NEAR(c.speedup().measured, 5.5 / 4.92, 1e-12);
-  // Achievable: per-step costs of A (0.01 s, 0.04 s) on B's steps, VR as A's per finest step:
-  // (100 x 0.01 + 100 x 0.04 + 0.5) / (50 x 0.01 + 100 x 0.04 + 0.5) = 5.5 / 5.0.
+  // Achievable: per-step costs of A (0.01 s, 0.04 s) on B's steps, VR as A's per step of the
+  // interface's child (subdomain 1, 100 steps in both): (100 x 0.01 + 100 x 0.04 + 0.5) / (50 x 0.01
+  // + 100 x 0.04 + 0.5) = 5.5 / 5.0.
   EXPECT_NEAR(c.speedup().achievable, 1.1, 1e-12);
   EXPECT_TRUE(c.notes().empty());
   const std::string md = c.markdown();
