@@ -396,6 +396,51 @@ TEST(ProbesRun, HydrostaticProfileAndRestart) {
   fs::remove_all(dir);
 }
 
+// Under local time stepping each point is sampled at the step ends of the subdomain holding it:
+// with an interval shorter than any step, the point in the refined box (which takes two local
+// steps per global step) gets twice the samples of the point in the root, every sample time is one
+// of its subdomain's step ends, and no point repeats a time. With LTS off both get one per global
+// step.
+TEST(ProbesRun, LocalTimeSteppingSamplesEachPointAtItsOwnSubdomainsSteps) {
+  const auto dir = scratch("lts");
+  std::string xml = readFile(test::sourcePath("examples/vres2d/vres_periodic2d.xml"));
+  const std::string tag = "<execution>\n";
+  const auto at = xml.find(tag);
+  ASSERT_NE(at, std::string::npos);
+  xml.insert(at + tag.size(),
+             "<special><probes interval=\"1e-9\">\n"
+             "  <point name=\"box\" x=\"0.5\" y=\"0\" z=\"0.5\" />\n"
+             "  <point name=\"root\" x=\"0.1\" y=\"0\" z=\"0.1\" />\n"
+             "</probes></special>\n");
+  const std::string path = (dir / "case.xml").string();
+  std::ofstream(path) << xml;
+  std::map<bool, std::map<std::string, std::vector<double>>> times;  // lts -> probe -> times
+  for (const bool lts : {false, true}) {
+    RunOptions o;
+    o.caseFile = path;
+    o.outDir = (dir / (lts ? "on" : "off")).string();
+    o.timeMax = 0.01;
+    o.quiet = true;
+    o.lts = lts;
+    ASSERT_EQ(runCommand(o), 0);
+    std::string header;
+    for (const CsvRow& r : readProbesCsv(o.outDir + "/probes.csv", header))
+      times[lts][r.probe].push_back(r.time);
+  }
+  for (const bool lts : {false, true})
+    for (const auto& [probe, t] : times[lts])
+      for (std::size_t k = 1; k < t.size(); ++k) EXPECT_LT(t[k - 1], t[k]) << probe << (lts ? " on" : " off");
+  EXPECT_EQ(times[false]["box"].size(), times[false]["root"].size());
+  // t = 0 and then each step end: the box's 2n + 1 samples against the root's n + 1.
+  const std::size_t nRoot = times[true]["root"].size() - 1, nBox = times[true]["box"].size() - 1;
+  EXPECT_GT(nRoot, 5u);
+  EXPECT_EQ(nBox, 2 * nRoot);
+  // The root's sample times are every other one of the box's (their common step ends).
+  for (std::size_t k = 0; k <= nRoot && 2 * k < times[true]["box"].size(); ++k)
+    EXPECT_EQ(times[true]["root"][k], times[true]["box"][2 * k]) << k;
+  fs::remove_all(dir);
+}
+
 // The sampler bins only the particles near some probe (ProbeSampler::near): its sums must be the
 // brute-force sums over every fluid particle, for points and for a line, in 2D and 3D.
 TEST(ProbeSampler, OnlyFarParticlesAreLeftOutOfTheSums) {

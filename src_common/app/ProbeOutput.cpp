@@ -31,53 +31,77 @@ ProbeOutput::ProbeOutput(const std::string& outDir, const CaseDef& c, const Gene
     }
     owner_.push_back(owner);
   }
+  next_.assign(sds.size(), 0);
+  committedNext_ = next_;
   csv_ = std::make_unique<CsvLog>(outDir + "/probes.csv", ProbeSampler::csvHeader());
 }
 
-bool ProbeOutput::due(double t) const {
-  return active() && t >= interval_ * static_cast<double>(next_) * (1 - kDueTolerance);
+bool ProbeOutput::due(int k, double t) const {
+  return active() &&
+         t >= interval_ * static_cast<double>(next_[static_cast<std::size_t>(k)]) * (1 - kDueTolerance);
 }
 
-void ProbeOutput::skipPast(double t) {
+void ProbeOutput::skipPast(int k, double t) {
   // One sample per crossing even when a step spans several intervals, like the frames.
   if (interval_ <= 0) return;
-  next_ = static_cast<std::int64_t>(std::floor(t / (interval_ * (1 - kDueTolerance)))) + 1;
-  while (next_ > 0 && interval_ * double(next_ - 1) * (1 - kDueTolerance) > t) --next_;
-  while (interval_ * double(next_) * (1 - kDueTolerance) <= t) ++next_;
+  std::int64_t& next = next_[static_cast<std::size_t>(k)];
+  next = static_cast<std::int64_t>(std::floor(t / (interval_ * (1 - kDueTolerance)))) + 1;
+  while (next > 0 && interval_ * double(next - 1) * (1 - kDueTolerance) > t) --next;
+  while (interval_ * double(next) * (1 - kDueTolerance) <= t) ++next;
+}
+
+void ProbeOutput::sample(const std::vector<Subdomain*>& sds, int k, double t, std::int64_t step) {
+  const ProbeSampler& sampler = *samplers_[static_cast<std::size_t>(k)];
+  const SnapshotData snap = sds[static_cast<std::size_t>(k)]->snapshot(t, step);
+  SnapshotData fluid;
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    if (snap.type[i] != 1 || !sampler.near(snap.pos[i])) continue;  // only those that can reach a point
+    fluid.pos.push_back(snap.pos[i]);
+    fluid.vel.push_back(snap.vel[i]);
+    fluid.rho.push_back(snap.rho[i]);
+    fluid.press.push_back(snap.press[i]);
+    fluid.type.push_back(1);
+  }
+  std::vector<char> mine(owner_.size());
+  for (std::size_t q = 0; q < owner_.size(); ++q) mine[q] = owner_[q] == k;
+  pending_ += samplers_.front()->csvRows(t, sampler.sample(fluid), &mine);
+  skipPast(k, t);
 }
 
 void ProbeOutput::sampleIfDue(const std::vector<Subdomain*>& sds, double t, std::int64_t step) {
-  if (!due(t)) return;
-  std::vector<ProbeSampler::Value> values(owner_.size());
-  for (std::size_t k = 0; k < sds.size(); ++k) {
-    if (std::find(owner_.begin(), owner_.end(), static_cast<int>(k)) == owner_.end()) continue;
-    const ProbeSampler& sampler = *samplers_[k];
-    const SnapshotData snap = sds[k]->snapshot(t, step);
-    SnapshotData fluid;
-    for (std::size_t i = 0; i < snap.size(); ++i) {
-      if (snap.type[i] != 1 || !sampler.near(snap.pos[i])) continue;  // only those that can reach a point
-      fluid.pos.push_back(snap.pos[i]);
-      fluid.vel.push_back(snap.vel[i]);
-      fluid.rho.push_back(snap.rho[i]);
-      fluid.press.push_back(snap.press[i]);
-      fluid.type.push_back(1);
-    }
-    const std::vector<ProbeSampler::Value> v = sampler.sample(fluid);
-    for (std::size_t q = 0; q < owner_.size(); ++q)
-      if (owner_[q] == static_cast<int>(k)) values[q] = v[q];
-  }
-  csv_->append(samplers_.front()->csvRows(t, values));
-  skipPast(t);
+  for (std::size_t k = 0; k < sds.size() && active(); ++k)
+    sampleSubdomainIfDue(sds, static_cast<int>(k), t, step);
+}
+
+void ProbeOutput::sampleSubdomainIfDue(const std::vector<Subdomain*>& sds, int k, double t,
+                                       std::int64_t step) {
+  if (!active() || std::find(owner_.begin(), owner_.end(), k) == owner_.end() || !due(k, t)) return;
+  sample(sds, k, t, step);
+}
+
+void ProbeOutput::commit() {
+  if (!csv_) return;
+  if (!pending_.empty()) csv_->append(pending_);
+  pending_.clear();
+  committedNext_ = next_;
+}
+
+void ProbeOutput::discard() {
+  pending_.clear();
+  next_ = committedNext_;
 }
 
 void ProbeOutput::resume(double t) {
   if (!active()) return;
   csv_->resume(t);
-  skipPast(t);
+  for (std::size_t k = 0; k < next_.size(); ++k) skipPast(static_cast<int>(k), t);
+  committedNext_ = next_;
 }
 
 void ProbeOutput::flush() {
-  if (csv_) csv_->flush();
+  if (!csv_) return;
+  commit();  // a run that stops inside a global step keeps what it reached
+  csv_->flush();
 }
 
 }  // namespace vrsph

@@ -1,6 +1,8 @@
 // probes.csv of a run: samples the case's probes at t = 0 and at every multiple of the probe
 // interval, through a CsvLog so that a restart continues the file. Does nothing for a case
-// without probes.
+// without probes. Each point belongs to one subdomain and is sampled at that subdomain's own step
+// ends (under local time stepping a global step holds several), so the interval is not limited to
+// the global step; rows wait for commit() at the end of the global step, or go with discard().
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -24,10 +26,17 @@ class ProbeOutput {
               const std::vector<Subdomain*>& sds);
 
   bool active() const { return !samplers_.empty(); }
-  /// Sampling is due when t has reached the next multiple of the interval (as FrameOutput::due).
-  bool due(double t) const;
-  /// Samples the fluid of every subdomain at t if due, and moves on to the first sample time after t.
+  /// Sampling is due when t has reached the next multiple of the interval (as FrameOutput::due),
+  /// for the points of subdomain k.
+  bool due(int k, double t) const;
+  /// Samples the points of every subdomain that are due at t (all at the same time: the start,
+  /// or a global step end), and moves each on to its first sample time after t.
   void sampleIfDue(const std::vector<Subdomain*>& sds, double t, std::int64_t step);
+  /// The same for the points of subdomain k alone, at its step end t.
+  void sampleSubdomainIfDue(const std::vector<Subdomain*>& sds, int k, double t, std::int64_t step);
+  void commit();
+  /// Drops the rows sampled since the last commit and their advance (a global step that starts again).
+  void discard();
   /// After a restart at t: keeps the rows up to t and continues with the first sample after t.
   void resume(double t);
   void flush();
@@ -35,10 +44,13 @@ class ProbeOutput {
   double interval() const { return interval_; }
 
  private:
-  void skipPast(double t);
+  void skipPast(int k, double t);
+  void sample(const std::vector<Subdomain*>& sds, int k, double t, std::int64_t step);
 
   double interval_ = 0;
-  std::int64_t next_ = 0;                                // index of the next sample time, next_ * interval_
+  std::vector<std::int64_t> next_;  // per subdomain: index of its next sample time, next_ * interval_
+  std::vector<std::int64_t> committedNext_;
+  std::string pending_;
   std::vector<std::unique_ptr<ProbeSampler>> samplers_;  // one per subdomain
   std::vector<int> owner_;                               // per sample point: its subdomain
   std::unique_ptr<CsvLog> csv_;

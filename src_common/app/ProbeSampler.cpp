@@ -169,7 +169,8 @@ const char* ProbeSampler::csvHeader() {
   return "time,probe,index,x,y,z,vx,vy,vz,p,rho,shepard";
 }
 
-std::string ProbeSampler::csvRows(double time, const std::vector<Value>& values) const {
+std::string ProbeSampler::csvRows(double time, const std::vector<Value>& values,
+                                  const std::vector<char>* only) const {
   std::string rows;
   char buf[64];
   auto field = [&](double v) {
@@ -182,6 +183,7 @@ std::string ProbeSampler::csvRows(double time, const std::vector<Value>& values)
     }
   };
   for (std::size_t n = 0; n < points_.size() && n < values.size(); ++n) {
+    if (only && !(*only)[n]) continue;
     const Point& pt = points_[n];
     const Value& v = values[n];
     std::snprintf(buf, sizeof buf, "%.15g,", time);

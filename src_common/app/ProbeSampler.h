@@ -42,7 +42,9 @@ class ProbeSampler {
   /// The probes.csv header and one row per point: time with 15 digits (CsvLog::resume compares
   /// it with the restart time), the rest with "%.9g", "nan" outside the fluid.
   static const char* csvHeader();
-  std::string csvRows(double time, const std::vector<Value>& values) const;
+  /// only: when given, the rows of the points n with only[n] != 0 alone.
+  std::string csvRows(double time, const std::vector<Value>& values,
+                      const std::vector<char>* only = nullptr) const;
 
  private:
   template <KernelType K>

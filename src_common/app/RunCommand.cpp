@@ -175,11 +175,17 @@ int loop(RunContext& rc) {
   if (rc.solver.coupler) rc.interfaces = &ifaces;
   // Each local step of the subdomain holding a body gives a row (under LTS a global step holds
   // several); ForceOutput skips subdomains whose loads did not change.
-  if (forces.active()) drv.onLocalStep([&](int, double) { forces.record(rc.sds); });
+  // Probes likewise: each point at the step ends of the subdomain that holds it.
+  if (forces.active() || probes.active())
+    drv.onLocalStep([&](int k, double t) {
+      forces.record(rc.sds);
+      probes.sampleSubdomainIfDue(rc.sds, k, t, drv.globalSteps());
+    });
   // A global step that starts again (local time stepping's guard) takes back the rows of its
   // abandoned attempt; the first few are logged, run.json counts them all.
   drv.onRepeat([&](const StepRepeat& r) {
     forces.discard();
+    probes.discard();
     if (rc.report.repeatsFirst.size() < RunReport::kRepeatsKept) rc.report.repeatsFirst.push_back(r);
     if (drv.state().repeats > 10) return;
     char line[300];
@@ -229,15 +235,16 @@ int loop(RunContext& rc) {
   };
   try {
     probes.sampleIfDue(rc.sds, drv.time(), drv.globalSteps());
+    probes.commit();
     if (frames.due(drv.time()) && drv.time() < timeMax) output();
     while (drv.time() < timeMax) {
       stepStart = Clock::now();
       const std::uint64_t excludedBefore = rc.report.excludedTotal;
       drv.advance();
       forces.commit();
+      probes.commit();
       rc.collectExcluded();
       checkExclusions(rc, fluid0, rc.report.excludedTotal - excludedBefore, fluidNow(rc.sds));
-      probes.sampleIfDue(rc.sds, drv.time(), drv.globalSteps());
       if (frames.due(drv.time())) output();
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - lastProgress).count() >= rc.opt.progressEvery) {
