@@ -69,6 +69,23 @@ TEST_F(CsvLogTest, AppendIsBufferedUntilFlush) {
   EXPECT_EQ(slurp(p), "time,fx\n0,1\n0.1,2\n0.2,3\n0.3,4\n");
 }
 
+TEST_F(CsvLogTest, StagedRowsWaitForCommitAndDiscardDropsThem) {
+  const std::string p = file("forces.csv");
+  {
+    CsvLog log(p, "time,fx");
+    log.stage("0,1\n");
+    log.commit();
+    log.stage("0.1,2\n");
+    log.flush();  // a flush does not write what a repeated global step may still drop
+    EXPECT_EQ(slurp(p), "time,fx\n0,1\n");
+    log.discard();
+    log.stage("0.1,5\n");
+    log.commit();
+    log.stage("0.2,6\n");  // never committed: the destructor drops it
+  }
+  EXPECT_EQ(slurp(p), "time,fx\n0,1\n0.1,5\n");
+}
+
 TEST_F(CsvLogTest, DestructorFlushes) {
   const std::string p = file("forces.csv");
   {

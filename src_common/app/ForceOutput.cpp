@@ -35,18 +35,17 @@ void ForceOutput::record(const std::vector<Subdomain*>& sds) {
                   component(f, b.liftAxis) / q);
     rows += line;
   }
-  pending_ += rows;
+  csv_->stage(rows);
 }
 
 void ForceOutput::commit() {
   if (!csv_) return;
-  if (!pending_.empty()) csv_->append(pending_);
-  pending_.clear();
+  csv_->commit();
   committedTime_ = lastTime_;
 }
 
 void ForceOutput::discard() {
-  pending_.clear();
+  if (csv_) csv_->discard();
   lastTime_ = committedTime_;
 }
 

@@ -33,7 +33,6 @@ class ForceOutput {
   real rho0_ = 0;
   std::vector<double> lastTime_;       // per body: the time of the last row recorded
   std::vector<double> committedTime_;  // ... and of the last row committed
-  std::string pending_;
   std::unique_ptr<CsvLog> csv_;
 };
 

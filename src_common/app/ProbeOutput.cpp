@@ -64,7 +64,7 @@ void ProbeOutput::sample(const std::vector<Subdomain*>& sds, int k, double t, st
   }
   std::vector<char> mine(owner_.size());
   for (std::size_t q = 0; q < owner_.size(); ++q) mine[q] = owner_[q] == k;
-  pending_ += samplers_.front()->csvRows(t, sampler.sample(fluid), &mine);
+  csv_->stage(samplers_.front()->csvRows(t, sampler.sample(fluid), &mine));
   skipPast(k, t);
 }
 
@@ -81,13 +81,12 @@ void ProbeOutput::sampleSubdomainIfDue(const std::vector<Subdomain*>& sds, int k
 
 void ProbeOutput::commit() {
   if (!csv_) return;
-  if (!pending_.empty()) csv_->append(pending_);
-  pending_.clear();
+  csv_->commit();
   committedNext_ = next_;
 }
 
 void ProbeOutput::discard() {
-  pending_.clear();
+  if (csv_) csv_->discard();
   next_ = committedNext_;
 }
 

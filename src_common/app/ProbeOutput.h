@@ -50,7 +50,6 @@ class ProbeOutput {
   double interval_ = 0;
   std::vector<std::int64_t> next_;  // per subdomain: index of its next sample time, next_ * interval_
   std::vector<std::int64_t> committedNext_;
-  std::string pending_;
   std::vector<std::unique_ptr<ProbeSampler>> samplers_;  // one per subdomain
   std::vector<int> owner_;                               // per sample point: its subdomain
   std::unique_ptr<CsvLog> csv_;

@@ -55,6 +55,7 @@ void CsvLog::openForAppend() {
 }
 
 void CsvLog::resume(double t) {
+  staged_.clear();
   if (out_.is_open()) {
     flush();
     out_.close();
@@ -76,6 +77,20 @@ void CsvLog::resume(double t) {
 void CsvLog::append(const std::string& rows) {
   buffer_ += rows;
   if (buffer_.size() > kFlushThreshold) flush();
+}
+
+void CsvLog::stage(const std::string& rows) {
+  staged_ += rows;
+}
+
+void CsvLog::commit() {
+  if (staged_.empty()) return;
+  append(staged_);
+  staged_.clear();
+}
+
+void CsvLog::discard() {
+  staged_.clear();
 }
 
 void CsvLog::flush() {

@@ -1,6 +1,7 @@
 // An appending CSV log for time series written during a run (forces.csv every step, probes.csv
-// at each probe interval). Rows are buffered and written in one write per flush, so the file
-// holds whole rows except, after a crash, possibly a cut last line, which resume() drops.
+// at each probe interval). Rows are staged (until the global step they belong to is final), buffered and
+// written in one write per flush, so the file holds whole rows except, after a crash, possibly a cut last
+// line, which resume() drops.
 #pragma once
 #include <fstream>
 #include <string>
@@ -21,7 +22,12 @@ class CsvLog {
   void resume(double t);
   /// Buffers complete rows (each ending in '\n'); flushes once the buffer passes ~1 MiB.
   void append(const std::string& rows);
-  /// Writes the buffered rows with one write and flushes them.
+  /// Holds complete rows back until commit(), which appends them, or discard(), which drops
+  /// them: the rows of a global step that local time stepping may still repeat.
+  void stage(const std::string& rows);
+  void commit();
+  void discard();
+  /// Writes the buffered rows with one write and flushes them (staged rows stay staged).
   void flush();
   /// Flushes; errors are reported on stderr, since a destructor must not throw.
   ~CsvLog();
@@ -37,6 +43,7 @@ class CsvLog {
   std::string path_;
   std::string header_;
   std::string buffer_;
+  std::string staged_;
   std::ofstream out_;
   bool started_ = false;  // the file holds our header: later writes append
 };
