@@ -9,10 +9,13 @@ give the front, comes with each frame), <lts levelrule> set and a pressure probe
 repeats, solver wall seconds, the surge front (largest fluid x below z = 0.1, from
 diagnostics.csv: the largest xmax of the subdomains at the sample time; only right while the
 front is the rightmost fluid, before the impact) at the --front-times, the probe's peak pressure
-and its impulse over --impulse T0,T1.
+and its impulse over --impulse T0,T1, and the guard's closest approach (run.json lts.guard_peak: the largest
+step in use / stable step of a local step, and when) with the times of the repeated global steps.
+--coefsound C sets the case's c0 = C sqrt(g H) (a lower c0 brings the impact's change of the
+criteria within a global step closer to the margin), --margin M its <lts repeatmargin>.
 
 Usage: bench/lts-stability-sweep.py [CASE.xml] [--cfl 0.1,0.2,0.3,0.4] [--rules round,floor]
-       [--timemax 0.5] [--timeout 0.01] [--vrsph build/vrsph] [--threads N] [--out DIR] [--json FILE]
+       [--timemax 0.5] [--timeout 0.01] [--coefsound C] [--margin M] [--vrsph build/vrsph] [--threads N] [--out DIR] [--json FILE]
 """
 import argparse
 import csv
@@ -23,7 +26,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 
-def write_case(src, dst, cfl, rule, timeout, probe, interval):
+def write_case(src, dst, cfl, rule, timeout, probe, interval, coefsound=None, margin=None):
     tree = ET.parse(src)
     root = tree.getroot()
     ex = root.find("execution")
@@ -41,6 +44,13 @@ def write_case(src, dst, cfl, rule, timeout, probe, interval):
         lts = ET.SubElement(ex, "lts")
     lts.set("active", "true")  # --lts on|off decides per run
     lts.set("levelrule", rule)
+    if margin is not None:
+        lts.set("repeatmargin", str(margin))
+    if coefsound is not None:
+        cs = root.find("casedef/constantsdef/coefsound")
+        if cs is None:
+            sys.exit(f"{src}: no casedef/constantsdef/coefsound to set")
+        cs.set("value", str(coefsound))
     special = ex.find("special")
     if special is None:
         special = ET.Element("special")
@@ -102,6 +112,8 @@ def run_one(a, case, out, lts):
            "repeats": j["lts"].get("repeated_global_steps", 0),
            "keep_seconds": j["lts"].get("keep_state_seconds", 0.0),
            "repeat_seconds": j["lts"].get("repeated_attempt_seconds", 0.0),
+           "repeat_times": [r["checked_at"] for r in j["lts"].get("repeats_first", [])],
+           "guard_peak": j["lts"].get("guard_peak"),
            "wall": sum(v for k, v in phases.items() if k != "output"),
            "front": [interp(fronts, t) for t in a.front_times],
            "peak": max(ps) if ps else float("nan"), "impulse": impulse}
@@ -125,6 +137,8 @@ def main():
     ap.add_argument("--timeout", type=float, default=0.01)
     ap.add_argument("--front-times", default="0.25,0.3,0.35")
     ap.add_argument("--impulse", default="0.38,0.5")
+    ap.add_argument("--coefsound", type=float, help="the case's coefsound instead of its own (c0 = coefsound sqrt(g H))")
+    ap.add_argument("--margin", type=float, help="<lts repeatmargin> instead of the default 1.25")
     ap.add_argument("--out", default="out/lts-sweep")
     ap.add_argument("--json")
     a = ap.parse_args()
@@ -139,7 +153,8 @@ def main():
             d = os.path.join(a.out, name)
             os.makedirs(d, exist_ok=True)
             case = os.path.join(a.out, name + ".xml")
-            write_case(a.case, case, cfl, rule if rule != "off" else "round", a.timeout, a.probe, a.interval)
+            write_case(a.case, case, cfl, rule if rule != "off" else "round", a.timeout, a.probe, a.interval,
+                       a.coefsound, a.margin)
             r = run_one(a, case, d, "off" if rule == "off" else "on")
             r.update({"cfl": cfl, "rule": rule})
             if rule == "off":
@@ -151,13 +166,17 @@ def main():
             print(f"{name}: {r['status']} t={r['time']:.4g} steps {r['global_steps']} repeats {r['repeats']} "
                   f"wall {r['wall']:.1f} s", file=sys.stderr)
     print("| CFL | stepping | status | global steps | repeats | solver wall (s) | keep state (s) | repeated "
-          "attempts (s) | front vs off (%) | peak p (Pa) | vs off (%) | impulse (Pa s) | vs off (%) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "attempts (s) | guard peak dt/dt_stable at t (s) | repeats from-to (s) | front vs off (%) | peak p (Pa) | "
+          "vs off (%) | impulse (Pa s) | vs off (%) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         fr = "/".join(f"{e:+.2f}" for e in r["front_err"])
+        g = r["guard_peak"]
+        gp = f"{g['ratio']:.3f} at {g['checked_at']:.4f}" if g else "-"
+        rt = f"{min(r['repeat_times']):.4f}-{max(r['repeat_times']):.4f}" if r["repeat_times"] else "-"
         print(f"| {r['cfl']:g} | {r['rule'] if r['rule'] == 'off' else 'LTS ' + r['rule']} | {r['status']} | "
               f"{r['global_steps']} | {r['repeats']} | {r['wall']:.1f} | {r['keep_seconds']:.2f} | "
-              f"{r['repeat_seconds']:.2f} | {fr} | {r['peak']:.0f} | {r['peak_err']:+.1f} | {r['impulse']:.1f} | "
+              f"{r['repeat_seconds']:.2f} | {gp} | {rt} | {fr} | {r['peak']:.0f} | {r['peak_err']:+.1f} | {r['impulse']:.1f} | "
               f"{r['impulse_err']:+.1f} |")
     for r in rows:
         if r["diagnosis"]:

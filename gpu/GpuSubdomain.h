@@ -64,6 +64,10 @@ class GpuSubdomain : public Subdomain {
   SnapshotData snapshot(double time, std::int64_t step) const override;
   SubdomainState saveState() const override;
   void loadState(const SubdomainState& s) override;
+  /// The LTS guard's copy of the state at a global step's start, kept on the device (copies
+  /// between device arrays; the host copy of Subdomain's default would cross PCIe twice per step).
+  void keepState() override;
+  void restoreKeptState() override;
 
   /// Count neighbour pairs at each interaction (a separate pass; for benchmarks).
   void setPairCounting(bool on) { countPairs_ = on; }
@@ -190,6 +194,20 @@ class GpuSubdomain : public Subdomain {
   }
   std::uint64_t excludedCount_ = 0;
   std::vector<ExcludedParticle> excluded_;
+
+  // keepState's copy: what loadState restores, less the fixed boundary positions and ids.
+  struct Kept {
+    DeviceArray<Real3> pos, vel, velM1, bVel;
+    DeviceArray<real> rho, rhoM1, bRho, bRhoM1;
+    DeviceArray<std::int32_t> mk;
+    DeviceArray<ParticleId> id;
+    DeviceArray<std::uint8_t> zone;
+    DeviceArray<StabilityCriteria> crit;
+    std::int64_t stepCount = 0;
+    std::uint64_t excludedCount = 0, created = 0, removed = 0;
+    double time = 0;
+    bool mkUniform = false;
+  } kept_;
 };
 
 }  // namespace vrsph::gpu

@@ -187,4 +187,56 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   sortBoundary(false);
 }
 
+void GpuSubdomain::keepState() {
+  Kept& k = kept_;
+  k.pos.copyFrom(pos_);
+  k.vel.copyFrom(vel_);
+  k.rho.copyFrom(rho_);
+  k.mk.copyFrom(mk_);
+  k.id.copyFrom(id_);
+  k.zone.copyFrom(zone_);
+  k.bVel.copyFrom(bVel_);
+  k.bRho.copyFrom(bRho_);
+  if (opt_.integrator == Integrator::Verlet) {
+    k.velM1.copyFrom(velM1_);
+    k.rhoM1.copyFrom(rhoM1_);
+    k.bRhoM1.copyFrom(bRhoM1_);
+  }
+  k.crit.copyFrom(crit_);
+  k.stepCount = stepCount_;
+  k.excludedCount = excludedCount_;
+  k.created = created_;
+  k.removed = removed_;
+  k.time = time_;
+  k.mkUniform = mkUniform_;
+}
+
+void GpuSubdomain::restoreKeptState() {
+  const Kept& k = kept_;
+  pos_.copyFrom(k.pos);
+  vel_.copyFrom(k.vel);
+  rho_.copyFrom(k.rho);
+  mk_.copyFrom(k.mk);
+  id_.copyFrom(k.id);
+  zone_.copyFrom(k.zone);
+  bVel_.copyFrom(k.bVel);
+  bViscVel_.copyFrom(k.bVel);  // as loadState: rewritten by the next boundary pass
+  bRho_.copyFrom(k.bRho);
+  if (opt_.integrator == Integrator::Verlet) {
+    velM1_.copyFrom(k.velM1);
+    rhoM1_.copyFrom(k.rhoM1);
+    bRhoM1_.copyFrom(k.bRhoM1);
+  }
+  crit_.copyFrom(k.crit);
+  stepCount_ = k.stepCount;
+  excludedCount_ = k.excludedCount;
+  created_ = k.created;
+  removed_ = k.removed;
+  time_ = k.time;
+  mkUniform_ = k.mkUniform;
+  corrected_ = false;
+  fluidPressFresh_ = keysReady_ = false;
+  sortStale_ = true;
+}
+
 }  // namespace vrsph::gpu

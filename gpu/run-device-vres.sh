@@ -8,7 +8,9 @@
 #                                               on VRSPH_TEST_BACKEND=gpu, the VRes restart test
 #   STAGE=backend bash gpu/run-device-vres.sh   test_gpu_backend (the single-resolution twins)
 #   STAGE=bench   bash gpu/run-device-vres.sh   vrsph-bench-gpu --vres (SIZES=1e6,1e7 by default)
-# STAGE=all (the default) runs the three. Logs under $OUT; a line per program with its result.
+#   STAGE=lts     bash gpu/run-device-vres.sh   the LTS physics tests on VRSPH_TEST_BACKEND=gpu
+#                                               (identity with uniform stepping, Poiseuille LTS)
+# STAGE=all (the default) runs the first three (the LTS twins are in test_gpu_vres). Logs under $OUT; a line per program with its result.
 mkdir -p /tmp/deps; for f in .gpu-deps/*.deb; do dpkg -x "$f" /tmp/deps; done
 export CMAKE_PREFIX_PATH=/tmp/deps/usr LD_LIBRARY_PATH=/tmp/deps/usr/lib/x86_64-linux-gnu
 # B=build-device BUILD_THERE=1: build the programs there instead (16 cores, about 2 minutes of
@@ -20,7 +22,8 @@ if [ "${BUILD_THERE:-0}" = 1 ]; then
   t0=$(date +%s)
   # TARGETS narrows the build to what the stage runs (e.g. "test_gpu_vres test_physics_vres").
   cmake --build $B -j16 --target ${TARGETS:-vrsph vrsph-post vrsph-bench-gpu test_gpu_backend test_gpu_vres \
-    test_physics_vres test_physics_vres_taylor_green test_physics_restart test_physics_vres_acoustic} \
+    test_physics_vres test_physics_vres_taylor_green test_physics_restart test_physics_vres_acoustic \
+    test_physics_lts_identity test_physics_vres_poiseuille} \
     >$OUT/build.log 2>&1 ||
     { grep -E "error" -A3 $OUT/build.log | head -40; exit 1; }
   echo "build there: $(( $(date +%s) - t0 )) s"
@@ -40,6 +43,12 @@ if [ $STAGE = all ] || [ $STAGE = twin ]; then
   VRSPH_TEST_BACKEND=gpu run phys_vres_tg $B/tests/test_physics_vres_taylor_green
   grep -E "L1|decay|Failure" -A2 $OUT/phys_vres_tg.log | head -20
   VRSPH_TEST_BACKEND=gpu run restart_vres $B/tests/test_physics_restart --gtest_filter='*Variable*'
+fi
+if [ $STAGE = lts ]; then
+  VRSPH_TEST_BACKEND=gpu run lts_identity $B/tests/test_physics_lts_identity
+  grep -E "Failure" -A4 $OUT/lts_identity.log | head -20
+  VRSPH_TEST_BACKEND=gpu run vres_poiseuille $B/tests/test_physics_vres_poiseuille
+  grep -E "error|LTS|Failure" -A2 $OUT/vres_poiseuille.log | head -20
 fi
 if [ $STAGE = all ] || [ $STAGE = backend ]; then
   run gpu_backend $B/tests/test_gpu_backend

@@ -114,8 +114,10 @@ std::optional<StepRepeat> Driver::runEvents(const std::vector<Event>& events, in
         if (onLocalStep_) onLocalStep_(e.subdomain, tEnd);
         if (guard) {
           const double stable = stableStep(static_cast<std::size_t>(e.subdomain));
-          if (dtLocal > cfg_.repeatMargin * stable)
-            failed = StepRepeat{st_.time, st_.globalSteps, e.subdomain, e.level, dtLocal, stable, tEnd};
+          const StepRepeat check{st_.time, st_.globalSteps, e.subdomain, e.level, dtLocal, stable, tEnd};
+          if (!guardPeak_ || dtLocal * guardPeak_->dtStable > guardPeak_->dtInUse * stable)
+            guardPeak_ = check;
+          if (dtLocal > cfg_.repeatMargin * stable) failed = check;
         }
         break;
       }

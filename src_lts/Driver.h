@@ -81,6 +81,10 @@ class Driver {
   /// (restores included).
   double keepSeconds() const { return keepSeconds_; }
   double repeatSeconds() const { return repeatSeconds_; }
+  /// The guarded local step whose step in use came closest to (or past) its stable step, the
+  /// largest dtInUse / dtStable since this object started (a restart starts it again): how much
+  /// headroom the margin had. Empty until a guarded step ran.
+  const std::optional<StepRepeat>& guardPeak() const { return guardPeak_; }
   /// Wall seconds spent in each phase, indexed by Phase.
   const std::array<double, kPhaseCount>& phaseSeconds() const { return phaseSeconds_; }
   /// Wall seconds spent in each subdomain's own phases (IP, PRE, IC, COR), indexed by subdomain.
@@ -114,6 +118,7 @@ class Driver {
   double keptParticleSteps_ = 0;
   std::vector<double> keptCoupler_;
   double keepSeconds_ = 0, repeatSeconds_ = 0;
+  std::optional<StepRepeat> guardPeak_;
   std::array<double, kPhaseCount> phaseSeconds_{};
   std::vector<double> subdomainSeconds_;
   double particleSteps_ = 0;

@@ -265,6 +265,8 @@ TEST(DriverLts, AnUnstableLocalStepStartsTheGlobalStepAgainWithNewLevels) {
   });
   r.step();
   EXPECT_TRUE(repeats.empty());
+  ASSERT_TRUE(r.driver->guardPeak().has_value());  // the headroom of a quiet step: its steps are stable
+  EXPECT_LE(r.driver->guardPeak()->dtInUse, r.driver->guardPeak()->dtStable * (1 + 1e-12));
   seen.clear();
   const std::vector<std::string> l = r.step();
   ASSERT_EQ(repeats.size(), 1u) << r.log.str();
@@ -275,6 +277,9 @@ TEST(DriverLts, AnUnstableLocalStepStartsTheGlobalStepAgainWithNewLevels) {
   EXPECT_DOUBLE_EQ(repeats[0].dtInUse, 1e-3);
   EXPECT_NEAR(repeats[0].dtStable, 0.5e-3, 1e-12);
   EXPECT_DOUBLE_EQ(repeats[0].reachedTime, 4e-3);
+  ASSERT_TRUE(r.driver->guardPeak().has_value());  // the closest approach is the step that failed
+  EXPECT_DOUBLE_EQ(r.driver->guardPeak()->dtInUse / r.driver->guardPeak()->dtStable,
+                   repeats[0].dtInUse / repeats[0].dtStable);
   EXPECT_EQ(r.driver->state().repeats, 1);
   EXPECT_NE(std::find(l.begin(), l.end(), "RESTORE 0 t 0.002"), l.end());
   EXPECT_NE(std::find(l.begin(), l.end(), "RESTORE 1 t 0.002"), l.end());
@@ -294,6 +299,7 @@ TEST(DriverLts, UniformSteppingKeepsNoStateAndRepeatsNothing) {
   for (int k = 0; k < 4; ++k) r.step();
   EXPECT_EQ(r.sds[0]->saves, 0);
   EXPECT_EQ(r.driver->state().repeats, 0);
+  EXPECT_FALSE(r.driver->guardPeak().has_value());
 }
 
 TEST(DriverLts, AFlowFasterThanAnyGlobalStepStopsTheRunWithADiagnosis) {

@@ -1,7 +1,8 @@
 // Variable resolution on the GPU backend against the CPU one: the same VRes case run N global
 // steps on both must give, in every subdomain, the same particles (matched by id) to within
 // rounding, the same counts, and the same interface events (created, removed, converted each way);
-// a GPU run restarted from its own state (subdomains, coupler, driver) continues bit for bit.
+// a GPU run restarted from its own state (subdomains, coupler, driver) continues bit for bit. With
+// local time stepping the levels, local steps and repeated global steps are the same too.
 //
 // The tolerance is test_gpu_backend's (kTol = 1e-9 of dp, c0, rho0), for the same reason: both
 // backends evaluate the same physics/*.h functions, the interface rules included (VresZone.h,
@@ -54,6 +55,17 @@ std::vector<VresCase> cases() {
          c.params.slipMode = 1;
        },
        100},
+      // Local time stepping (the box at half the root's step): the coupling at the fine side's
+      // step ends and the root's predictor, creation and removal at each side's own step ends.
+      {"UniformFlowLts", "examples/vres2d/vres_periodic2d.xml", [](CaseDef& c) { c.lts.active = true; }, 75},
+      // With no headroom (margin 1) the guard repeats global steps on the criteria's ordinary
+      // drift: the GPU keeps and restores its state on the device, the CPU through a host copy.
+      {"StillTankLtsRepeating", "examples/vres2d/vres_tank2d.xml",
+       [](CaseDef& c) {
+         c.lts.active = true;
+         c.lts.repeatMargin = 1.0;
+       },
+       75},
   };
 }
 
@@ -97,6 +109,9 @@ Divergence compareRuns(const Prepared& p, const Solver& a, const std::vector<Sna
     worst.pos = std::max(worst.pos, d.pos), worst.vel = std::max(worst.vel, d.vel);
     worst.rho = std::max(worst.rho, d.rho), worst.unmatched += d.unmatched;
   }
+  const DriverState &da = a.driver->state(), &db = b.driver->state();
+  EXPECT_EQ(da.localSteps, db.localSteps) << what << ": local steps (levels) per subdomain";
+  EXPECT_EQ(da.repeats, db.repeats) << what << ": repeated global steps";
   const auto &ea = statsOf(a), &eb = statsOf(b);
   EXPECT_EQ(ea.size(), eb.size());
   for (std::size_t k = 0; k < std::min(ea.size(), eb.size()); ++k) {
@@ -150,6 +165,17 @@ TEST(RoundingGrowthWithVres, OneUlpStartStaysFarBelowTheGpuTolerance) {
                 spec.name, spec.steps, d.pos, d.vel, d.rho, eventsLine(sa).c_str());
     EXPECT_EQ(d.unmatched, 0u) << spec.name;
     EXPECT_LT(d.worst(), kTol / 1000) << spec.name << ": rounding grows faster than the GPU test assumes";
+    if (a.c.lts.active) {  // the LTS cases run two levels, and repeat global steps without headroom
+      const DriverState &da = sa.driver->state(), &db = sb.driver->state();
+      std::printf("%-22s local steps %lld / %lld, %lld global steps repeated\n", spec.name,
+                  static_cast<long long>(da.localSteps[0]), static_cast<long long>(da.localSteps[1]),
+                  static_cast<long long>(da.repeats));
+      EXPECT_EQ(da.localSteps[1], 2 * da.localSteps[0]) << spec.name;
+      EXPECT_EQ(da.repeats, db.repeats) << spec.name;
+      if (a.c.lts.repeatMargin <= 1.0) {
+        EXPECT_GT(da.repeats, 5) << spec.name;
+      }
+    }
   }
 }
 

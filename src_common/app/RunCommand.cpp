@@ -203,6 +203,7 @@ int loop(RunContext& rc) {
     rc.report.subdomainSeconds = drv.subdomainSeconds();
     rc.report.keepSeconds = drv.keepSeconds();
     rc.report.repeatSeconds = drv.repeatSeconds();
+    rc.report.guardPeak = drv.guardPeak();
     rc.report.particleSteps = drv.particleSteps();
     rc.report.framesWritten = frames.framesWritten();
   };

@@ -5,16 +5,16 @@
 namespace vrsph {
 
 namespace {
+nlohmann::json repeatJson(const StepRepeat& r) {
+  return {{"global_step", r.globalStep},     {"time", r.time},
+          {"subdomain", r.subdomain},        {"level", r.level},
+          {"dt_in_use", r.dtInUse},          {"dt_stable", r.dtStable},
+          {"ratio", r.dtInUse / r.dtStable}, {"checked_at", r.reachedTime}};
+}
+
 nlohmann::json repeatsJson(const std::vector<StepRepeat>& repeats) {
   nlohmann::json a = nlohmann::json::array();
-  for (const StepRepeat& r : repeats)
-    a.push_back({{"global_step", r.globalStep},
-                 {"time", r.time},
-                 {"subdomain", r.subdomain},
-                 {"level", r.level},
-                 {"dt_in_use", r.dtInUse},
-                 {"dt_stable", r.dtStable},
-                 {"checked_at", r.reachedTime}});
+  for (const StepRepeat& r : repeats) a.push_back(repeatJson(r));
   return a;
 }
 }  // namespace
@@ -83,6 +83,7 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
               {"keep_state_seconds", r.keepSeconds},
               {"repeated_attempt_seconds", r.repeatSeconds},
               {"repeats_first", repeatsJson(r.repeatsFirst)},
+              {"guard_peak", r.guardPeak ? repeatJson(*r.guardPeak) : nlohmann::json(nullptr)},
               {"n_step", nStep},
               {"theoretical_speedup_estimate", nStep > 0 ? static_cast<double>(mostSteps) / nStep : 0.0}};
   j["steps"] = {{"global", d.globalSteps}, {"per_subdomain", d.localSteps}, {"simulated_time", d.time}};

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct RunReport {
   std::vector<double> subdomainSeconds;       // each subdomain's own phases (VR and output apart)
   double keepSeconds = 0, repeatSeconds = 0;  // local time stepping's guard (src_lts/Driver)
   std::vector<StepRepeat> repeatsFirst;       // the first kRepeatsKept repeated global steps
+  std::optional<StepRepeat> guardPeak;        // Driver::guardPeak
   static constexpr std::size_t kRepeatsKept = 100;
   double outputSeconds = 0;
   int framesWritten = 0;
