@@ -276,7 +276,7 @@ void GpuSubdomain::sortFluid() {
   id_.swap(scratchU_);
   zone_.swap(scratchZ_);
   if (opt_.integrator == Integrator::Verlet) {
-    gather(perm, n, velM1_, scratch3_);
+    gather(perm, n, velM1_, scratchV_);
     gather(perm, n, rhoM1_, scratchR_);
   }
   // Per-step work arrays follow the fluid count; only the features in use are allocated.

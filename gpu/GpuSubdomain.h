@@ -109,8 +109,9 @@ class GpuSubdomain : public Subdomain {
   InteractionLauncher launch_ = nullptr;
 
   // Boundary particles: fixed, sorted by cell once.
-  DeviceArray<Real3> bPos_, bVel_, bViscVel_;
-  DeviceArray<real> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
+  DeviceArray<Real3> bPos_;
+  DeviceArray<Freal3> bVel_, bViscVel_;
+  DeviceArray<freal> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
   DeviceArray<std::int32_t> bMk_;
   DeviceArray<ParticleId> bId_;
   DeviceArray<int> bCellStart_;
@@ -125,17 +126,19 @@ class GpuSubdomain : public Subdomain {
   // Fluid particles, re-sorted by cell at every IP. Symplectic: PRE writes the prediction into
   // pos0_/vel0_/rho0_ and swaps them with pos_/vel_/rho_, so from PRE to COR they hold x^n (the
   // walls' bRho0_ likewise); no pointer to either outlives a phase.
-  DeviceArray<Real3> pos_, vel_, pos0_, vel0_, ace_, velM1_;
-  DeviceArray<real> rho_, rho0_, press_, drho_, viscDt_, rhoM1_;
-  DeviceArray<Real3> gradC_;  // shifting only
-  DeviceArray<real> divR_;    // shifting only
+  DeviceArray<Real3> pos_, pos0_;
+  DeviceArray<Freal3> vel_, vel0_, ace_, velM1_;
+  DeviceArray<freal> rho_, rho0_, press_, drho_, viscDt_, rhoM1_;
+  DeviceArray<Freal3> gradC_;  // shifting only
+  DeviceArray<freal> divR_;    // shifting only
   DeviceArray<std::int32_t> mk_;
   DeviceArray<ParticleId> id_;
   DeviceArray<std::uint8_t> zone_;  // open boundaries: 0 fluid, k buffer of zone k (empty without)
   std::vector<OpenZone> zones_;
   GpuCellSort sort_;
-  DeviceArray<Real3> scratch3_, scratchV_;
-  DeviceArray<real> scratchR_;
+  DeviceArray<Real3> scratch3_;
+  DeviceArray<Freal3> scratchV_;
+  DeviceArray<freal> scratchR_;
   DeviceArray<std::int32_t> scratchI_;
   DeviceArray<ParticleId> scratchU_;
   DeviceArray<std::uint8_t> scratchZ_;
@@ -144,8 +147,9 @@ class GpuSubdomain : public Subdomain {
   // and the new particles before they are appended.
   DeviceArray<std::uint8_t> spawnZone_;
   DeviceArray<int> spawn_, rank_;
-  DeviceArray<Real3> bornPos_, bornVel_;
-  DeviceArray<real> bornRho_;
+  DeviceArray<Real3> bornPos_;
+  DeviceArray<Freal3> bornVel_;
+  DeviceArray<freal> bornRho_;
   DeviceArray<std::int32_t> bornMk_;
   DeviceArray<ParticleId> bornId_;
   DeviceArray<std::uint8_t> bornZone_;
@@ -197,8 +201,9 @@ class GpuSubdomain : public Subdomain {
 
   // keepState's copy: what loadState restores, less the fixed boundary positions and ids.
   struct Kept {
-    DeviceArray<Real3> pos, vel, velM1, bVel;
-    DeviceArray<real> rho, rhoM1, bRho, bRhoM1;
+    DeviceArray<Real3> pos;
+    DeviceArray<Freal3> vel, velM1, bVel;
+    DeviceArray<freal> rho, rhoM1, bRho, bRhoM1;
     DeviceArray<std::int32_t> mk;
     DeviceArray<ParticleId> id;
     DeviceArray<std::uint8_t> zone;

@@ -77,13 +77,13 @@ void GpuSubdomain::compactFluid(int nf, int kept) {
   keysReady_ = false;  // the corrector's keys are those of the particles before
   exclusiveSum(keep_.data(), dst_.data(), nf);
   compact(keep_.data(), dst_.data(), nf, kept, pos_, scratch3_);
-  compact(keep_.data(), dst_.data(), nf, kept, vel_, scratch3_);
+  compact(keep_.data(), dst_.data(), nf, kept, vel_, scratchV_);
   compact(keep_.data(), dst_.data(), nf, kept, rho_, scratchR_);
   compact(keep_.data(), dst_.data(), nf, kept, mk_, scratchI_);
   compact(keep_.data(), dst_.data(), nf, kept, id_, scratchU_);
   if (!zone_.empty()) compact(keep_.data(), dst_.data(), nf, kept, zone_, scratchZ_);
   if (opt_.integrator == Integrator::Verlet) {
-    compact(keep_.data(), dst_.data(), nf, kept, velM1_, scratch3_);
+    compact(keep_.data(), dst_.data(), nf, kept, velM1_, scratchV_);
     compact(keep_.data(), dst_.data(), nf, kept, rhoM1_, scratchR_);
   }
 }

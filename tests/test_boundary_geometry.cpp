@@ -17,6 +17,7 @@
 #include "case/CaseError.h"
 #include "case/ParticleGenerator.h"
 #include "case/XmlCaseReader.h"
+#include "io/VtkParticleWriter.h"
 
 using namespace vrsph;
 
@@ -174,6 +175,7 @@ TEST(BoundaryGeometry, FourLayersDoNotWarnAndCylinderMirrorsRadially) {
 }
 
 TEST(BoundaryGeometry, GeometryFileOf2DSurfaceGivesTheDrawnGhosts) {
+  if (!vtkAvailable()) GTEST_SKIP() << "a geometry file needs the VTK reader; this build has no VTK";
   const GeneratedCase drawn = tank(2, true);
   CaseDef c = tankDef(2, true);
   c.normals.geometryFile = tankSurfaceFile(720);
@@ -206,6 +208,7 @@ TEST(BoundaryGeometry, GeometryFileOf2DSurfaceGivesTheDrawnGhosts) {
 }
 
 TEST(BoundaryGeometry, GeometryFileOf3DTankGivesTheDrawnGhosts) {
+  if (!vtkAvailable()) GTEST_SKIP() << "a geometry file needs the VTK reader; this build has no VTK";
   CaseDef c = readCaseXml(vrsph::test::sourcePath("examples/dambreak3d/dambreak3d.xml"));
   c.params.boundary = BoundaryMethod::MDBC;
   const GeneratedCase drawn = generateCase(c);
@@ -248,6 +251,7 @@ TEST(BoundaryGeometry, NormalsElementErrors) {
   std::ofstream(scratch("case_hdp.vtk")) << "not a vtk file\n";
   CaseDef c = readCaseXml(caseWith("<normals><geometryfile file=\"[CaseName]_hdp.vtk\" /></normals>"));
   c.params.boundary = BoundaryMethod::MDBC;
+  if (!vtkAvailable()) GTEST_SKIP() << "reading a geometry file needs VTK; this build has none";
   try {
     generateCase(c);
     ADD_FAILURE() << "no error";

@@ -1,9 +1,11 @@
 // Tait equation of state: inverse consistency, the gamma = 7 fast path, zero pressure at rho0.
+// Rounding tolerances are written for double and scale to freal (tests/FieldPrecision.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
+#include "FieldPrecision.h"
 #include "physics/Eos.h"
 
 namespace vrsph {
@@ -26,7 +28,7 @@ TEST(Eos, DensityInvertsPressure) {
         worst = std::fmax(worst, std::fabs(back - rho) / rho);
         // p/B + 1 recovers (rho/rho0)^gamma to ~1e-16 absolute and the root keeps it: 1e-12
         // relative is ~1e4 ulps of margin; a wrong exponent or rho0 is off by far more.
-        EXPECT_NEAR(back, rho, 1e-12 * rho) << "gamma " << gamma << " rho " << rho;
+        EXPECT_NEAR(back, rho, test::roundTol(1e-12) * rho) << "gamma " << gamma << " rho " << rho;
       }
       std::printf("gamma %.1f c0 %.0f: max relative round-trip error %.2e\n", gamma, c0, worst);
     }
@@ -44,7 +46,8 @@ TEST(Eos, FastPathMatchesPow) {
     // x^7 by multiplications and by pow agree to a few ulps of x^7 ~ 1; near rho0 the
     // subtraction x^7 - 1 cancels, so the bound is 1e-12 relative plus 1e-14 B absolute (~50 ulps
     // of the un-cancelled term B x^7). At rho = 900 or 1100 |p| ~ B, so the relative term rules.
-    EXPECT_NEAR(fast, slow, 1e-12 * std::fabs(slow) + 1e-14 * B) << "rho " << rho;
+    EXPECT_NEAR(fast, slow, test::roundTol(1e-12) * std::fabs(slow) + test::roundTol(1e-14) * B)
+        << "rho " << rho;
     if (std::fabs(slow) > 1e-3 * B) worst = std::fmax(worst, std::fabs(fast - slow) / std::fabs(slow));
   }
   std::printf("gamma 7 fast path vs pow: max relative difference (|p| > 1e-3 B) %.2e\n", worst);
@@ -72,11 +75,14 @@ TEST(Eos, PressureMonotoneAndSigned) {
       prev = p;
     }
     // Sound speed from the linearisation: dp/drho at rho0 = gamma B / rho0 = c0^2 = 400; central
-    // difference with drho = 1e-3 has relative truncation ~1e-8, tolerance 1e-6 relative.
-    const double d = 1e-3;
+    // difference with drho = 1e-3 has relative truncation ~1e-8, tolerance 1e-6 relative. A float
+    // density resolves 6e-5 at rho0: there the step is 1 (truncation 1e-6) and the rounding of p
+    // (an ulp of B over the 2 of the difference, 2e-5 relative) sets 1e-4.
+    const bool floatFields = test::kUlpScale > 1;
+    const double d = floatFields ? 1.0 : 1e-3;
     const double dpdrho =
         (taitPressure(kRho0 + d, kRho0, B, gamma) - taitPressure(kRho0 - d, kRho0, B, gamma)) / (2 * d);
-    EXPECT_NEAR(dpdrho, 400.0, 400.0 * 1e-6) << "gamma " << gamma;
+    EXPECT_NEAR(dpdrho, 400.0, 400.0 * (floatFields ? 1e-4 : 1e-6)) << "gamma " << gamma;
   }
 }
 

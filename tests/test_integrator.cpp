@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "FieldPrecision.h"
 #include "physics/Integrator.h"
 
 namespace vrsph {
@@ -15,22 +16,24 @@ constexpr double kPi = 3.14159265358979323846;
 /// One particle of a 1D harmonic oscillator a = -omega^2 x (x component only).
 struct Oscillator {
   double omega;
-  Real3 ace(Real3 x) const { return make3(-omega * omega * x.x, 0, 0); }
+  Freal3 ace(Real3 x) const { return makeF3(freal(-omega * omega * x.x), 0, 0); }
 };
 
 /// One symplectic step exactly as the solver takes it: IP (a at x^n), PRE, IC (a at the predicted
 /// position), COR. Density is carried along with zero drho.
-void symplecticStep(const Oscillator& osc, double dt, Real3& pos, Real3& vel) {
-  const Real3 pos0 = pos, vel0 = vel;
-  const real rho0 = 1000;
-  real rho = rho0;
+void symplecticStep(const Oscillator& osc, double dt, Real3& pos, Freal3& vel) {
+  const Real3 pos0 = pos;
+  const Freal3 vel0 = vel;
+  const freal rho0 = 1000;
+  freal rho = rho0;
   symplecticPredict(dt, pos0, vel0, rho0, osc.ace(pos0), 0, pos, vel, rho);
-  symplecticCorrect(dt, pos0, vel0, rho0, osc.ace(pos), 0, Real3{}, pos, vel, rho);
+  symplecticCorrect(dt, pos0, vel0, rho0, osc.ace(pos), 0, Freal3{}, pos, vel, rho);
 }
 
 /// Phase-space error |(x, v/omega) - exact| after n steps of dt from x = 1, v = 0.
 double symplecticError(const Oscillator& osc, int n, double dt) {
-  Real3 pos = make3(1, 0, 0), vel;
+  Real3 pos = make3(1, 0, 0);
+  Freal3 vel;
   for (int i = 0; i < n; ++i) symplecticStep(osc, dt, pos, vel);
   const double t = n * dt;
   const double ex = pos.x - std::cos(osc.omega * t);
@@ -62,7 +65,8 @@ TEST(Symplectic, EnergyBoundedOverHundredPeriods) {
   const double period = 2 * kPi / osc.omega;
   const int n = static_cast<int>(std::ceil(100 * period / dt));
   const int window = static_cast<int>(std::ceil(10 * period / dt));
-  Real3 pos = make3(1, 0, 0), vel;
+  Real3 pos = make3(1, 0, 0);
+  Freal3 vel;
   const double e0 = 0.5 * osc.omega * osc.omega;
   double maxAll = 0, maxFirst = 0, maxLast = 0;
   for (int i = 1; i <= n; ++i) {
@@ -89,13 +93,15 @@ TEST(Symplectic, EnergyBoundedOverHundredPeriods) {
 /// d rho/dt = k rho with constant k, through the predictor and the corrector's closure.
 double densityError(double k, double T, int n) {
   const double dt = T / n;
-  Real3 pos, vel;
-  real rho = 1000;
+  Real3 pos;
+  Freal3 vel;
+  freal rho = 1000;
   for (int i = 0; i < n; ++i) {
-    const Real3 pos0 = pos, vel0 = vel;
-    const real rho0 = rho;
-    symplecticPredict(dt, pos0, vel0, rho0, Real3{}, k * rho0, pos, vel, rho);
-    symplecticCorrect(dt, pos0, vel0, rho0, Real3{}, k * rho, Real3{}, pos, vel, rho);
+    const Real3 pos0 = pos;
+    const Freal3 vel0 = vel;
+    const freal rho0 = rho;
+    symplecticPredict(dt, pos0, vel0, rho0, Freal3{}, freal(k * rho0), pos, vel, rho);
+    symplecticCorrect(dt, pos0, vel0, rho0, Freal3{}, freal(k * rho), Freal3{}, pos, vel, rho);
   }
   return std::fabs(rho / (1000 * std::exp(k * T)) - 1);
 }
@@ -121,40 +127,43 @@ TEST(Symplectic, DensityClosureFormula) {
   const double rho0 = 1010, rhoHalf = 1005, drhoHalf = 30, dt = 1e-3;
   const double eps = -drhoHalf / rhoHalf * dt;
   const double want = rho0 * (2 - eps) / (2 + eps);
-  EXPECT_NEAR(symplecticDensity(dt, rho0, rhoHalf, drhoHalf), want, 1e-14 * want);
+  EXPECT_NEAR(symplecticDensity(dt, rho0, rhoHalf, drhoHalf), want, test::roundTol(1e-14) * want);
   // Zero drho leaves the density untouched (exact).
   EXPECT_EQ(symplecticDensity(dt, rho0, rhoHalf, 0), rho0);
   // Time-reversible: a step forward then one backward returns (1e-13 relative, rounding only).
   const double fwd = symplecticDensity(dt, rho0, rhoHalf, drhoHalf);
-  EXPECT_NEAR(symplecticDensity(-dt, fwd, rhoHalf, drhoHalf), rho0, 1e-13 * rho0);
+  EXPECT_NEAR(symplecticDensity(-dt, fwd, rhoHalf, drhoHalf), rho0, test::roundTol(1e-13) * rho0);
 }
 
 TEST(Symplectic, CorrectorAddsShiftToPositionOnly) {
-  const Real3 pos0 = make3(1, 2, 3), vel0 = make3(0.5, -1, 2), ace = make3(-3, 4, 1),
-              shift = make3(1e-3, -2e-3, 0);
+  const Real3 pos0 = make3(1, 2, 3);
+  const Freal3 vel0 = makeF3(0.5, -1, 2), ace = makeF3(-3, 4, 1), shift = makeF3(1e-3, -2e-3, 0);
   const real dt = 0.01;
-  Real3 pos, vel, posS, velS;
-  real rho = 1000, rhoS = 1000;
-  symplecticCorrect(dt, pos0, vel0, 1000, ace, 0, Real3{}, pos, vel, rho);
+  Real3 pos, posS;
+  Freal3 vel, velS;
+  freal rho = 1000, rhoS = 1000;
+  symplecticCorrect(dt, pos0, vel0, 1000, ace, 0, Freal3{}, pos, vel, rho);
   symplecticCorrect(dt, pos0, vel0, 1000, ace, 0, shift, posS, velS, rhoS);
   // The shift is added to the new position and to nothing else: equal to rounding of O(1) values.
-  EXPECT_NEAR(posS.x - pos.x, shift.x, 1e-15);
+  EXPECT_NEAR(posS.x - pos.x, shift.x, 1e-15);  // positions are real in both precisions
   EXPECT_NEAR(posS.y - pos.y, shift.y, 1e-15);
   EXPECT_NEAR(posS.z - pos.z, shift.z, 1e-15);
   EXPECT_EQ(velS.x, vel.x);
   EXPECT_EQ(velS.y, vel.y);
   EXPECT_EQ(velS.z, vel.z);
   // Trapezoidal position update x0 + dt/2 (v0 + v1), v1 = v0 + dt a.
-  EXPECT_NEAR(pos.x, 1 + 0.5 * dt * (0.5 + 0.5 + dt * -3), 1e-15);
-  EXPECT_NEAR(vel.z, 2 + dt * 1, 1e-15);
+  EXPECT_NEAR(pos.x, 1 + 0.5 * dt * (0.5 + 0.5 + dt * -3),
+              test::roundTol(1e-15) * 0.01);  // a freal increment
+  EXPECT_NEAR(vel.z, 2 + dt * 1, test::roundTol(1e-15));
 }
 
 /// Verlet as CpuSubdomain::predict drives it: velM1 = vel at the start, an Euler step whenever
 /// (stepCount + 1) % verletSteps == 0.
 double verletError(const Oscillator& osc, int n, double T, int verletSteps, bool eulerFirst = false) {
   const double dt = T / n;
-  Real3 pos = make3(1, 0, 0), vel, velM1 = vel;
-  real rho = 1000, rhoM1 = rho;
+  Real3 pos = make3(1, 0, 0);
+  Freal3 vel, velM1 = vel;
+  freal rho = 1000, rhoM1 = rho;
   for (int step = 0; step < n; ++step) {
     const bool euler = (step + 1) % verletSteps == 0 || (eulerFirst && step == 0);
     verletUpdate(dt, euler, osc.ace(pos), 0, pos, vel, rho, velM1, rhoM1);
@@ -201,56 +210,61 @@ TEST(Verlet, SecondOrderWhenTheFirstStepIsEuler) {
 
 TEST(Verlet, StepFormulas) {
   const real dt = 0.02;
-  const Real3 ace = make3(1, -2, 0.5);
-  Real3 pos = make3(0, 0, 0), vel = make3(1, 1, 1), velM1 = make3(0.9, 1.1, 1.0);
-  real rho = 1000, rhoM1 = 999;
+  const Freal3 ace = makeF3(1, -2, 0.5);
+  Real3 pos = make3(0, 0, 0);
+  Freal3 vel = makeF3(1, 1, 1), velM1 = makeF3(0.9, 1.1, 1.0);
+  freal rho = 1000, rhoM1 = 999;
   // Leapfrog step: v^{n+1} = v^{n-1} + 2 dt a, rho likewise; x += dt v + dt^2/2 a. Values O(1),
   // rounding 1e-15.
   verletUpdate(dt, false, ace, 5.0, pos, vel, rho, velM1, rhoM1);
-  EXPECT_NEAR(vel.x, 0.9 + 2 * dt * 1, 1e-15);
-  EXPECT_NEAR(rho, 999 + 2 * dt * 5, 1e-12);
-  EXPECT_NEAR(pos.y, dt * 1 + 0.5 * dt * dt * -2, 1e-15);
-  EXPECT_EQ(velM1.x, 1.0);  // old v^n kept
+  EXPECT_NEAR(vel.x, 0.9 + 2 * dt * 1, test::roundTol(1e-15));
+  EXPECT_NEAR(rho, 999 + 2 * dt * 5, test::roundTol(1e-12));
+  EXPECT_NEAR(pos.y, dt * 1 + 0.5 * dt * dt * -2, test::roundTol(1e-15) * 0.02);
+  EXPECT_EQ(velM1.x, freal(1.0));  // old v^n kept
   EXPECT_EQ(rhoM1, 1000);
   // Euler step: v^{n+1} = v^n + dt a.
-  const Real3 vN = vel;
-  const real rhoN = rho;
+  const Freal3 vN = vel;
+  const freal rhoN = rho;
   verletUpdate(dt, true, ace, 5.0, pos, vel, rho, velM1, rhoM1);
-  EXPECT_NEAR(vel.x, vN.x + dt * 1, 1e-15);
-  EXPECT_NEAR(rho, rhoN + dt * 5, 1e-12);
+  EXPECT_NEAR(vel.x, vN.x + dt * 1, test::roundTol(1e-15));
+  EXPECT_NEAR(rho, rhoN + dt * 5, test::roundTol(1e-12));
   EXPECT_EQ(velM1.x, vN.x);
 }
 
 // The Fickian displacement as the solver composes it: coefficient A h |v| dt, then -D grad C.
-Real3 fickian(real A, real h, real dt, real cap, real tfs, Real3 vel, Real3 gradC, real divR) {
+Freal3 fickian(freal A, freal h, real dt, freal cap, freal tfs, Freal3 vel, Freal3 gradC, freal divR) {
   return shiftingDisplacement(shiftingCoefficient(0, A, h, dt, 1, vel, 0, 0, 1), cap, tfs, gradC, divR);
 }
 
 TEST(Shifting, PstCoefficientUsesTheGlobalVelocityScale) {
   // D = CFL Ma (2h)^2 with Ma = velMax / c0, independent of the particle's own velocity
   // (exact to rounding: relative 1e-14).
-  const real h = 0.02, cfl = 0.2, vmax = 1.5, c0 = 15;
-  const real expect = cfl * (vmax / c0) * 4 * h * h;
-  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, 1, Real3{}, cfl, vmax, c0), expect, 1e-14 * expect);
-  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, 1, make3(3, 0, 0), cfl, vmax, c0), expect, 1e-14 * expect);
+  const freal h = 0.02, cfl = 0.2, vmax = 1.5, c0 = 15;
+  const freal expect = cfl * (vmax / c0) * 4 * h * h;
+  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, 1, Freal3{}, cfl, vmax, c0), expect,
+              test::roundTol(1e-14) * expect);
+  EXPECT_NEAR(shiftingCoefficient(1, 2, h, 1e-3, 1, makeF3(3, 0, 0), cfl, vmax, c0), expect,
+              test::roundTol(1e-14) * expect);
 }
 
 TEST(Shifting, PstRatePerUnitTimeDoesNotDependOnTheStepCount) {
   // A step of half the reference length shifts half as far (the PST is written per reference
   // step), so two such steps shift as one full one; a share of exactly 1 changes no bit. The
   // Fickian coefficient carries dt itself and takes no share.
-  const real h = 0.02, cfl = 0.2, vmax = 1.5, c0 = 15;
-  const real full = shiftingCoefficient(1, 2, h, 2e-3, 1, Real3{}, cfl, vmax, c0);
-  EXPECT_NEAR(2 * shiftingCoefficient(1, 2, h, 1e-3, 0.5, Real3{}, cfl, vmax, c0), full, 1e-15 * full);
-  EXPECT_EQ(shiftingCoefficient(1, 2, h, 1e-3, 1, Real3{}, cfl, vmax, c0), cfl * (vmax / c0) * 4 * h * h);
-  EXPECT_EQ(shiftingCoefficient(0, 2, h, 1e-3, 0.5, make3(3, 0, 0), cfl, vmax, c0),
-            shiftingCoefficient(0, 2, h, 1e-3, 1, make3(3, 0, 0), cfl, vmax, c0));
+  const freal h = 0.02, cfl = 0.2, vmax = 1.5, c0 = 15;
+  const freal full = shiftingCoefficient(1, 2, h, 2e-3, 1, Freal3{}, cfl, vmax, c0);
+  EXPECT_NEAR(2 * shiftingCoefficient(1, 2, h, 1e-3, 0.5, Freal3{}, cfl, vmax, c0), full,
+              test::roundTol(1e-15) * full);
+  EXPECT_EQ(shiftingCoefficient(1, 2, h, 1e-3, 1, Freal3{}, cfl, vmax, c0),
+            cfl * freal(vmax / c0) * 4 * h * h);
+  EXPECT_EQ(shiftingCoefficient(0, 2, h, 1e-3, 0.5, makeF3(3, 0, 0), cfl, vmax, c0),
+            shiftingCoefficient(0, 2, h, 1e-3, 1, makeF3(3, 0, 0), cfl, vmax, c0));
 }
 
 TEST(Shifting, ZeroAtFreeSurface) {
-  const Real3 vel = make3(1, 0, 0), gradC = make3(2, 3, -1);
+  const Freal3 vel = makeF3(1, 0, 0), gradC = makeF3(2, 3, -1);
   // divR below the threshold: exactly zero (a branch, no arithmetic).
-  const Real3 d = fickian(2, 0.01, 1e-3, 1e-3, 1.5, vel, gradC, 1.4999);
+  const Freal3 d = fickian(2, 0.01, 1e-3, 1e-3, 1.5, vel, gradC, 1.4999);
   EXPECT_EQ(d.x, 0.0);
   EXPECT_EQ(d.y, 0.0);
   EXPECT_EQ(d.z, 0.0);
@@ -260,32 +274,34 @@ TEST(Shifting, ZeroAtFreeSurface) {
 }
 
 TEST(Shifting, MagnitudeDirectionAndCap) {
-  const real A = 2, h = 0.012, dt = 2e-4, tfs = 1.5;
-  const Real3 vel = make3(0.3, -0.4, 0);  // |v| = 0.5
-  const Real3 gradC = make3(3, 0, -4);    // |gradC| = 5
+  const freal A = 2, h = 0.012, tfs = 1.5;
+  const real dt = 2e-4;
+  const Freal3 vel = makeF3(0.3, -0.4, 0);  // |v| = 0.5
+  const Freal3 gradC = makeF3(3, 0, -4);    // |gradC| = 5
   // Uncapped: -A h |v| dt gradC (relative 1e-14: a handful of multiplications).
-  const real big = 1.0;
-  const Real3 d = fickian(A, h, dt, big, tfs, vel, gradC, 2.5);
-  const real s = -A * h * 0.5 * dt;
-  EXPECT_NEAR(d.x, s * 3, 1e-14 * std::fabs(s * 3));
+  const freal big = 1.0;
+  const Freal3 d = fickian(A, h, dt, big, tfs, vel, gradC, 2.5);
+  const double s = -A * h * 0.5 * dt;
+  const double tol = test::roundTol(1e-14);
+  EXPECT_NEAR(d.x, s * 3, tol * std::fabs(s * 3));
   EXPECT_NEAR(d.y, 0.0, 1e-20);
-  EXPECT_NEAR(d.z, s * -4, 1e-14 * std::fabs(s * 4));
+  EXPECT_NEAR(d.z, s * -4, tol * std::fabs(s * 4));
   // Opposite to grad C: cosine of the angle is -1 (to rounding, 1e-14).
-  EXPECT_NEAR(dot(d, gradC) / (norm(d) * norm(gradC)), -1.0, 1e-14);
+  EXPECT_NEAR(dot(d, gradC) / (norm(d) * norm(gradC)), -1.0, tol);
 
   // Capped: uncapped magnitude is A h |v| dt |gradC| = 1.2e-5; cap at 1e-6.
-  const real cap = 1e-6;
-  const Real3 c = fickian(A, h, dt, cap, tfs, vel, gradC, 2.5);
-  EXPECT_NEAR(norm(c), cap, 1e-14 * cap);
-  EXPECT_NEAR(dot(c, gradC) / (norm(c) * norm(gradC)), -1.0, 1e-14);
+  const freal cap = 1e-6;
+  const Freal3 c = fickian(A, h, dt, cap, tfs, vel, gradC, 2.5);
+  EXPECT_NEAR(norm(c), cap, tol * cap);
+  EXPECT_NEAR(dot(c, gradC) / (norm(c) * norm(gradC)), -1.0, tol);
   // Cap just below the uncapped magnitude (1.2e-5): still capped.
-  const Real3 c2 = fickian(A, h, dt, 1.1e-5, tfs, vel, gradC, 2.5);
-  EXPECT_NEAR(norm(c2), 1.1e-5, 1e-14 * 1.1e-5);
+  const Freal3 c2 = fickian(A, h, dt, 1.1e-5, tfs, vel, gradC, 2.5);
+  EXPECT_NEAR(norm(c2), 1.1e-5, tol * 1.1e-5);
   // Below the cap the value is untouched.
-  const Real3 u = fickian(A, h, dt, 2e-5, tfs, vel, gradC, 2.5);
-  EXPECT_NEAR(norm(u), A * h * 0.5 * dt * 5, 1e-14 * A * h * 0.5 * dt * 5);
+  const Freal3 u = fickian(A, h, dt, 2e-5, tfs, vel, gradC, 2.5);
+  EXPECT_NEAR(norm(u), A * h * 0.5 * dt * 5, tol * A * h * 0.5 * dt * 5);
   // No velocity, no shift (exact).
-  EXPECT_EQ(norm(fickian(A, h, dt, cap, tfs, Real3{}, gradC, 2.5)), 0.0);
+  EXPECT_EQ(norm(fickian(A, h, dt, cap, tfs, Freal3{}, gradC, 2.5)), 0.0);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "FieldPrecision.h"
 #include "physics/Kernels.h"
 
 namespace vrsph {
@@ -122,8 +123,12 @@ TYPED_TEST(KernelTest, GradFactorMatchesFiniteDifference) {
     const double aD = Kern::norm(dim, h);
     // Away from q = 1 where the cubic spline's third derivative jumps.
     for (double q : {0.05, 0.3, 0.7, 0.95, 1.05, 1.3, 1.6, 1.9, 1.98}) {
+      // Near the support's edge W < 1e-4 aD: a float W cannot resolve its slope by differences.
+      if (test::kUlpScale > 1 && q > 1.8) continue;
       const double r = q * h;
-      const double dr = 1e-5 * h;
+      // Float W resolves 6e-8 of aD: a float build differences over 1e-2 h (truncation 1e-4,
+      // rounding 1e-5 relative).
+      const double dr = (test::kUlpScale > 1 ? 1e-2 : 1e-5) * h;
       const double fd = (Kern::w((r + dr) / h, aD) - Kern::w((r - dr) / h, aD)) / (2 * dr);
       const double an = Kern::gradFactor(q, h, aD) * r;
       // Central differences with dr = 1e-5 h: truncation ~(dr/h)^2 ~ 1e-10, rounding ~1e-11 relative;
@@ -161,29 +166,33 @@ TYPED_TEST(KernelTest, ContinuousAcrossPieces) {
   // The cubic spline switches formula at q = 1: W and dW/dr must match from both sides to
   // rounding (1e-12 relative of values O(aD)); Wendland has one formula, the check is then trivial.
   const double eps = 1e-13;
-  EXPECT_NEAR(Kern::w(1 - eps, aD), Kern::w(1 + eps, aD), 1e-12 * aD);
-  EXPECT_NEAR(Kern::gradFactor(1 - eps, h, aD), Kern::gradFactor(1 + eps, h, aD), 1e-12 * aD);
+  EXPECT_NEAR(Kern::w(1 - eps, aD), Kern::w(1 + eps, aD), test::roundTol(1e-12) * aD);
+  EXPECT_NEAR(Kern::gradFactor(1 - eps, h, aD), Kern::gradFactor(1 + eps, h, aD), test::roundTol(1e-12) * aD);
 }
 
 TEST(KernelNorm, ClosedForms) {
   for (double h : {1.0, 0.02, 3.5}) {
     // Same closed form evaluated in a different order: equal to a few ulps, 1e-14 relative.
     const double h2 = h * h, h3 = h * h * h;
-    EXPECT_NEAR(Kernel<KernelType::Wendland>::norm(2, h), 7 / (4 * kPi * h2), 1e-14 * 7 / (4 * kPi * h2));
-    EXPECT_NEAR(Kernel<KernelType::Wendland>::norm(3, h), 21 / (16 * kPi * h3), 1e-14 * 21 / (16 * kPi * h3));
-    EXPECT_NEAR(Kernel<KernelType::Cubic>::norm(2, h), 10 / (7 * kPi * h2), 1e-14 * 10 / (7 * kPi * h2));
-    EXPECT_NEAR(Kernel<KernelType::Cubic>::norm(3, h), 1 / (kPi * h3), 1e-14 * 1 / (kPi * h3));
+    EXPECT_NEAR(Kernel<KernelType::Wendland>::norm(2, h), 7 / (4 * kPi * h2),
+                test::roundTol(1e-14) * 7 / (4 * kPi * h2));
+    EXPECT_NEAR(Kernel<KernelType::Wendland>::norm(3, h), 21 / (16 * kPi * h3),
+                test::roundTol(1e-14) * 21 / (16 * kPi * h3));
+    EXPECT_NEAR(Kernel<KernelType::Cubic>::norm(2, h), 10 / (7 * kPi * h2),
+                test::roundTol(1e-14) * 10 / (7 * kPi * h2));
+    EXPECT_NEAR(Kernel<KernelType::Cubic>::norm(3, h), 1 / (kPi * h3),
+                test::roundTol(1e-14) * 1 / (kPi * h3));
   }
 }
 
 TEST(KernelValues, PeakValues) {
   // W(0) = aD for both kernels (Wendland: (1)^4 (1); cubic: 1); exact, so 1e-15 relative.
-  EXPECT_NEAR(Kernel<KernelType::Wendland>::w(0, 2.5), 2.5, 1e-15 * 2.5);
-  EXPECT_NEAR(Kernel<KernelType::Cubic>::w(0, 2.5), 2.5, 1e-15 * 2.5);
+  EXPECT_NEAR(Kernel<KernelType::Wendland>::w(0, 2.5), 2.5, test::roundTol(1e-15) * 2.5);
+  EXPECT_NEAR(Kernel<KernelType::Cubic>::w(0, 2.5), 2.5, test::roundTol(1e-15) * 2.5);
   // Wendland at q = 1: (1/2)^4 * 3 = 3/16.
-  EXPECT_NEAR(Kernel<KernelType::Wendland>::w(1, 1.0), 3.0 / 16.0, 1e-15);
+  EXPECT_NEAR(Kernel<KernelType::Wendland>::w(1, 1.0), 3.0 / 16.0, test::roundTol(1e-15));
   // Cubic at q = 1: 1 - 1.5 + 0.75 = 0.25.
-  EXPECT_NEAR(Kernel<KernelType::Cubic>::w(1, 1.0), 0.25, 1e-15);
+  EXPECT_NEAR(Kernel<KernelType::Cubic>::w(1, 1.0), 0.25, test::roundTol(1e-15));
 }
 
 }  // namespace

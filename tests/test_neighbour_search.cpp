@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "FieldPrecision.h"
 #include "core/GridGeometry.h"
 #include "cpu/CellSort.h"
 #include "physics/GridView.h"
@@ -66,8 +67,8 @@ Real3 minimumImage(Real3 a, Real3 b, const SimParams& p) {
 
 struct Found {
   int j;
-  Real3 rab;
-  real r2;
+  Freal3 rab;
+  freal r2;
 };
 
 void checkAgainstBruteForce(const GridCase& s, int n, real spill = 0) {
@@ -98,7 +99,7 @@ void checkAgainstBruteForce(const GridCase& s, int n, real spill = 0) {
   long pairs = 0;
   for (int i = 0; i < n; ++i) {
     std::vector<Found> got;
-    forEachNeighbour(grid, pos[i], [&](int j, Real3 rab, real r2) { got.push_back({j, rab, r2}); });
+    forEachNeighbour(grid, pos[i], [&](int j, Freal3 rab, freal r2) { got.push_back({j, rab, r2}); });
     std::sort(got.begin(), got.end(), [](const Found& a, const Found& b) { return a.j < b.j; });
     for (std::size_t k = 1; k < got.size(); ++k)
       ASSERT_NE(got[k].j, got[k - 1].j) << "particle " << i << " visits neighbour " << got[k].j << " twice";
@@ -115,10 +116,11 @@ void checkAgainstBruteForce(const GridCase& s, int n, real spill = 0) {
     for (const auto& f : got) {
       const Real3 ref = minimumImage(pos[i], pos[f.j], p);
       // Both are differences of the same doubles, one shifted by the period: equal to rounding
-      // of coordinates O(1), so 1e-12 absolute.
-      EXPECT_NEAR(f.rab.x, ref.x, 1e-12);
-      EXPECT_NEAR(f.rab.y, ref.y, 1e-12);
-      EXPECT_NEAR(f.rab.z, ref.z, 1e-12);
+      // of coordinates O(1), so 1e-12 absolute, plus the offset's rounding to freal (an ulp of it).
+      const double tol = 1e-12 + test::kFieldEps * norm(ref);
+      EXPECT_NEAR(f.rab.x, ref.x, tol);
+      EXPECT_NEAR(f.rab.y, ref.y, tol);
+      EXPECT_NEAR(f.rab.z, ref.z, tol);
       // r2 is |rab|^2 of the very vector passed: exactly equal.
       EXPECT_EQ(f.r2, norm2(f.rab));
       EXPECT_LT(f.r2, s2);

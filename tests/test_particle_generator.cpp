@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "FieldPrecision.h"
 #include "case/ParticleGenerator.h"
 #include "case/XmlCaseReader.h"
 
@@ -212,19 +213,20 @@ TEST_F(GeneratorTest, DerivedConstants) {
   const double h = std::sqrt(3.0) * 0.1;  // coefh 1 in 3D
   const double c0 = 20 * std::sqrt(9.81 * 0.4);
   EXPECT_NEAR(p.h, h, 1e-12);
-  EXPECT_NEAR(p.support, 2 * h, 1e-12);
-  EXPECT_NEAR(p.kernelNorm, 21 / (16 * kPi * h * h * h), 1e-9);
+  const double e = test::kFieldEps;  // the constants the pair terms read are freal
+  EXPECT_NEAR(p.support, 2 * h, 1e-12 + e * 2 * h);
+  EXPECT_NEAR(p.kernelNorm, 21 / (16 * kPi * h * h * h), 1e-9 + e * 21 / (16 * kPi * h * h * h));
   EXPECT_NEAR(g.hswl, 0.4, 1e-12);
   EXPECT_NEAR(p.c0, c0, 1e-9);
-  EXPECT_NEAR(p.B, c0 * c0 * 1000 / 7, 1e-6);
-  EXPECT_NEAR(p.massFluid, 1000 * 1e-3, 1e-12);
-  EXPECT_NEAR(p.massBound, 1000 * 1e-3, 1e-12);
-  EXPECT_NEAR(p.alpha, 0.01, 1e-15);
-  EXPECT_NEAR(p.eta2, 0.01 * h * h, 1e-15);
-  EXPECT_NEAR(p.ddtCoef, 2 * 0.1 * h * c0, 1e-9);
+  EXPECT_NEAR(p.B, c0 * c0 * 1000 / 7, 1e-6 + e * c0 * c0 * 1000 / 7);
+  EXPECT_NEAR(p.massFluid, 1000 * 1e-3, 1e-12 + e);
+  EXPECT_NEAR(p.massBound, 1000 * 1e-3, 1e-12 + e);
+  EXPECT_NEAR(p.alpha, 0.01, 1e-15 + e * 0.01);
+  EXPECT_NEAR(p.eta2, 0.01 * h * h, 1e-15 + e * 0.01 * h * h);
+  EXPECT_NEAR(p.ddtCoef, 2 * 0.1 * h * c0, 1e-9 + e * 2 * 0.1 * h * c0);
   EXPECT_DOUBLE_EQ(p.shiftA, 2);
   EXPECT_DOUBLE_EQ(p.shiftTFS, 2.75);
-  EXPECT_NEAR(p.shiftCap, 0.01, 1e-15);
+  EXPECT_NEAR(p.shiftCap, 0.01, 1e-15 + e * 0.01);
   // Non-periodic default domain: particle bounding box grown by h; "default + 50%" adds half the size.
   EXPECT_NEAR(p.domainMin.x, -h, 1e-12);
   EXPECT_NEAR(p.domainMax.y, 0.5 + h, 1e-12);
@@ -237,7 +239,7 @@ TEST_F(GeneratorTest, DerivedConstants) {
       R"(<parameter key="Kernel" value="1" /><simulationdomain><posmax z="default + 50%" /></simulationdomain>)";
   g = gen(s);
   EXPECT_NEAR(g.root().params.h, 0.2, 1e-12);
-  EXPECT_NEAR(g.root().params.kernelNorm, 10 / (7 * kPi * 0.04), 1e-9);
+  EXPECT_NEAR(g.root().params.kernelNorm, 10 / (7 * kPi * 0.04), 1e-9 + e * 10 / (7 * kPi * 0.04));
   EXPECT_DOUBLE_EQ(g.root().params.c0, 30);
   EXPECT_DOUBLE_EQ(g.root().params.massFluid, 5);
   EXPECT_NEAR(g.root().params.massBound, 1000 * 0.01, 1e-12);

@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "FieldPrecision.h"
 #include "core/GridGeometry.h"
 #include "cpu/CellSort.h"
 #include "physics/Kernels.h"
@@ -46,8 +47,8 @@ struct Block {
   CellSort sort;
   LinearField f;
   std::vector<Real3> pos;
-  std::vector<real> rho;
-  std::vector<Real3> vel;
+  std::vector<freal> rho;  // the fields in their precision; the sample's sums are real
+  std::vector<Freal3> vel;
   Real3 size;  // the block's extent
 
   template <KernelType K>
@@ -80,7 +81,7 @@ struct Block {
     g.pos = pos.data();
     for (const Real3& x : pos) {
       rho.push_back(f.at(0, x));
-      vel.push_back(make3(f.at(1, x), f.at(2, x), f.at(3, x)));
+      vel.push_back(makeF3(f.at(1, x), f.at(2, x), f.at(3, x)));
     }
   }
 
@@ -99,7 +100,12 @@ PointSample sampleAt(const Block& b, Real3 x, const std::uint8_t* zone = nullptr
 /// Rounding of a 4x4 elimination over a few hundred O(1) terms is ~1e-14 of the field's scale;
 /// 1e-9 leaves room for the conditioning near the edge and still fails any truncation error
 /// (the Shepard value is off by ~1e-3 of the scale there).
-constexpr real kRelTol = 1e-9;
+/// The donors' fields are freal, and so are their offsets and kernel values (the sums and the
+/// solve are real): W's relative rounding grows as 4 dq / (2 - q) toward the support's edge, where
+/// the one-layer samples below sit. 256 ulps of freal on top of every tolerance (negligible in the
+/// double build).
+constexpr double kFieldTol = 256 * test::kFieldEps;
+constexpr real kRelTol = 1e-9 + kFieldTol;
 
 /// Asserts order 1 and the linear field's value and gradient at x; returns the largest error
 /// relative to the field's scale (value) and scale / h (gradient).
@@ -248,9 +254,9 @@ void fallbacks(int dim, real hOverDp) {
   real want[4], sum = 0;
   shepardByHand<K>(b, x, want, &sum);
   EXPECT_GT(sum, 0);
-  EXPECT_NEAR(s.shepard, sum, 1e-12 * sum);
+  EXPECT_NEAR(s.shepard, sum, (1e-12 + kFieldTol) * sum);
   for (int k = 0; k < 4; ++k) {
-    EXPECT_NEAR(s.value[k], want[k], 1e-12 * b.scale(k)) << "field " << k;
+    EXPECT_NEAR(s.value[k], want[k], (1e-12 + kFieldTol) * b.scale(k)) << "field " << k;
     EXPECT_EQ(s.grad[k].x, 0);
     EXPECT_EQ(s.grad[k].z, 0);
   }
@@ -356,8 +362,8 @@ TEST(SamplePointZone, MarkedParticlesTakeNoPart) {
     const PointSample a = sampleAt<KernelType::Wendland>(full, at, zone.data());
     const PointSample e = sampleAt<KernelType::Wendland>(half, at);
     EXPECT_EQ(a.order, e.order) << x;
-    EXPECT_NEAR(a.shepard, e.shepard, 1e-12) << x;
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(a.value[k], e.value[k], 1e-12 * full.scale(k)) << x;
+    EXPECT_NEAR(a.shepard, e.shepard, 1e-12 + kFieldTol) << x;
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(a.value[k], e.value[k], (1e-12 + kFieldTol) * full.scale(k)) << x;
   }
 }
 
@@ -463,7 +469,7 @@ void quadraticInterior(int dim, real hOverDp) {
     for (int k = 0; k < 4; ++k) q.hyy[k] = 5 - k, q.hxy[k] = 2 * k - 3, q.hyz[k] = 1.5;
   for (std::size_t i = 0; i < b.pos.size(); ++i) {
     b.rho[i] = q.at(0, b.pos[i]);
-    b.vel[i] = make3(q.at(1, b.pos[i]), q.at(2, b.pos[i]), q.at(3, b.pos[i]));
+    b.vel[i] = makeF3(q.at(1, b.pos[i]), q.at(2, b.pos[i]), q.at(3, b.pos[i]));
   }
   const real h = b.p.h;
   std::mt19937_64 rng(5);
@@ -483,7 +489,7 @@ void quadraticInterior(int dim, real hOverDp) {
   }
   // Exact to rounding for the quadratic (1e-9 of the O(1) velocities leaves room for a 10 x 10
   // elimination); the first-order form misses the curvature term sigma^2 tr(H) (about 1e-2 here).
-  EXPECT_LT(worst2, 1e-9);
+  EXPECT_LT(worst2, 1e-9 + kFieldTol);
   EXPECT_GT(worst1, 1e-3);
   std::printf("quadratic field, dim %d h/dp %.1f: largest error, second order %.2e, first order %.2e\n", dim,
               double(hOverDp), double(worst2), double(worst1));
@@ -507,7 +513,7 @@ TEST(SamplePointQuadratic, NoSmoothingOfAVortexMode) {
   const auto mode = [&](Real3 x) {
     return make3(-std::cos(k * x.x) * std::sin(k * x.z), 0, std::sin(k * x.x) * std::cos(k * x.z));
   };
-  for (std::size_t i = 0; i < b.pos.size(); ++i) b.vel[i] = mode(b.pos[i]), b.rho[i] = 1000;
+  for (std::size_t i = 0; i < b.pos.size(); ++i) b.vel[i] = toFreal3(mode(b.pos[i])), b.rho[i] = 1000;
   real num1 = 0, num2 = 0, den = 0;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<real> u(0.2, 0.8);
@@ -542,7 +548,7 @@ TEST(SamplePointQuadratic, FallsBackToFirstOrderWhereTheFitIsIllPosed) {
     if (s.order == 1) ++first;
     if (s.order < 1) continue;
     for (int k = 0; k < 4; ++k) {
-      EXPECT_NEAR(s.value[k], b.f.at(k, x), 1e-8 * b.scale(k)) << "z " << z;
+      EXPECT_NEAR(s.value[k], b.f.at(k, x), (1e-8 + kFieldTol) * b.scale(k)) << "z " << z;
     }
   }
   EXPECT_GT(second, 5);

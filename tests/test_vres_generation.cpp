@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "FieldPrecision.h"
 #include "SimHarness.h"
 #include "case/CaseError.h"
 #include "case/VresGeometry.h"
@@ -116,7 +117,7 @@ TEST(VresGeneration, HydrostaticDensityFromTheWholeColumn) {
     const double expected = p.rho0 * std::pow(1 + p.rho0 * 9.81 * depth / p.B, 1 / p.gamma);
     worst = std::max(worst, std::abs(double(ps.rho[i]) - expected));
   }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst, 1e-9 + p.rho0 * test::kFieldEps);  // p.B is freal: an ulp of it in the mixed build
 }
 
 TEST(VresGeneration, BoxWhoseBufferDoesNotFitIsACaseError) {

@@ -91,7 +91,10 @@ int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
 
 int infoCommand() {
   std::cout << "VRSPH " << VRSPH_VERSION << "\n"
-            << "  precision:      " << (sizeof(real) == 8 ? "double" : "single") << "\n"
+            << "  precision:      " << kPrecisionName
+            << (sizeof(freal) == 8 ? " (fields and pair terms double)"
+                                   : " (fields and pair terms float, positions double)")
+            << "\n"
             << "  OpenMP threads: " << omp_get_max_threads() << "\n"
             << "  VTK output:     " << (vtkAvailable() ? "yes (.vtp + .pvd)" : "no (own .vrs snapshots)")
             << "\n"

@@ -25,6 +25,7 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   const SimParams& p = g.root().params;
   json j;
   j["vrsph_version"] = VRSPH_VERSION;
+  j["precision"] = kPrecisionName;  // docs/design.md, "Precision"
   j["status"] = r.status;
   if (!r.diagnosis.empty()) j["diagnosis"] = r.diagnosis;
   j["case"] = {{"name", c.name},

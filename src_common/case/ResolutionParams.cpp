@@ -42,7 +42,7 @@ SimParams resolutionParams(const CaseDef& def, const SharedConstants& s, real dp
       wendland ? Kernel<KernelType::Wendland>::norm(dim, h) : Kernel<KernelType::Cubic>::norm(dim, h);
   p.rho0 = c.rho0;
   p.gamma = c.gamma;
-  p.gravity = c.gravity;
+  p.gravity = toFreal3(c.gravity);
   p.c0 = s.c0;
   p.B = s.B;
   const real cellVolume = dim == 2 ? dp * dp : dp * dp * dp;

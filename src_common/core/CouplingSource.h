@@ -12,8 +12,8 @@ namespace vrsph {
 
 struct CouplingSource {
   GridView grid;  // fluid-array particles in cell order (buffers included, filtered by role)
-  const real* rho = nullptr;
-  const Real3* vel = nullptr;
+  const freal* rho = nullptr;
+  const Freal3* vel = nullptr;
   const std::uint8_t* role = nullptr;  // physics/BufferRole.h; only role 0 particles are donors
   SimParams params;
   KernelType kernel = KernelType::Wendland;
@@ -21,7 +21,7 @@ struct CouplingSource {
 
 /// A backend's view of its fluid arrays (pointers where they live) on its grid geometry.
 inline CouplingSource couplingSourceOf(const GridView& geometry, const int* cellStart, const Real3* pos,
-                                       const real* rho, const Real3* vel, const std::uint8_t* role,
+                                       const freal* rho, const Freal3* vel, const std::uint8_t* role,
                                        const SimParams& params, KernelType kernel) {
   CouplingSource s;
   s.grid = geometry;

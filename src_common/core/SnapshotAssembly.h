@@ -3,9 +3,11 @@
 // open-boundary zone are typed Buffer. Shared by the backends.
 #pragma once
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "case/ParticleSet.h"
+#include "core/FieldConvert.h"
 #include "core/SnapshotData.h"
 #include "physics/Eos.h"
 #include "physics/SimParams.h"
@@ -14,8 +16,8 @@ namespace vrsph {
 
 struct ParticleArraysRef {
   const std::vector<Real3>& pos;
-  const std::vector<Real3>& vel;
-  const std::vector<real>& rho;
+  const std::vector<Freal3>& vel;
+  const std::vector<freal>& rho;
   const std::vector<std::int32_t>& mk;
   const std::vector<ParticleId>& id;
 };
@@ -28,13 +30,21 @@ inline SnapshotData assembleSnapshot(int subdomain, double time, std::int64_t st
     all.insert(all.end(), f.begin(), f.end());
     return all;
   };
+  auto widen = [](const auto& b, const auto& f) {  // freal fields as real (core/FieldConvert.h)
+    using To = std::conditional_t<std::is_same_v<typename std::decay_t<decltype(b)>::value_type, Freal3>,
+                                  Real3, real>;
+    auto all = convertVector<To>(b);
+    const auto more = convertVector<To>(f);
+    all.insert(all.end(), more.begin(), more.end());
+    return all;
+  };
   SnapshotData s;
   s.subdomain = subdomain;
   s.time = time;
   s.step = step;
   s.pos = join(bound.pos, fluid.pos);
-  s.vel = join(bound.vel, fluid.vel);
-  s.rho = join(bound.rho, fluid.rho);
+  s.vel = widen(bound.vel, fluid.vel);
+  s.rho = widen(bound.rho, fluid.rho);
   s.mk = join(bound.mk, fluid.mk);
   s.id = join(bound.id, fluid.id);
   s.type.assign(bound.pos.size(), static_cast<std::uint8_t>(ParticleType::Bound));
@@ -42,7 +52,9 @@ inline SnapshotData assembleSnapshot(int subdomain, double time, std::int64_t st
   for (std::size_t i = 0; i < fluidZone.size(); ++i)
     if (fluidZone[i] != 0) s.type[bound.pos.size() + i] = static_cast<std::uint8_t>(ParticleType::Buffer);
   s.press.resize(s.rho.size());
-  for (std::size_t i = 0; i < s.rho.size(); ++i) s.press[i] = taitPressure(s.rho[i], p.rho0, p.B, p.gamma);
+  // The pressure the solver computes from its freal density.
+  for (std::size_t i = 0; i < s.rho.size(); ++i)
+    s.press[i] = taitPressure(freal(s.rho[i]), p.rho0, p.B, p.gamma);
   return s;
 }
 

@@ -35,7 +35,7 @@ void CpuSubdomain::countPairs(const InteractionView& v) {
 #pragma omp parallel for reduction(+ : pairs) schedule(dynamic, 256) if (nf >= kOmpMinHeavy)
   for (int a = 0; a < nf; ++a) {
     std::uint64_t c = 0;
-    auto count = [&](int, Real3, real r2) { c += r2 > 0; };
+    auto count = [&](int, Freal3, freal r2) { c += r2 > 0; };
     forEachNeighbour(v.fluidGrid, pos_[a], count);
     if (v.bound.count > 0) forEachNeighbour(v.boundGrid, pos_[a], count);
     pairs += c;

@@ -44,9 +44,9 @@ void CpuSubdomain::interactWith() {
     for (int a = 0; a < nf; ++a) {
       // An interface's buffer particles took no rates (interactVresBufferParticle) and are shifted.
       if (!isOpenRole(zone_[a])) continue;
-      ace_[a] = Real3{};
+      ace_[a] = Freal3{};
       drho_[a] = 0;
-      if constexpr (F::shifting) gradC_[a] = Real3{};
+      if constexpr (F::shifting) gradC_[a] = Freal3{};
     }
   }
   const bool forcePhase = phase_ == (opt_.integrator == Integrator::Symplectic ? Phase::IC : Phase::IP);
@@ -54,9 +54,9 @@ void CpuSubdomain::interactWith() {
   real aceMax = 0, viscMax = 0, velMax = 0;
 #pragma omp parallel for reduction(max : aceMax, viscMax, velMax) schedule(static) if (nf >= kOmpMinLight)
   for (int a = 0; a < nf; ++a) {
-    aceMax = std::max(aceMax, norm(ace_[a]));
-    viscMax = std::max(viscMax, viscDt_[a]);
-    velMax = std::max(velMax, norm(vel_[a]));
+    aceMax = std::max<real>(aceMax, norm(ace_[a]));
+    viscMax = std::max<real>(viscMax, viscDt_[a]);
+    velMax = std::max<real>(velMax, norm(vel_[a]));
   }
   crit_.aceMax = std::max(crit_.aceMax, aceMax);
   crit_.viscDtMax = std::max(crit_.viscDtMax, viscMax);
@@ -75,7 +75,7 @@ void CpuSubdomain::sumBodyLoads(const InteractionView& v) {
 #pragma omp parallel for reduction(+ : fx, fy, fz, mx, my, mz) schedule(static) if (n >= kOmpMinLight)
     for (int i = 0; i < n; ++i) {
       const int a = idx[i];
-      const Real3 f = boundParticleForce<F>(a, v);
+      const Real3 f = toReal3(boundParticleForce<F>(a, v));  // summed in real
       const Real3 m = bodyMoment(bPos_[a], c, f);
       fx += f.x, fy += f.y, fz += f.z;
       mx += m.x, my += m.y, mz += m.z;

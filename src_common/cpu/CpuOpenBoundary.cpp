@@ -46,8 +46,9 @@ void CpuSubdomain::applyZoneTransitions(double tEnd) {
   std::vector<std::size_t> parents;
   for (int i = 0; i < nf; ++i)
     if (spawn[i]) parents.push_back(static_cast<std::size_t>(i));
-  std::vector<Real3> bornPos(parents.size()), bornVel(parents.size());
-  std::vector<real> bornRho(parents.size());
+  std::vector<Real3> bornPos(parents.size());
+  std::vector<Freal3> bornVel(parents.size());
+  std::vector<freal> bornRho(parents.size());
   std::vector<std::int32_t> bornMk(parents.size());
   std::vector<std::uint8_t> bornZone(parents.size());
   for (std::size_t k = 0; k < parents.size(); ++k) {

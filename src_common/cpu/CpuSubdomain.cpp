@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/FieldConvert.h"
 #include "core/GridGeometry.h"
 #include "core/InstabilityError.h"
 #include "cpu/OmpPolicy.h"
@@ -19,30 +20,29 @@ CpuSubdomain::CpuSubdomain(int index, const SimParams& params, const SolverOptio
   const std::size_t nb = particles.nBound;
   const std::size_t n = particles.size();
   bPos_.assign(particles.pos.begin(), particles.pos.begin() + nb);
-  bVel_.assign(nb, Real3{});
+  bVel_.assign(nb, Freal3{});
   bViscVel_ = bVel_;
-  bRho_.assign(particles.rho.begin(), particles.rho.begin() + nb);
+  bRho_ = convertRange<freal>(particles.rho, 0, nb);
   bMk_.assign(particles.mk.begin(), particles.mk.begin() + nb);
   bId_.assign(particles.id.begin(), particles.id.begin() + nb);
   pos_.assign(particles.pos.begin() + nb, particles.pos.end());
-  vel_.assign(particles.vel.begin() + nb, particles.vel.end());
-  rho_.assign(particles.rho.begin() + nb, particles.rho.end());
+  vel_ = convertRange<Freal3>(particles.vel, nb, n);
+  rho_ = convertRange<freal>(particles.rho, nb, n);
   mk_.assign(particles.mk.begin() + nb, particles.mk.end());
   id_.assign(particles.id.begin() + nb, particles.id.end());
-  (void)n;
   p_.shiftBoundFactor = opt_.shiftWithBound ? 1 : 0;
 
   // Boundary particles do not move: sort them by cell once.
   CellSort bsort;
   bsort.build(grid_, bPos_.data(), static_cast<int>(nb));
-  bsort.apply(bPos_, scratch3_);
+  bsort.apply(bPos_, scratchP_);
   bsort.apply(bRho_, scratchR_);
   bsort.apply(bMk_, scratchI_);
   bsort.apply(bId_, scratchU_);
   if (opt_.mdbcSlip > 0) {
     bGhost_.assign(particles.ghost.begin(), particles.ghost.end());
     if (bGhost_.size() != nb) throw std::invalid_argument("mDBC needs a ghost offset per boundary particle");
-    bsort.apply(bGhost_, scratch3_);
+    bsort.apply(bGhost_, scratchP_);
   }
   bCellStart_ = bsort.cellStart();
   for (const BodySpec& b : opt_.bodies) {
@@ -82,7 +82,7 @@ void CpuSubdomain::forceAllFeatures() {
 void CpuSubdomain::sortFluid() {
   const int n = static_cast<int>(pos_.size());
   sort_.build(grid_, pos_.data(), n);
-  sort_.apply(pos_, scratch3_);
+  sort_.apply(pos_, scratchP_);
   sort_.apply(vel_, scratch3_);
   sort_.apply(rho_, scratchR_);
   sort_.apply(mk_, scratchI_);
@@ -124,7 +124,7 @@ void CpuSubdomain::predict(real dt) {
   // leave the stored start arrays (pos0_ etc.) in the old order.
   const int nf = static_cast<int>(pos_.size());
   const int nb = static_cast<int>(bPos_.size());
-  const real rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
+  const freal rhoMinBound = p_.rho0;  // keeps walls from drawing fluid in (as DualSPHysics)
   if (opt_.integrator == Integrator::Symplectic) {
     // Predict into the x^n arrays of the last step, then swap (as the GPU backend): pos0_ etc.
     // hold x^n for COR and pos_ etc. the prediction, without copying x^n first.
@@ -168,10 +168,10 @@ void CpuSubdomain::correct(real dt, double tEnd) {
   const real share = stepShare(dt);
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
   for (int i = 0; i < nf; ++i) {
-    Real3 d;
+    Freal3 d;
     if (shift) {
-      const real D = shiftingCoefficient(p_.shiftModel, p_.shiftA, p_.h, dt, share, vel_[i], p_.cfl,
-                                         crit_.velMax, p_.c0);
+      const freal D = shiftingCoefficient(p_.shiftModel, p_.shiftA, p_.h, dt, share, vel_[i], p_.cfl,
+                                          crit_.velMax, p_.c0);
       d = shiftingDisplacement(D, p_.shiftCap, p_.shiftTFS, gradC_[i], divR_[i]);
       if (!opt_.interfaces.empty()) d = vresShift(opt_.interfaces.data(), zone_[i], pos0_[i], p_.dim, d);
     }

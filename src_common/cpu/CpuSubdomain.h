@@ -83,8 +83,9 @@ class CpuSubdomain : public Subdomain {
   void (CpuSubdomain::*interactFn_)() = nullptr;
 
   // Boundary particles: fixed, sorted by cell once.
-  std::vector<Real3> bPos_, bVel_, bViscVel_;
-  std::vector<real> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
+  std::vector<Real3> bPos_;
+  std::vector<Freal3> bVel_, bViscVel_;
+  std::vector<freal> bRho_, bRho0_, bPress_, bDrho_, bRhoM1_;
   std::vector<std::int32_t> bMk_;
   std::vector<ParticleId> bId_;
   std::vector<int> bCellStart_;
@@ -93,10 +94,11 @@ class CpuSubdomain : public Subdomain {
   std::vector<BodyLoad> loads_;
 
   // Fluid particles, re-sorted by cell at every IP.
-  std::vector<Real3> pos_, vel_, pos0_, vel0_, ace_, velM1_;
-  std::vector<real> rho_, rho0_, press_, drho_, viscDt_, rhoM1_;
-  std::vector<Real3> gradC_;  // shifting only
-  std::vector<real> divR_;    // shifting only
+  std::vector<Real3> pos_, pos0_;
+  std::vector<Freal3> vel_, vel0_, ace_, velM1_;
+  std::vector<freal> rho_, rho0_, press_, drho_, viscDt_, rhoM1_;
+  std::vector<Freal3> gradC_;  // shifting only
+  std::vector<freal> divR_;    // shifting only
   std::vector<std::int32_t> mk_;
   std::vector<ParticleId> id_;
   // Role of each fluid-array particle (physics/BufferRole.h): open-boundary and variable-resolution
@@ -107,8 +109,9 @@ class CpuSubdomain : public Subdomain {
   bool sortStale_ = true;                     // positions or particles changed since the last sort
   std::vector<OpenZone> zones_;
   CellSort sort_;
-  std::vector<Real3> scratch3_;
-  std::vector<real> scratchR_;
+  std::vector<Real3> scratchP_;
+  std::vector<Freal3> scratch3_;
+  std::vector<freal> scratchR_;
   std::vector<std::int32_t> scratchI_;
   std::vector<ParticleId> scratchU_;
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/SnapshotAssembly.h"
 #include "cpu/Compact.h"
@@ -27,8 +28,8 @@ void CpuSubdomain::excludeAndWrap(double tEnd) {
   static const char* kReason[] = {"", "position", "rhopmin", "rhopmax"};
   for (int i = 0; i < nf; ++i) {
     if (!out[i]) continue;
-    excluded_.push_back(
-        ExcludedParticle{id_[i], mk_[i], index_, tEnd, kReason[int(out[i])], pos_[i], vel_[i], rho_[i]});
+    excluded_.push_back(ExcludedParticle{id_[i], mk_[i], index_, tEnd, kReason[int(out[i])], pos_[i],
+                                         toReal3(vel_[i]), rho_[i]});
   }
   excludedCount_ += nOut;
   compactFluid(out);
@@ -68,9 +69,10 @@ SubdomainState CpuSubdomain::saveState() const {
   SubdomainState st;
   st.particles = snapshot(0, 0);
   if (opt_.integrator == Integrator::Verlet) {
-    st.velM1 = velM1_;
-    st.rhoM1 = bRhoM1_;
-    st.rhoM1.insert(st.rhoM1.end(), rhoM1_.begin(), rhoM1_.end());
+    st.velM1 = convertVector<Real3>(velM1_);
+    st.rhoM1 = convertVector<real>(bRhoM1_);
+    const std::vector<real> f = convertVector<real>(rhoM1_);
+    st.rhoM1.insert(st.rhoM1.end(), f.begin(), f.end());
   }
   st.stepCount = stepCount_;
   st.criteria = crit_;
@@ -89,9 +91,10 @@ void CpuSubdomain::loadState(const SubdomainState& st) {
   if (s.size() < nb) throw std::runtime_error("checkpoint: fewer particles than boundary particles");
   for (std::size_t i = 0; i < nb; ++i)
     if (s.type[i] != 0) throw std::runtime_error("checkpoint: boundary particles do not match the case");
-  auto split = [nb](const auto& all, auto& bound, auto& fluid) {
-    bound.assign(all.begin(), all.begin() + nb);
-    fluid.assign(all.begin() + nb, all.end());
+  auto split = [nb](const auto& all, auto& bound, auto& fluid) {  // real to the arrays' precision
+    using T = typename std::decay_t<decltype(bound)>::value_type;
+    bound = convertRange<T>(all, 0, nb);
+    fluid = convertRange<T>(all, nb, all.size());
   };
   split(s.pos, bPos_, pos_);
   split(s.vel, bVel_, vel_);
@@ -100,7 +103,7 @@ void CpuSubdomain::loadState(const SubdomainState& st) {
   split(s.mk, bMk_, mk_);
   split(s.id, bId_, id_);
   if (opt_.integrator == Integrator::Verlet) {
-    velM1_ = st.velM1;
+    velM1_ = convertVector<Freal3>(st.velM1);
     split(st.rhoM1, bRhoM1_, rhoM1_);
   }
   stepCount_ = st.stepCount;

@@ -75,12 +75,12 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   const ParticleId first = ids().take(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
     pos_.push_back(points[k]);
-    vel_.push_back(Real3{});
+    vel_.push_back(Freal3{});
     rho_.push_back(p_.rho0);
     mk_.push_back(vresMk_);
     id_.push_back(first + k);
     zone_.push_back(static_cast<std::uint8_t>(kVresMarginRole + iface));  // born at the margin's far edge
-    if (opt_.integrator == Integrator::Verlet) velM1_.push_back(Real3{}), rhoM1_.push_back(p_.rho0);
+    if (opt_.integrator == Integrator::Verlet) velM1_.push_back(Freal3{}), rhoM1_.push_back(p_.rho0);
   }
   sortStale_ = true;
 }

@@ -64,7 +64,7 @@ void readSnapshotArrays(BinaryReader& in, SnapshotData& data) {
   if (realSize != sizeof(real)) {
     throw std::runtime_error(in.path() + ": snapshot was written with " + std::to_string(realSize) +
                              "-byte reals, this build uses " + std::to_string(sizeof(real)) +
-                             "-byte reals (VRSPH_SINGLE_PRECISION differs)");
+                             "-byte reals (a build of another real type)");
   }
   data.pos = readArray<Real3>(in, n, "pos");
   data.vel = readArray<Real3>(in, n, "vel");

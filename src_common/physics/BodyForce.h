@@ -7,13 +7,13 @@
 namespace vrsph {
 
 template <class F>
-VRSPH_HD Real3 boundParticleForce(int a, const InteractionView& v) {
+VRSPH_HD Freal3 boundParticleForce(int a, const InteractionView& v) {
   const SimParams& p = v.params;
   const Real3 pa = v.boundGrid.pos[a];
   const PairSide sb{v.bound.vel[a], v.bound.rho[a], v.bound.press[a], p.massBound, v.bound.viscVel[a]};
   FluidSums s;
-  forEachNeighbour(v.fluidGrid, pa, [&](int f, Real3 rab, real r2) {
-    if (r2 <= real(0)) return;
+  forEachNeighbour(v.fluidGrid, pa, [&](int f, Freal3 rab, freal r2) {
+    if (r2 <= freal(0)) return;
     const PairSide sf{v.fluid.vel[f], v.fluid.rho[f], v.fluid.press[f], p.massFluid, v.fluid.vel[f]};
     fluidPair<F, true>(p, -rab, r2, sf, sb, s);  // as the fluid pass: r_fa = x_f - x_a
   });

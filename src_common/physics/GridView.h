@@ -14,7 +14,7 @@ struct GridView {
   Real3 origin;                 // domain minimum
   real invCell[3] = {0, 0, 0};  // 1 / cell size per axis
   real period[3] = {0, 0, 0};   // domain length on periodic axes, 0 elsewhere
-  real support2 = 0;            // (kernel support)^2
+  freal support2 = 0;           // (kernel support)^2
   real cell[3] = {0, 0, 0};     // cell size per axis
   real trim2 = 0;               // (support + slack)^2: rows and row ends beyond it are not scanned
   int reach = 1;                // cells scanned on each side: cells are >= support / reach
@@ -41,12 +41,13 @@ VRSPH_HD float sq(float x) {
   return x * x;
 }
 
-/// Calls f(j, rab, r2) for the particles j in [begin, end) within the support of paShift.
+/// Calls f(j, rab, r2) for the particles j in [begin, end) within the support of paShift. The
+/// offset is taken between real positions and then rounded to freal (physics/Real3.h).
 template <class F>
 VRSPH_HD void scanRange(const GridView& g, int begin, int end, Real3 paShift, F& f) {
   for (int j = begin; j < end; ++j) {
-    const Real3 rab = paShift - g.pos[j];
-    const real r2 = norm2(rab);
+    const Freal3 rab = toFreal3(paShift - g.pos[j]);
+    const freal r2 = norm2(rab);
     if (r2 < g.support2) f(j, rab, r2);
   }
 }

@@ -15,11 +15,11 @@ enum MdbcSlip : int { kSlipWall = 1, kSlipNoSlip = 2, kSlipFree = 3 };
 /// A particle without a ghost (zero offset) or without fluid near its ghost keeps rho0 and its
 /// wall velocity.
 template <KernelType K>
-VRSPH_HD void mdbcBoundParticle(int a, const InteractionView& v, const Real3* ghost, int slip, real* rhoOut,
-                                Real3* viscVelOut) {
+VRSPH_HD void mdbcBoundParticle(int a, const InteractionView& v, const Real3* ghost, int slip, freal* rhoOut,
+                                Freal3* viscVelOut) {
   const SimParams& p = v.params;
   const Real3 off = ghost[a];
-  const Real3 vWall = v.bound.vel[a];
+  const Freal3 vWall = v.bound.vel[a];
   const real len2 = norm2(off);
   if (len2 <= 0) {
     rhoOut[a] = p.rho0;
@@ -35,12 +35,13 @@ VRSPH_HD void mdbcBoundParticle(int a, const InteractionView& v, const Real3* gh
     viscVelOut[a] = vWall;
     return;
   }
-  rhoOut[a] = s.rhoAt(-off);
-  const Real3 vg = s.vel();
+  // The sample and its extrapolation in real (the corrected interpolation's solve); stored as freal.
+  rhoOut[a] = freal(s.rhoAt(-off));
+  const Freal3 vg = toFreal3(s.vel());
   if (slip == kSlipNoSlip) {
     viscVelOut[a] = 2 * vWall - vg;
   } else if (slip == kSlipFree) {  // mirror the normal component, keep the tangential one
-    const Real3 n = (1 / std::sqrt(len2)) * off;
+    const Freal3 n = toFreal3((1 / std::sqrt(len2)) * off);
     viscVelOut[a] = vg - 2 * dot(vg - vWall, n) * n;
   } else {
     viscVelOut[a] = vWall;

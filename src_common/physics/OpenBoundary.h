@@ -16,10 +16,10 @@ enum OpenValueMode : int { kOpenImposed = 0, kOpenExtrapolated = 2 };
 /// One zone as the physics sees it. The buffer is { x : plane - length <= x.n < plane } within the
 /// lateral box [lo, hi] (axis-aligned normal: the box's bounds along the normal are not used).
 struct OpenZone {
-  Real3 normal;      // unit, axis-aligned, from the buffer into the fluid
-  real plane = 0;    // the interface: x . normal = plane
-  real length = 0;   // buffer thickness along the normal (a whole number of dp: keeps the lattice)
-  Real3 lo, hi;      // lateral extent
+  Real3 normal;     // unit, axis-aligned, from the buffer into the fluid
+  real plane = 0;   // the interface: x . normal = plane
+  real length = 0;  // buffer thickness along the normal (a whole number of dp: keeps the lattice)
+  Real3 lo, hi;     // lateral extent
   int velocityMode = kOpenImposed;
   real velocity = 0;  // imposed normal velocity at the current time
   int rhoMode = kOpenExtrapolated;
@@ -31,7 +31,9 @@ struct OpenZone {
 };
 
 /// Depth of x inside the buffer, measured from the interface (> 0 on the buffer side).
-VRSPH_HD real zoneDepth(const OpenZone& z, Real3 x) { return z.plane - dot(x, z.normal); }
+VRSPH_HD real zoneDepth(const OpenZone& z, Real3 x) {
+  return z.plane - dot(x, z.normal);
+}
 
 VRSPH_HD bool inZoneLateral(const OpenZone& z, Real3 x) {
   for (int a = 0; a < 3; ++a) {
@@ -75,14 +77,17 @@ VRSPH_HD int zoneTransition(const OpenZone* zones, int n, int zone, Real3 x, int
 
 /// Where the new buffer particle appears when a particle at x leaves zone z into the fluid: one
 /// buffer length behind it, so the buffer's lattice is kept.
-VRSPH_HD Real3 zoneSpawnPosition(const OpenZone& z, Real3 x) { return x - z.length * z.normal; }
+VRSPH_HD Real3 zoneSpawnPosition(const OpenZone& z, Real3 x) {
+  return x - z.length * z.normal;
+}
 
 /// Velocity and density of a buffer particle at x: imposed, or extrapolated linearly from the
 /// fluid (zone 0 only) at the mirror point x + 2 d n.
 template <KernelType K>
-VRSPH_HD void openBufferState(const OpenZone& z, const GridView& g, const real* rho, const Real3* vel,
-                              const std::uint8_t* zone, const SimParams& p, Real3 x, Real3& velOut,
-                              real& rhoOut) {
+VRSPH_HD void openBufferState(const OpenZone& z, const GridView& g, const freal* rho, const Freal3* vel,
+                              const std::uint8_t* zone, const SimParams& p, Real3 x, Freal3& velOut,
+                              freal& rhoOut) {
+  // Worked out in real, as the sample is (physics/PointInterpolation.h); stored as freal.
   const bool needSample =
       z.nonReflecting || z.velocityMode == kOpenExtrapolated || z.rhoMode == kOpenExtrapolated;
   PointSample s;
@@ -93,22 +98,22 @@ VRSPH_HD void openBufferState(const OpenZone& z, const GridView& g, const real* 
     if (!have) return;
     const Real3 ve = s.velAt(-toGhost);
     const real une = dot(ve, z.normal);
-    const real out = une - p.c0 * (s.rhoAt(-toGhost) / p.rho0 - 1);    // leaves the fluid
+    const real out = une - p.c0 * (s.rhoAt(-toGhost) / p.rho0 - 1);   // leaves the fluid
     const real in = z.velocity + p.c0 * (z.rhoImposed / p.rho0 - 1);  // enters it
     const real un = real(0.5) * (in + out);
     const Real3 tangential = z.velocityMode == kOpenImposed ? Real3{} : ve - une * z.normal;
-    velOut = un * z.normal + tangential;
-    rhoOut = p.rho0 * (1 + (in - out) / (2 * p.c0));
+    velOut = toFreal3(un * z.normal + tangential);
+    rhoOut = freal(p.rho0 * (1 + (in - out) / (2 * p.c0)));
     return;
   }
   if (z.velocityMode == kOpenImposed)
-    velOut = z.velocity * z.normal;
+    velOut = toFreal3(z.velocity * z.normal);
   else if (have)
-    velOut = s.velAt(-toGhost);
+    velOut = toFreal3(s.velAt(-toGhost));
   if (z.rhoMode == kOpenImposed)
-    rhoOut = z.rhoImposed;
+    rhoOut = freal(z.rhoImposed);
   else if (have)
-    rhoOut = s.rhoAt(-toGhost);
+    rhoOut = freal(s.rhoAt(-toGhost));
 }
 
 }  // namespace vrsph

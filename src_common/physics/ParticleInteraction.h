@@ -9,21 +9,21 @@ namespace vrsph {
 
 /// Read-only particle fields in cell order. The grid's pos is the same array as pos.
 struct ParticleFields {
-  const Real3* vel = nullptr;
-  const real* rho = nullptr;
-  const real* press = nullptr;
+  const Freal3* vel = nullptr;
+  const freal* rho = nullptr;
+  const freal* press = nullptr;
   int count = 0;
-  const Real3* viscVel = nullptr;      // walls: velocity for the viscous terms (fluid: vel)
+  const Freal3* viscVel = nullptr;     // walls: velocity for the viscous terms (fluid: vel)
   const std::uint8_t* role = nullptr;  // fluid, when it has roles (physics/BufferRole.h)
 };
 
 /// What the fluid interaction writes, indexed like the fluid particles.
 struct FluidDerivatives {
-  Real3* ace = nullptr;
-  real* drho = nullptr;
-  real* viscDt = nullptr;
-  Real3* gradC = nullptr;  // only with shifting
-  real* divR = nullptr;    // only with shifting
+  Freal3* ace = nullptr;
+  freal* drho = nullptr;
+  freal* viscDt = nullptr;
+  Freal3* gradC = nullptr;  // only with shifting
+  freal* divR = nullptr;    // only with shifting
 };
 
 struct InteractionView {
@@ -39,14 +39,14 @@ VRSPH_HD FluidSums fluidParticleSums(int a, const InteractionView& v) {
   const Real3 pa = v.fluidGrid.pos[a];
   const PairSide sa{v.fluid.vel[a], v.fluid.rho[a], v.fluid.press[a], p.massFluid, v.fluid.vel[a]};
   FluidSums s;
-  forEachNeighbour(v.fluidGrid, pa, [&](int b, Real3 rab, real r2) {
-    if (r2 <= real(0)) return;
+  forEachNeighbour(v.fluidGrid, pa, [&](int b, Freal3 rab, freal r2) {
+    if (r2 <= freal(0)) return;
     const PairSide sb{v.fluid.vel[b], v.fluid.rho[b], v.fluid.press[b], p.massFluid, v.fluid.vel[b]};
     fluidPair<F, false>(p, rab, r2, sa, sb, s);
   });
   if (v.bound.count > 0) {  // uniform per launch: a case without walls skips the pass entirely
-    forEachNeighbour(v.boundGrid, pa, [&](int b, Real3 rab, real r2) {
-      if (r2 <= real(0)) return;
+    forEachNeighbour(v.boundGrid, pa, [&](int b, Freal3 rab, freal r2) {
+      if (r2 <= freal(0)) return;
       const PairSide sb{v.bound.vel[b], v.bound.rho[b], v.bound.press[b], p.massBound, v.bound.viscVel[b]};
       fluidPair<F, true>(p, rab, r2, sa, sb, s);
     });
@@ -73,19 +73,19 @@ VRSPH_HD void interactFluidParticle(int a, const InteractionView& v, const Fluid
 /// would otherwise cost the interaction (docs/design.md, variable resolution: cost).
 template <class F>
 VRSPH_HD void interactVresBufferParticle(int a, const InteractionView& v, const FluidDerivatives& out) {
-  out.ace[a] = Real3{};
+  out.ace[a] = Freal3{};
   out.drho[a] = 0;
   out.viscDt[a] = 0;
   if constexpr (F::shifting) {
     const SimParams& p = v.params;
     const Real3 pa = v.fluidGrid.pos[a];
     FluidSums s;
-    forEachNeighbour(v.fluidGrid, pa, [&](int b, Real3 rab, real r2) {
-      if (r2 > real(0)) shiftOnlyPair<F, false>(p, rab, r2, p.massFluid, v.fluid.rho[b], s);
+    forEachNeighbour(v.fluidGrid, pa, [&](int b, Freal3 rab, freal r2) {
+      if (r2 > freal(0)) shiftOnlyPair<F, false>(p, rab, r2, p.massFluid, v.fluid.rho[b], s);
     });
     if (v.bound.count > 0) {
-      forEachNeighbour(v.boundGrid, pa, [&](int b, Real3 rab, real r2) {
-        if (r2 > real(0)) shiftOnlyPair<F, true>(p, rab, r2, p.massBound, v.bound.rho[b], s);
+      forEachNeighbour(v.boundGrid, pa, [&](int b, Freal3 rab, freal r2) {
+        if (r2 > freal(0)) shiftOnlyPair<F, true>(p, rab, r2, p.massBound, v.bound.rho[b], s);
       });
     }
     out.gradC[a] = s.gradC;
@@ -108,19 +108,19 @@ VRSPH_HD void interactParticle(int a, int role, const InteractionView& v, const 
 /// its velocity for the viscous terms: 2 v_wall - (Shepard average of the fluid velocity).
 /// Runs before the fluid pass of the same phase, which reads viscVelOut.
 template <class F>
-VRSPH_HD void interactBoundParticle(int a, const InteractionView& v, real* drhoOut, Real3* viscVelOut) {
+VRSPH_HD void interactBoundParticle(int a, const InteractionView& v, freal* drhoOut, Freal3* viscVelOut) {
   const SimParams& p = v.params;
   const Real3 pa = v.boundGrid.pos[a];
   const PairSide sa{v.bound.vel[a], v.bound.rho[a], v.bound.press[a], p.massBound, v.bound.vel[a]};
-  real drho = 0, wsum = 0;
-  Real3 vsum;
+  freal drho = 0, wsum = 0;
+  Freal3 vsum;
   const bool noSlip = p.wallNoSlip != 0;  // uniform per launch
-  forEachNeighbour(v.fluidGrid, pa, [&](int b, Real3 rab, real r2) {
-    if (r2 <= real(0)) return;
+  forEachNeighbour(v.fluidGrid, pa, [&](int b, Freal3 rab, freal r2) {
+    if (r2 <= freal(0)) return;
     const PairSide sb{v.fluid.vel[b], v.fluid.rho[b], v.fluid.press[b], p.massFluid, v.fluid.vel[b]};
     drho += boundPairDrho<F>(p, rab, r2, sa, sb);
     if (noSlip) {
-      const real w = Kernel<F::kernel>::w(std::sqrt(r2) * p.invH, p.kernelNorm) * p.massFluid / sb.rho;
+      const freal w = Kernel<F::kernel>::w(std::sqrt(r2) * p.invH, p.kernelNorm) * p.massFluid / sb.rho;
       wsum += w;
       vsum += w * sb.vel;
     }

@@ -1,7 +1,9 @@
 // SPH interpolation of the fluid at an arbitrary point (a ghost node of mDBC, the mirror of an
 // open-boundary buffer particle): first-order corrected (Liu & Liu 2006) so that a linear field is
 // reproduced at a truncated support, with Shepard's zeroth order where the correction matrix is
-// ill-conditioned. Written once for both backends.
+// ill-conditioned. Written once for both backends. The sums and the solve are real (double) in
+// both precisions: a truncated support's matrix is near singular, which float would not resolve;
+// the fields (freal) are widened as they enter the sums.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -91,13 +93,13 @@ constexpr real kCorrectionDetMin = real(1e-3);
 /// With kWet, the sample's wet sum counts the non-donors too (an interface point's fluid
 /// indicator); without, a non-donor costs nothing beyond its distance.
 template <KernelType K, bool kWet = false>
-VRSPH_HD PointSample samplePoint(const GridView& g, const real* rho, const Real3* vel, const SimParams& p,
+VRSPH_HD PointSample samplePoint(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
                                  Real3 x, const std::uint8_t* zone, int donorBelow = 1) {
   // Rows: the Taylor expansion f_j = f + grad f . (x_j - x) weighted by V W and by V grad W.
   real A[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
   real B[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
   real wet = 0;
-  forEachNeighbour(g, x, [&](int j, Real3 rxj, real r2) {
+  forEachNeighbour(g, x, [&](int j, Freal3 rxj, freal r2) {
     const bool donor = !(zone && zone[j] >= donorBelow);
     if (!kWet && !donor) return;
     const real q = std::sqrt(r2) / p.h;
@@ -153,7 +155,7 @@ constexpr real kQuadraticPivotMin = real(1e-3);
 /// The basis is scaled by h so that the pivot test is dimensionless; where it fails, the
 /// first-order form decides. Costs about twice its per-neighbour sums in 3D.
 template <KernelType K>
-VRSPH_HD PointSample samplePointQuadratic(const GridView& g, const real* rho, const Real3* vel,
+VRSPH_HD PointSample samplePointQuadratic(const GridView& g, const freal* rho, const Freal3* vel,
                                           const SimParams& p, Real3 x, const std::uint8_t* zone) {
   constexpr int N = 10;  // 1, x, y, z, xx, yy, zz, xy, xz, yz (in units of h)
   real A[N][N], B[N][4];
@@ -163,7 +165,7 @@ VRSPH_HD PointSample samplePointQuadratic(const GridView& g, const real* rho, co
   }
   const real invH = 1 / p.h;
   real w0 = 0;
-  forEachNeighbour(g, x, [&](int j, Real3 rxj, real r2) {
+  forEachNeighbour(g, x, [&](int j, Freal3 rxj, freal r2) {
     if (zone && zone[j] != 0) return;
     const real w = Kernel<K>::w(std::sqrt(r2) * invH, p.kernelNorm) * (p.massFluid / rho[j]);
     w0 += w;
@@ -201,10 +203,10 @@ VRSPH_HD PointSample samplePointQuadratic(const GridView& g, const real* rho, co
 /// Shepard's zeroth order alone (order 0, no gradients), donors as samplePoint's default: one
 /// kernel value and five sums per neighbour instead of a kernel value, its gradient and 32 sums.
 template <KernelType K>
-VRSPH_HD PointSample sampleShepard(const GridView& g, const real* rho, const Real3* vel, const SimParams& p,
+VRSPH_HD PointSample sampleShepard(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
                                    Real3 x, const std::uint8_t* zone) {
   real w0 = 0, f[4] = {0, 0, 0, 0};
-  forEachNeighbour(g, x, [&](int j, Real3, real r2) {
+  forEachNeighbour(g, x, [&](int j, Freal3, freal r2) {
     if (zone && zone[j] != 0) return;
     const real w = Kernel<K>::w(std::sqrt(r2) / p.h, p.kernelNorm) * (p.massFluid / rho[j]);
     w0 += w;

@@ -76,7 +76,8 @@ VRSPH_HD Real3 vresNormal(const VresBox& b, Real3 x, int dim) {
 
 /// shift without its component along the unit normal n: buffer particles move along the
 /// interface only, so shifting neither pushes them into the fluid nor out through the far edge.
-VRSPH_HD Real3 vresTangential(Real3 shift, Real3 n) {
+template <class T>
+VRSPH_HD Vec3<T> vresTangential(Vec3<T> shift, Vec3<T> n) {
   return shift - dot(shift, n) * n;
 }
 
@@ -144,19 +145,20 @@ VRSPH_HD real vresWettedShare(const PointSample& s) {
 /// predicted values alone the refill would be lost at COR. Nothing is removed at a mid-step (the
 /// stored start arrays are not compacted there): a particle whose sample fails keeps its values
 /// until the fill at its step end decides.
-VRSPH_HD void vresRefillMidStep(const PointSample& s, Real3& vel, real& rho, Real3& velStart, real& rhoStart);
+VRSPH_HD void vresRefillMidStep(const PointSample& s, Freal3& vel, freal& rho, Freal3& velStart,
+                                freal& rhoStart);
 
 /// A buffer particle's refill from its partner's sample: its velocity and density, or false when
 /// it is to be removed (then nothing is written).
-VRSPH_HD bool vresRefill(const PointSample& s, Real3& vel, real& rho) {
+VRSPH_HD bool vresRefill(const PointSample& s, Freal3& vel, freal& rho) {
   if (!vresSampleUsable(s)) return false;
-  vel = s.vel();
-  rho = s.value[0];
+  vel = toFreal3(s.vel());
+  rho = freal(s.value[0]);
   return true;
 }
 
-VRSPH_HD void vresRefillMidStep(const PointSample& s, Real3& vel, real& rho, Real3& velStart,
-                                real& rhoStart) {
+VRSPH_HD void vresRefillMidStep(const PointSample& s, Freal3& vel, freal& rho, Freal3& velStart,
+                                freal& rhoStart) {
   if (vresRefill(s, vel, rho)) velStart = vel, rhoStart = rho;
 }
 
@@ -175,7 +177,7 @@ VRSPH_HD bool vresShepardMargin(const VresBox& b, real support) {
 /// per neighbour for half of the buffers' particles.
 template <KernelType K>
 VRSPH_HD PointSample vresBufferSample(int role, bool shepardMargin, int order, Real3 x, const GridView& g,
-                                      const real* rho, const Real3* vel, const SimParams& partner,
+                                      const freal* rho, const Freal3* vel, const SimParams& partner,
                                       const std::uint8_t* donorRole) {
   const bool margin = isVresMarginRole(role);
   if (order == 0 || (shepardMargin && margin)) return sampleShepard<K>(g, rho, vel, partner, x, donorRole);
@@ -185,9 +187,9 @@ VRSPH_HD PointSample vresBufferSample(int role, bool shepardMargin, int order, R
 
 /// The shifting displacement d of a particle of role `role` at x (the step's start): a buffer
 /// particle of interface j is shifted along that interface only; any other particle as it is.
-VRSPH_HD Real3 vresShift(const VresBox* b, int role, Real3 x, int dim, Real3 d) {
+VRSPH_HD Freal3 vresShift(const VresBox* b, int role, Real3 x, int dim, Freal3 d) {
   if (!isVresRole(role)) return d;
-  return vresTangential(d, vresNormal(b[vresInterfaceOf(role)], x, dim));
+  return vresTangential(d, toFreal3(vresNormal(b[vresInterfaceOf(role)], x, dim)));
 }
 
 /// What a step end does to a fluid-array particle against its subdomain's interfaces.
