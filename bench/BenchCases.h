@@ -224,7 +224,7 @@ inline std::uint64_t boundaryPassPairs(const Subdomain& sd) {
 #pragma omp parallel for reduction(+ : pairs) schedule(dynamic, 256)
   for (int a = 0; a < n; ++a) {
     std::uint64_t c = 0;
-    forEachNeighbour(g, s.pos[static_cast<std::size_t>(a)], [&](int, Real3, real r2) { c += r2 > 0; });
+    forEachNeighbour(g, s.pos[static_cast<std::size_t>(a)], [&](int, Freal3, freal r2) { c += r2 > 0; });
     pairs += c;
   }
   return pairs;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bench/GpuBenchTools.h"
+#include "core/FieldConvert.h"
 #include "core/GridGeometry.h"
 #include "gpu/GpuCellSort.h"
 #include "gpu/GpuCheck.cuh"
@@ -185,10 +186,10 @@ double timeInteraction(const Subdomain& sd, const SolverOptions& opt, int calls,
   const std::size_t free0 = freeBytes();
   float ms = 0;
   {
-    DeviceArray<Real3> bPos(part(s.pos, 0, nb)), bVel(nb), bViscVel(nb), fPos(part(s.pos, nb, n)),
-        fVel(part(s.vel, nb, n)), scratch3;
-    DeviceArray<real> bRho(part(s.rho, 0, nb)), bPress(part(s.press, 0, nb)), fRho(part(s.rho, nb, n)),
-        fPress(part(s.press, nb, n)), scratchR;
+    DeviceArray<Real3> bPos(part(s.pos, 0, nb)), fPos(part(s.pos, nb, n)), scratch3;
+    DeviceArray<Freal3> bVel(nb), bViscVel(nb), fVel(convertRange<Freal3>(s.vel, nb, n)), scratchV;
+    DeviceArray<freal> bRho(convertRange<freal>(s.rho, 0, nb)), bPress(convertRange<freal>(s.press, 0, nb)),
+        fRho(convertRange<freal>(s.rho, nb, n)), fPress(convertRange<freal>(s.press, nb, n)), scratchR;
     bVel.zero();
     bViscVel.zero();
     vrsph::gpu::GpuCellSort bSort, fSort;
@@ -198,11 +199,11 @@ double timeInteraction(const Subdomain& sd, const SolverOptions& opt, int calls,
     vrsph::gpu::gather(bSort.permutation(), nbi, bPress, scratchR);
     fSort.build(grid, fPos.data(), nf);
     vrsph::gpu::gather(fSort.permutation(), nf, fPos, scratch3);
-    vrsph::gpu::gather(fSort.permutation(), nf, fVel, scratch3);
+    vrsph::gpu::gather(fSort.permutation(), nf, fVel, scratchV);
     vrsph::gpu::gather(fSort.permutation(), nf, fRho, scratchR);
     vrsph::gpu::gather(fSort.permutation(), nf, fPress, scratchR);
-    DeviceArray<Real3> ace(static_cast<std::size_t>(nf)), gradC(opt.shifting ? nf : 0);
-    DeviceArray<real> drho(static_cast<std::size_t>(nf)), viscDt(static_cast<std::size_t>(nf)),
+    DeviceArray<Freal3> ace(static_cast<std::size_t>(nf)), gradC(opt.shifting ? nf : 0);
+    DeviceArray<freal> drho(static_cast<std::size_t>(nf)), viscDt(static_cast<std::size_t>(nf)),
         divR(opt.shifting ? nf : 0), bDrho(nb);
     DeviceArray<StabilityCriteria> crit(static_cast<std::size_t>(vrsph::gpu::blocksFor(nf)));
 

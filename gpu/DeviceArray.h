@@ -18,6 +18,7 @@ void deviceZero(void* p, std::size_t bytes);
 template <class T>
 class DeviceArray {
  public:
+  using value_type = T;
   DeviceArray() = default;
   explicit DeviceArray(std::size_t n) { resize(n); }
   explicit DeviceArray(const std::vector<T>& host) { upload(host); }

@@ -20,8 +20,8 @@ struct FlagOut {
 
 /// Flags particle i of state (x, v, rho) and wraps x into the periodic directions (not when the
 /// state is not finite). Returns whether x changed.
-__device__ inline bool flagParticle(int i, const SimParams& p, bool checkFinite, Real3& x, const Real3& v,
-                                    real rho, const FlagOut& f) {
+__device__ inline bool flagParticle(int i, const SimParams& p, bool checkFinite, Real3& x, const Freal3& v,
+                                    freal rho, const FlagOut& f) {
   if (checkFinite) {
     const bool ok = isfinite(x.x) && isfinite(x.y) && isfinite(x.z) && isfinite(v.x) && isfinite(v.y) &&
                     isfinite(v.z) && isfinite(rho);
@@ -43,9 +43,9 @@ __device__ inline bool flagParticle(int i, const SimParams& p, bool checkFinite,
 /// derivatives and the predicted density r (replaced by the new one); then the counts (f.counts,
 /// when set) with the periodic wrap, and the next sort's cell key (when cell is set).
 __device__ inline void correctFluidParticle(int i, real dt, const SimParams& p, const GridView& grid,
-                                            Real3 pos0, Real3 vel0, real rho0, Real3 ace, real drho,
-                                            Real3 shift, const FlagOut& f, int* cell, Real3& x, Real3& u,
-                                            real& r) {
+                                            Real3 pos0, Freal3 vel0, freal rho0, Freal3 ace, freal drho,
+                                            Freal3 shift, const FlagOut& f, int* cell, Real3& x, Freal3& u,
+                                            freal& r) {
   symplecticCorrect(dt, pos0, vel0, rho0, ace, drho, shift, x, u, r);
   if (f.counts) flagParticle(i, p, true, x, u, r, f);
   if (cell) cell[i] = grid.cellOf(x);  // unused when a particle is excluded (the sort reads pos then)

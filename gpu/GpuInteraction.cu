@@ -19,7 +19,7 @@ struct SumBodyTerms {
   }
 };
 
-__global__ void pressureKernel(int n, const real* __restrict__ rho, PressureOut out) {
+__global__ void pressureKernel(int n, const freal* __restrict__ rho, PressureOut out) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) out.write(i, rho[i]);
 }
@@ -28,7 +28,7 @@ __global__ void pairCountKernel(InteractionView v, int n, unsigned long long* co
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;
   unsigned long long c = 0;
-  auto count = [&](int, Real3, real r2) { c += r2 > 0; };
+  auto count = [&](int, Freal3, freal r2) { c += r2 > 0; };
   forEachNeighbour(v.fluidGrid, v.fluidGrid.pos[a], count);
   if (v.bound.count > 0) forEachNeighbour(v.boundGrid, v.fluidGrid.pos[a], count);
   atomicAdd(counter, c);

@@ -21,7 +21,7 @@ namespace vrsph::gpu {
 
 template <class F>
 __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
-    boundInteractionKernel(InteractionView v, real* __restrict__ drho, Real3* __restrict__ viscVel, int n) {
+    boundInteractionKernel(InteractionView v, freal* __restrict__ drho, Freal3* __restrict__ viscVel, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a < n) interactBoundParticle<F>(a, v, drho, viscVel);
 }
@@ -54,14 +54,15 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
     if constexpr (kFused) {
       static_assert(!F::shifting, "the fused corrector has no shifting (its D needs the step's velMax)");
       const FluidSums s = fluidParticleSums<F>(a, v);
-      const Real3 ace = s.ace + v.params.gravity;
+      const Freal3 ace = s.ace + v.params.gravity;
       c.aceMax = norm(ace);
       c.viscDtMax = s.viscDt;
       c.velMax = norm(v.fluid.vel[a]);
-      Real3 x, u;
-      real r = v.fluid.rho[a];
+      Real3 x;
+      Freal3 u;
+      freal r = v.fluid.rho[a];
       correctFluidParticle(a, cor.dt, v.params, v.fluidGrid, cor.pos0[a], cor.vel0[a], cor.rho0[a], ace,
-                           s.drho, Real3{}, FlagOut{nullptr, nullptr, cor.counts}, cor.cellKeys, x, u, r);
+                           s.drho, Freal3{}, FlagOut{nullptr, nullptr, cor.counts}, cor.cellKeys, x, u, r);
       cor.pos0[a] = x;
       cor.vel0[a] = u;
       cor.rho0[a] = r;
@@ -88,8 +89,8 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
 /// loops: nothing else reads the wall pressure in between).
 template <KernelType K>
 __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
-    mdbcBoundKernel(InteractionView v, const Real3* __restrict__ ghost, int slip, real* __restrict__ rho,
-                    real* __restrict__ press, Real3* __restrict__ viscVel, int n) {
+    mdbcBoundKernel(InteractionView v, const Real3* __restrict__ ghost, int slip, freal* __restrict__ rho,
+                    freal* __restrict__ press, Freal3* __restrict__ viscVel, int n) {
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;
   mdbcBoundParticle<K>(a, v, ghost, slip, rho, viscVel);
@@ -104,9 +105,9 @@ __global__ void zeroBufferKernel(const std::uint8_t* __restrict__ zone, FluidDer
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   // An interface's buffer particles took no rates (interactVresBufferParticle) and are shifted.
   if (a >= n || !isOpenRole(zone[a])) return;
-  out.ace[a] = Real3{};
+  out.ace[a] = Freal3{};
   out.drho[a] = 0;
-  if constexpr (kShift) out.gradC[a] = Real3{};
+  if constexpr (kShift) out.gradC[a] = Freal3{};
 }
 
 template <class F>
@@ -115,7 +116,7 @@ __global__ void bodyTermKernel(InteractionView v, const int* __restrict__ idx,
   const int e = blockIdx.x * blockDim.x + threadIdx.x;
   if (e >= n) return;
   const int a = idx[e];
-  const Real3 f = boundParticleForce<F>(a, v);
+  const Real3 f = toReal3(boundParticleForce<F>(a, v));  // summed per body in real
   out[e] = BodyTerm{f, bodyMoment(v.boundGrid.pos[a], center[e], f)};
 }
 

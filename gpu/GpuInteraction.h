@@ -36,8 +36,9 @@ struct MaxCriteria {
 /// corrector) and writes the cell key of each wrapped position for the next sort.
 struct FusedCorrector {
   real dt = 0;
-  Real3 *pos0 = nullptr, *vel0 = nullptr;  // null: no fused corrector
-  real* rho0 = nullptr;
+  Real3* pos0 = nullptr;  // null: no fused corrector
+  Freal3* vel0 = nullptr;
+  freal* rho0 = nullptr;
   int* counts = nullptr;
   int* cellKeys = nullptr;
 };
@@ -46,14 +47,14 @@ struct FusedCorrector {
 struct InteractionArgs {
   InteractionView view;               // device pointers, cell order
   FluidDerivatives out;               // fluid derivatives (device)
-  real* boundDrho = nullptr;          // walls' d rho / dt (device)
-  Real3* boundViscVel = nullptr;      // walls' no-slip velocity (device), read by the fluid pass
+  freal* boundDrho = nullptr;         // walls' d rho / dt (device)
+  Freal3* boundViscVel = nullptr;     // walls' no-slip velocity (device), read by the fluid pass
   StabilityCriteria* crit = nullptr;  // running max |a|, viscDt, |v| (device): each block folds its own in
   int nFluid = 0, nBound = 0;
   // mDBC (mdbcSlip > 0): the wall pass takes density and viscous velocity from the ghost nodes.
   int mdbcSlip = 0;
   const Real3* ghost = nullptr;
-  real *boundRho = nullptr, *boundPress = nullptr;  // written by the mDBC pass
+  freal *boundRho = nullptr, *boundPress = nullptr;  // written by the mDBC pass
   // Open boundaries: buffer particles (zone != 0) get no derivatives and enter the criteria with
   // |a| = 0. Null without zones.
   const std::uint8_t* zone = nullptr;

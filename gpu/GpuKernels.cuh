@@ -14,16 +14,16 @@ namespace vrsph::gpu {
 /// Where a kernel that has just computed a density writes its momentum pressure (saves a pass
 /// that reads the density again). press null: the pressure is left to a later pass.
 struct PressureOut {
-  real* press = nullptr;
-  real rho0 = 0, B = 0, gamma = 0, pBackground = 0;
+  freal* press = nullptr;
+  freal rho0 = 0, B = 0, gamma = 0, pBackground = 0;
 
-  __device__ void write(int i, real rho) const {
+  __device__ void write(int i, freal rho) const {
     if (press) press[i] = momentumPressure(rho, rho0, B, gamma, pBackground);
   }
 };
 
-inline PressureOut pressureOut(const SimParams& p, real* press) {
-  return PressureOut{press, p.rho0, p.B, p.gamma, p.pBackground};
+inline PressureOut pressureOut(const SimParams& p, freal* press) {
+  return PressureOut{press, p.rho0, static_cast<freal>(p.B), p.gamma, p.pBackground};
 }
 
 /// Up to N small structs (open-boundary zones, interfaces) passed to a kernel by value, in the

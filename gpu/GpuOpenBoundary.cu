@@ -19,7 +19,7 @@ using ZoneTable = KernelTable<OpenZone, kMaxZones>;  // the zones by value
 
 /// Reads fluid (zone 0) only, writes buffers only: vel and rho are read and written in place.
 template <KernelType K>
-__global__ void bufferStateKernel(ZoneTable t, GridView g, SimParams p, int n, real* rho, Real3* vel,
+__global__ void bufferStateKernel(ZoneTable t, GridView g, SimParams p, int n, freal* rho, Freal3* vel,
                                   const std::uint8_t* __restrict__ zone) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n || !isOpenRole(zone[i])) return;
@@ -50,8 +50,9 @@ __global__ void transitionKernel(ZoneTable t, int n, const Real3* __restrict__ p
 }
 
 struct Born {
-  Real3 *pos, *vel;
-  real* rho;
+  Real3* pos;
+  Freal3* vel;
+  freal* rho;
   std::int32_t* mk;
   ParticleId* id;
   std::uint8_t* zone;
@@ -60,8 +61,8 @@ struct Born {
 /// The new particle of rank rank[i]: behind its parent, with the parent's velocity, density and mk.
 __global__ void spawnKernel(ZoneTable t, int n, ParticleId firstId, const int* __restrict__ spawn,
                             const int* __restrict__ rank, const std::uint8_t* __restrict__ spawnZone,
-                            const Real3* __restrict__ pos, const Real3* __restrict__ vel,
-                            const real* __restrict__ rho, const std::int32_t* __restrict__ mk, Born b) {
+                            const Real3* __restrict__ pos, const Freal3* __restrict__ vel,
+                            const freal* __restrict__ rho, const std::int32_t* __restrict__ mk, Born b) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n || !spawn[i]) return;
   const int k = rank[i];

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/FieldConvert.h"
 #include "core/GridGeometry.h"
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuDevice.h"
@@ -26,14 +27,15 @@ std::vector<T> slice(const std::vector<T>& a, std::size_t from, std::size_t to) 
 /// The predicted state goes to posP/velP/rhoP (the x^n buffers of the last step), which the caller
 /// then swaps in: x^n stays where it was read, no copy of the old state.
 __global__ void predictSymplecticKernel(int n, real dt, const Real3* __restrict__ pos,
-                                        const Real3* __restrict__ vel, const real* __restrict__ rho,
-                                        Real3* __restrict__ posP, Real3* __restrict__ velP,
-                                        real* __restrict__ rhoP, const Real3* __restrict__ ace,
-                                        const real* __restrict__ drho, PressureOut press) {
+                                        const Freal3* __restrict__ vel, const freal* __restrict__ rho,
+                                        Real3* __restrict__ posP, Freal3* __restrict__ velP,
+                                        freal* __restrict__ rhoP, const Freal3* __restrict__ ace,
+                                        const freal* __restrict__ drho, PressureOut press) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  Real3 x, u;
-  real r;
+  Real3 x;
+  Freal3 u;
+  freal r;
   symplecticPredict(dt, pos[i], vel[i], rho[i], ace[i], drho[i], x, u, r);
   posP[i] = x;
   velP[i] = u;
@@ -45,13 +47,15 @@ __global__ void predictSymplecticKernel(int n, real dt, const Real3* __restrict_
 /// density too when press is set (without open boundaries: their buffers change rho after this).
 struct FluidGather {
   const int* perm;
-  const Real3 *pos, *vel;
-  const real* rho;
+  const Real3* pos;
+  const Freal3* vel;
+  const freal* rho;
   const std::int32_t* mk;  // null when every fluid particle has the same mk (nothing to reorder)
   const ParticleId* id;
   const std::uint8_t* zone;  // null without open boundaries
-  Real3 *posOut, *velOut;
-  real* rhoOut;
+  Real3* posOut;
+  Freal3* velOut;
+  freal* rhoOut;
   std::int32_t* mkOut;
   ParticleId* idOut;
   std::uint8_t* zoneOut;
@@ -64,7 +68,7 @@ __global__ void gatherFluidKernel(int n, FluidGather g) {
   const int j = g.perm[i];
   g.posOut[i] = g.pos[j];
   g.velOut[i] = g.vel[j];
-  const real r = g.rho[j];
+  const freal r = g.rho[j];
   g.rhoOut[i] = r;
   if (g.mk) g.mkOut[i] = g.mk[j];
   g.idOut[i] = g.id[j];
@@ -73,21 +77,21 @@ __global__ void gatherFluidKernel(int n, FluidGather g) {
 }
 
 /// As predictSymplecticKernel: the prediction goes to rhoP, swapped in by the caller.
-__global__ void predictBoundSymplecticKernel(int n, real dt, real rhoMin, const real* __restrict__ rho,
-                                             real* __restrict__ rhoP, const real* __restrict__ drho) {
+__global__ void predictBoundSymplecticKernel(int n, real dt, real rhoMin, const freal* __restrict__ rho,
+                                             freal* __restrict__ rhoP, const freal* __restrict__ drho) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) rhoP[i] = wallDensityPredict(dt, rho[i], drho[i], rhoMin);
 }
 
-__global__ void verletKernel(int n, real dt, bool euler, Real3* __restrict__ pos, Real3* __restrict__ vel,
-                             real* __restrict__ rho, Real3* __restrict__ velM1, real* __restrict__ rhoM1,
-                             const Real3* __restrict__ ace, const real* __restrict__ drho) {
+__global__ void verletKernel(int n, real dt, bool euler, Real3* __restrict__ pos, Freal3* __restrict__ vel,
+                             freal* __restrict__ rho, Freal3* __restrict__ velM1, freal* __restrict__ rhoM1,
+                             const Freal3* __restrict__ ace, const freal* __restrict__ drho) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) verletUpdate(dt, euler, ace[i], drho[i], pos[i], vel[i], rho[i], velM1[i], rhoM1[i]);
 }
 
-__global__ void verletBoundKernel(int n, real dt, bool euler, real rhoMin, real* __restrict__ rho,
-                                  real* __restrict__ rhoM1, const real* __restrict__ drho) {
+__global__ void verletBoundKernel(int n, real dt, bool euler, real rhoMin, freal* __restrict__ rho,
+                                  freal* __restrict__ rhoM1, const freal* __restrict__ drho) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) wallDensityVerlet(dt, euler, drho[i], rhoMin, rho[i], rhoM1[i]);
 }
@@ -106,30 +110,32 @@ struct VresShiftArgs {
 template <bool kShift>
 __global__ void correctKernel(int n, real dt, real stepShare, SimParams p, VresShiftArgs vres,
                               const StabilityCriteria* __restrict__ crit, Real3* __restrict__ pos,
-                              Real3* __restrict__ vel, real* __restrict__ rho, const Real3* __restrict__ pos0,
-                              const Real3* __restrict__ vel0, const real* __restrict__ rho0,
-                              const Real3* __restrict__ ace, const real* __restrict__ drho,
-                              const Real3* __restrict__ gradC, const real* __restrict__ divR, FlagOut f,
-                              GridView grid, int* __restrict__ cell) {
+                              Freal3* __restrict__ vel, freal* __restrict__ rho,
+                              const Real3* __restrict__ pos0, const Freal3* __restrict__ vel0,
+                              const freal* __restrict__ rho0, const Freal3* __restrict__ ace,
+                              const freal* __restrict__ drho, const Freal3* __restrict__ gradC,
+                              const freal* __restrict__ divR, FlagOut f, GridView grid,
+                              int* __restrict__ cell) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  Real3 d;
+  Freal3 d;
   if constexpr (kShift) {
-    const real D =
+    const freal D =
         shiftingCoefficient(p.shiftModel, p.shiftA, p.h, dt, stepShare, vel[i], p.cfl, crit->velMax, p.c0);
     d = shiftingDisplacement(D, p.shiftCap, p.shiftTFS, gradC[i], divR[i]);
     if (vres.zone) d = vresShift(vres.boxes.item, vres.zone[i], pos0[i], p.dim, d);
   }
-  Real3 x, u;
-  real r = rho[i];
+  Real3 x;
+  Freal3 u;
+  freal r = rho[i];
   correctFluidParticle(i, dt, p, grid, pos0[i], vel0[i], rho0[i], ace[i], drho[i], d, f, cell, x, u, r);
   pos[i] = x;
   vel[i] = u;
   rho[i] = r;
 }
 
-__global__ void correctBoundKernel(int n, real dt, real rhoMin, real* __restrict__ rho,
-                                   const real* __restrict__ rho0, const real* __restrict__ drho) {
+__global__ void correctBoundKernel(int n, real dt, real rhoMin, freal* __restrict__ rho,
+                                   const freal* __restrict__ rho0, const freal* __restrict__ drho) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) rho[i] = wallDensityCorrect(dt, rho0[i], rho[i], drho[i], rhoMin);
 }
@@ -152,12 +158,12 @@ GpuSubdomain::GpuSubdomain(int index, const SimParams& params, const SolverOptio
   bVel_.zero();
   bViscVel_.resize(nb);
   bViscVel_.zero();
-  bRho_.upload(slice(particles.rho, 0, nb));
+  bRho_.upload(convertRange<freal>(particles.rho, 0, nb));  // the fields in their precision
   bMk_.upload(slice(particles.mk, 0, nb));
   bId_.upload(slice(particles.id, 0, nb));
   pos_.upload(slice(particles.pos, nb, n));
-  vel_.upload(slice(particles.vel, nb, n));
-  rho_.upload(slice(particles.rho, nb, n));
+  vel_.upload(convertRange<Freal3>(particles.vel, nb, n));
+  rho_.upload(convertRange<freal>(particles.rho, nb, n));
   mk_.upload(slice(particles.mk, nb, n));
   id_.upload(slice(particles.id, nb, n));
   p_.shiftBoundFactor = opt_.shiftWithBound ? 1 : 0;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/FieldConvert.h"
 #include "core/InstabilityError.h"
 #include "core/SnapshotAssembly.h"
 #include "gpu/GpuCheck.cuh"
@@ -23,7 +24,7 @@ namespace {
 
 /// The flag pass (GpuExclusion.cuh); only wrapped positions are written back.
 __global__ void flagKernel(int n, SimParams p, bool checkFinite, Real3* __restrict__ pos,
-                           const Real3* __restrict__ vel, const real* __restrict__ rho, FlagOut f) {
+                           const Freal3* __restrict__ vel, const freal* __restrict__ rho, FlagOut f) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   Real3 x = pos[i];
@@ -60,14 +61,15 @@ void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck, bool fla
   // Report the excluded particles in array order, as the CPU does.
   static const char* kReason[] = {"", "position", "rhopmin", "rhopmax"};
   const std::vector<int> why = why_.download();
-  const std::vector<Real3> pos = pos_.download(), vel = vel_.download();
-  const std::vector<real> rho = rho_.download();
+  const std::vector<Real3> pos = pos_.download();
+  const std::vector<Freal3> vel = vel_.download();
+  const std::vector<freal> rho = rho_.download();
   const std::vector<std::int32_t> mk = mk_.download();
   const std::vector<ParticleId> id = id_.download();
   for (int i = 0; i < nf; ++i) {
     if (!why[i]) continue;
     excluded_.push_back(
-        ExcludedParticle{id[i], mk[i], index_, tEnd, kReason[why[i]], pos[i], vel[i], rho[i]});
+        ExcludedParticle{id[i], mk[i], index_, tEnd, kReason[why[i]], pos[i], toReal3(vel[i]), rho[i]});
   }
   excludedCount_ += nOut;
   compactFluid(nf, nf - nOut);
@@ -96,8 +98,9 @@ void GpuSubdomain::exclusiveSum(const int* in, int* out, int n) {
 }
 
 void GpuSubdomain::reportNonFinite(const char* where) const {
-  const std::vector<Real3> pos = pos_.download(), vel = vel_.download();
-  const std::vector<real> rho = rho_.download();
+  const std::vector<Real3> pos = pos_.download();
+  const std::vector<Freal3> vel = vel_.download();
+  const std::vector<freal> rho = rho_.download();
   const std::vector<ParticleId> id = id_.download();
   std::ostringstream s;
   s << "non-finite particle state after the " << where << " in subdomain " << index_ << " (local step "
@@ -119,7 +122,8 @@ std::vector<ExcludedParticle> GpuSubdomain::takeExcluded() {
 }
 
 SnapshotData GpuSubdomain::snapshot(double time, std::int64_t step) const {
-  const auto bPos = bPos_.download(), bVel = bVel_.download(), pos = pos_.download(), vel = vel_.download();
+  const auto bPos = bPos_.download(), pos = pos_.download();
+  const auto bVel = bVel_.download(), vel = vel_.download();
   const auto bRho = bRho_.download(), rho = rho_.download();
   const auto bMk = bMk_.download(), mk = mk_.download();
   const auto bId = bId_.download(), id = id_.download();
@@ -131,9 +135,9 @@ SubdomainState GpuSubdomain::saveState() const {
   SubdomainState st;
   st.particles = snapshot(0, 0);
   if (opt_.integrator == Integrator::Verlet) {
-    st.velM1 = velM1_.download();
-    st.rhoM1 = bRhoM1_.download();
-    const std::vector<real> f = rhoM1_.download();
+    st.velM1 = convertVector<Real3>(velM1_.download());
+    st.rhoM1 = convertVector<real>(bRhoM1_.download());
+    const std::vector<real> f = convertVector<real>(rhoM1_.download());
     st.rhoM1.insert(st.rhoM1.end(), f.begin(), f.end());
   }
   st.stepCount = stepCount_;
@@ -154,10 +158,10 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   if (s.size() < nb) throw std::runtime_error("checkpoint: fewer particles than boundary particles");
   for (std::size_t i = 0; i < nb; ++i)
     if (s.type[i] != 0) throw std::runtime_error("checkpoint: boundary particles do not match the case");
-  auto split = [nb](const auto& all, auto& bound, auto& fluid) {
-    using T = typename std::decay_t<decltype(all)>::value_type;
-    bound.upload(std::vector<T>(all.begin(), all.begin() + nb));
-    fluid.upload(std::vector<T>(all.begin() + nb, all.end()));
+  auto split = [nb](const auto& all, auto& bound, auto& fluid) {  // real to the arrays' precision
+    using T = typename std::decay_t<decltype(bound)>::value_type;
+    bound.upload(convertRange<T>(all, 0, nb));
+    fluid.upload(convertRange<T>(all, nb, all.size()));
   };
   split(s.pos, bPos_, pos_);
   split(s.vel, bVel_, vel_);
@@ -167,7 +171,7 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   mkUniform_ = uniformFluidMk(s.mk.begin() + nb, s.mk.end());
   split(s.id, bId_, id_);
   if (opt_.integrator == Integrator::Verlet) {
-    velM1_.upload(st.velM1);
+    velM1_.upload(convertVector<Freal3>(st.velM1));
     split(st.rhoM1, bRhoM1_, rhoM1_);
   }
   stepCount_ = st.stepCount;

@@ -53,8 +53,8 @@ __global__ void sampleKernel(CouplingSource s, int n, const Real3* __restrict__ 
 /// removed (vresRefillMidStep).
 template <KernelType K>
 __global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargin, int order,
-                           const Real3* __restrict__ pos, Real3* __restrict__ vel, real* __restrict__ rho,
-                           Real3* __restrict__ velStart, real* __restrict__ rhoStart,
+                           const Real3* __restrict__ pos, Freal3* __restrict__ vel, freal* __restrict__ rho,
+                           Freal3* __restrict__ velStart, freal* __restrict__ rhoStart,
                            const std::uint8_t* __restrict__ zone, int* __restrict__ keep,
                            int* __restrict__ removed) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -132,8 +132,8 @@ void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   std::vector<ParticleId> id(n);
   for (std::size_t k = 0; k < n; ++k) id[k] = first + k;
   bornPos_.upload(points);
-  bornVel_.upload(std::vector<Real3>(n, Real3{}));
-  bornRho_.upload(std::vector<real>(n, p_.rho0));
+  bornVel_.upload(std::vector<Freal3>(n, Freal3{}));
+  bornRho_.upload(std::vector<freal>(n, p_.rho0));
   bornMk_.upload(std::vector<std::int32_t>(n, vresMk_));
   bornId_.upload(id);
   bornZone_.upload(std::vector<std::uint8_t>(n, static_cast<std::uint8_t>(kVresMarginRole + iface)));

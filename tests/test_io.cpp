@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/Checkpoint.h"
 #include "io/AtomicFile.h"
 #include "io/BinaryStream.h"
 #include "io/PvdCollection.h"
@@ -161,6 +162,21 @@ TEST_F(IoTest, TrailingBytesAreAnError) {
   writeSnapshot(path, randomSnapshot(10, 4));
   std::ofstream(path, std::ios::binary | std::ios::app) << "x";
   expectThrowContaining([&] { readSnapshot(path); }, {path, "unexpected bytes"});
+}
+
+// A checkpoint restarts only in the precision of the build that wrote it: another one's is refused
+// with the file, both precisions and what to do.
+TEST_F(IoTest, CheckpointOfAnotherPrecisionIsRefused) {
+  const std::string path = file("checkpoint.vrc");
+  CheckpointData c;
+  c.driver.time = 0.25;
+  writeCheckpoint(path, c);
+  EXPECT_EQ(readCheckpoint(path).precision, kPrecisionName);
+  EXPECT_EQ(readCheckpoint(path).driver.time, 0.25);
+  c.precision = std::string(kPrecisionName) == "double" ? "mixed" : "double";
+  writeCheckpoint(path, c);
+  expectThrowContaining([&] { readCheckpoint(path); }, {path, c.precision + "-precision build",
+                                                        kPrecisionName, "-DVRSPH_PRECISION=" + c.precision});
 }
 
 TEST_F(IoTest, WrongMagicNamesFileAndBothMagics) {

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 
 #include "io/AtomicFile.h"
 #include "io/BinaryStream.h"
@@ -12,8 +13,8 @@ namespace vrsph {
 namespace {
 constexpr const char* kMagic = "VRSPHCKP";
 // 2: open-boundary state; 3: 64-bit particle ids; 4: coupler; 5: level history (local time stepping);
-// 6: repeated global steps (local time stepping's guard)
-constexpr std::uint32_t kVersion = 6;
+// 6: repeated global steps (local time stepping's guard); 7: the build's precision
+constexpr std::uint32_t kVersion = 7;
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c) {
@@ -21,6 +22,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
     BinaryWriter w(tmp);
     w.header(kMagic, kVersion);
     w.pod(c.caseHash);
+    w.string(c.precision);
     const DriverState& d = c.driver;
     w.pod(d.time);
     w.pod(d.globalSteps);
@@ -71,6 +73,11 @@ CheckpointData readCheckpoint(const std::string& path) {
   r.header(kMagic, kVersion);
   CheckpointData c;
   c.caseHash = r.pod<std::uint64_t>("case hash");
+  c.precision = r.string("precision");
+  if (c.precision != kPrecisionName)
+    throw std::runtime_error(path + ": written by a " + c.precision + "-precision build, this one is " +
+                             kPrecisionName + ": restart it with a build of the same precision (cmake " +
+                             "-DVRSPH_PRECISION=" + c.precision + "), or start the case again");
   DriverState& d = c.driver;
   d.time = r.pod<double>("time");
   d.globalSteps = r.pod<std::int64_t>("global steps");

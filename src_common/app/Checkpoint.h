@@ -7,12 +7,16 @@
 
 #include "core/ExcludedParticle.h"
 #include "core/SubdomainState.h"
+#include "physics/Real3.h"
 #include "src_lts/Driver.h"
 
 namespace vrsph {
 
 struct CheckpointData {
   std::uint64_t caseHash = 0;  // of the case file's bytes, to warn when it changed
+  // The build's precision (physics/Real3.h): a checkpoint restarts only in the precision it was
+  // written in, since the fields' rounding is part of the state that continues bit for bit.
+  std::string precision = kPrecisionName;
   DriverState driver;
   int nextFrame = 0;
   std::uint64_t excludedTotal = 0;
@@ -22,6 +26,8 @@ struct CheckpointData {
 };
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c);
+/// Throws std::runtime_error naming the file for a bad or foreign file, or one written by a build
+/// of another precision.
 CheckpointData readCheckpoint(const std::string& path);
 
 /// FNV-1a of a file's bytes.
