@@ -4,7 +4,8 @@
 // last single-resolution-only version). The cases cover DBC, mDBC, open boundaries, periodic
 // axes with laminar viscosity, and shifting. A change of compiler or of its flags (FMA
 // contraction) may change the last bits legitimately: then re-record the values from a build of
-// a221fd2 with the same compiler, never from the code under test.
+// a221fd2 with the same compiler, never from the code under test. The values are the double
+// build's: the mixed build (docs/design.md, "Precision") has no earlier version to equal, and skips.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -57,28 +58,33 @@ void coarse(CaseDef& c, real dp) {
 }  // namespace
 
 TEST(BitIdentity, DamBreakDbc) {
+  if (sizeof(freal) != sizeof(double)) GTEST_SKIP() << "the recorded states are the double build\'s";
   const std::uint64_t h =
       runSteps("examples/dambreak2d/dambreak2d.xml", 40, [](CaseDef& c) { coarse(c, 0.02); });
   EXPECT_EQ(h, 0xcc02d383f253b8d7ull);
 }
 
 TEST(BitIdentity, HydrostaticMdbc) {
+  if (sizeof(freal) != sizeof(double)) GTEST_SKIP() << "the recorded states are the double build\'s";
   const std::uint64_t h =
       runSteps("examples/hydrostatic2d/hydrostatic2d_mdbc.xml", 40, [](CaseDef& c) { coarse(c, 0.02); });
   EXPECT_EQ(h, 0x98a24801ba281ecfull);
 }
 
 TEST(BitIdentity, OpenBoundaryChannel) {
+  if (sizeof(freal) != sizeof(double)) GTEST_SKIP() << "the recorded states are the double build\'s";
   const std::uint64_t h = runSteps("tests/cases/channel2d.xml", 300);
   EXPECT_EQ(h, 0x3c51bad4c8cb1f7cull);
 }
 
 TEST(BitIdentity, PoiseuillePeriodic) {
+  if (sizeof(freal) != sizeof(double)) GTEST_SKIP() << "the recorded states are the double build\'s";
   const std::uint64_t h = runSteps("examples/poiseuille2d/poiseuille2d.xml", 40);
   EXPECT_EQ(h, 0xfba26483bcc08aafull);
 }
 
 TEST(BitIdentity, TaylorGreenShifting) {
+  if (sizeof(freal) != sizeof(double)) GTEST_SKIP() << "the recorded states are the double build\'s";
   const std::uint64_t h = runSteps("examples/taylorgreen2d/taylorgreen2d.xml", 30);
   EXPECT_EQ(h, 0xbf87cc80732a4099ull);
 }
