@@ -255,4 +255,164 @@ double timeInteraction(const Subdomain& sd, const SolverOptions& opt, int calls,
   return calls > 0 ? 1e-3 * ms / calls : 0;
 }
 
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+/// What the bare loop reads: the solver's cell table with float geometry.
+struct BareArgs {
+  const float4* posRho = nullptr;  // x, y, z, rho in cell order
+  const float4* velP = nullptr;    // vx, vy, vz, p
+  const int* cellStart = nullptr;
+  int nc[3] = {1, 1, 1};
+  float origin[3] = {0, 0, 0}, invCell[3] = {0, 0, 0}, period[3] = {0, 0, 0};
+  int reach = 1, n = 0;
+  float support2 = 0, invH = 0, gradNorm = 0, mass = 0, h = 0, alphaC0 = 0, eta2 = 0;
+  float4* out = nullptr;      // ace, drho
+  float* viscDt = nullptr;    // max h v.r / (r^2 + eta2)
+  unsigned* pairs = nullptr;  // per particle, when counting
+};
+
+__device__ int bareCell(const BareArgs& a, float x, int d) {
+  const int c = static_cast<int>((x - a.origin[d]) * a.invCell[d]);
+  return c < 0 ? 0 : (c >= a.nc[d] ? a.nc[d] - 1 : c);
+}
+
+/// Neighbour cell along axis d: the wrapped index and the image shift, or -1 beyond a wall.
+__device__ int bareStep(const BareArgs& a, int c, int d, float& shift) {
+  shift = 0;
+  if (c >= 0 && c < a.nc[d]) return c;
+  if (a.period[d] <= 0) return -1;
+  shift = c < 0 ? -a.period[d] : a.period[d];
+  return c < 0 ? c + a.nc[d] : c - a.nc[d];
+}
+
+template <bool Count>
+__global__ void barePairKernel(BareArgs a) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= a.n) return;
+  const float4 pa = a.posRho[i], va = a.velP[i];
+  const int c[3] = {bareCell(a, pa.x, 0), bareCell(a, pa.y, 1), bareCell(a, pa.z, 2)};
+  float ax = 0, ay = 0, az = 0, drho = 0, visc = 0;
+  unsigned count = 0;
+  const float pOverRho2 = va.w / (pa.w * pa.w);
+  for (int dz = -a.reach; dz <= a.reach; ++dz) {
+    float sz;
+    const int cz = bareStep(a, c[2] + dz, 2, sz);
+    if (cz < 0) continue;
+    for (int dy = -a.reach; dy <= a.reach; ++dy) {
+      float sy;
+      const int cy = bareStep(a, c[1] + dy, 1, sy);
+      if (cy < 0) continue;
+      const int row = (cz * a.nc[1] + cy) * a.nc[0];
+      for (int dx = -a.reach; dx <= a.reach; ++dx) {
+        float sx;
+        const int cx = bareStep(a, c[0] + dx, 0, sx);
+        if (cx < 0) continue;
+        for (int j = a.cellStart[row + cx]; j < a.cellStart[row + cx + 1]; ++j) {
+          const float4 pb = a.posRho[j];
+          const float rx = pa.x - (pb.x + sx), ry = pa.y - (pb.y + sy), rz = pa.z - (pb.z + sz);
+          const float r2 = rx * rx + ry * ry + rz * rz;
+          if (r2 >= a.support2 || r2 <= 0) continue;
+          if (Count) ++count;
+          const float4 vb = a.velP[j];
+          const float t = 1 - 0.5f * sqrtf(r2) * a.invH;
+          const float fac = -5 * a.gradNorm * t * t * t;
+          const float vx = va.x - vb.x, vy = va.y - vb.y, vz = va.z - vb.z;
+          const float vr = vx * rx + vy * ry + vz * rz;
+          float term = pOverRho2 + vb.w / (pb.w * pb.w);
+          if (vr < 0) {
+            const float mu = a.h * vr / (r2 + a.eta2);
+            visc = fmaxf(visc, -mu);
+            term -= a.alphaC0 * mu / (0.5f * (pa.w + pb.w));
+          }
+          const float s = -a.mass * term * fac;
+          ax += s * rx;
+          ay += s * ry;
+          az += s * rz;
+          drho += a.mass * vr * fac;
+        }
+      }
+    }
+  }
+  a.out[i] = make_float4(ax, ay, az, drho);
+  a.viscDt[i] = visc;
+  if (Count) a.pairs[i] = count;
+}
+
+__global__ void packBareKernel(int n, const Real3* pos, const Freal3* vel, const freal* rho,
+                               const freal* press, float4* posRho, float4* velP) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  posRho[i] = make_float4(float(pos[i].x), float(pos[i].y), float(pos[i].z), float(rho[i]));
+  velP[i] = make_float4(float(vel[i].x), float(vel[i].y), float(vel[i].z), float(press[i]));
+}
+
+}  // namespace
+
+double timeBarePairLoop(const Subdomain& sd, int calls, std::uint64_t& pairs) {
+  const SnapshotData s = sd.snapshot(0, 0);  // boundary particles first, then fluid
+  const SimParams p = sd.params();
+  const std::size_t n = s.size(), nb = sd.particleCount() - sd.fluidCount();
+  const int nf = static_cast<int>(n - nb);
+  const GridView grid = makeGridGeometry(p);
+  DeviceArray<Real3> pos(part(s.pos, nb, n)), scratch3;
+  DeviceArray<Freal3> vel(convertRange<Freal3>(s.vel, nb, n)), scratchV;
+  DeviceArray<freal> rho(convertRange<freal>(s.rho, nb, n)), press(convertRange<freal>(s.press, nb, n)),
+      scratchR;
+  vrsph::gpu::GpuCellSort sort;
+  sort.build(grid, pos.data(), nf);
+  vrsph::gpu::gather(sort.permutation(), nf, pos, scratch3);
+  vrsph::gpu::gather(sort.permutation(), nf, vel, scratchV);
+  vrsph::gpu::gather(sort.permutation(), nf, rho, scratchR);
+  vrsph::gpu::gather(sort.permutation(), nf, press, scratchR);
+  DeviceArray<float4> posRho(static_cast<std::size_t>(nf)), velP(static_cast<std::size_t>(nf)),
+      out(static_cast<std::size_t>(nf));
+  DeviceArray<float> viscDt(static_cast<std::size_t>(nf));
+  DeviceArray<unsigned> count(static_cast<std::size_t>(nf));
+  const int blocks = vrsph::gpu::blocksFor(nf);
+  packBareKernel<<<blocks, vrsph::gpu::kBlock>>>(nf, pos.data(), vel.data(), rho.data(), press.data(),
+                                                 posRho.data(), velP.data());
+  VRSPH_CUDA_LAUNCHED(packBareKernel);
+  BareArgs a;
+  a.posRho = posRho.data();
+  a.velP = velP.data();
+  a.cellStart = sort.cellStart();
+  for (int d = 0; d < 3; ++d) {
+    a.nc[d] = grid.nc[d];
+    a.origin[d] = float(component(grid.origin, d));
+    a.invCell[d] = float(grid.invCell[d]);
+    a.period[d] = float(grid.period[d]);
+  }
+  a.reach = grid.reach;
+  a.n = nf;
+  a.support2 = float(grid.support2);
+  a.invH = float(p.invH);
+  a.gradNorm = float(p.gradNorm);
+  a.mass = float(p.massFluid);
+  a.h = float(p.h);
+  a.alphaC0 = float(p.alpha) * float(p.c0);
+  a.eta2 = float(p.eta2);
+  a.out = out.data();
+  a.viscDt = viscDt.data();
+  a.pairs = count.data();
+  barePairKernel<true><<<blocks, vrsph::gpu::kBlock>>>(a);  // untimed: first touch and the count
+  VRSPH_CUDA_LAUNCHED(barePairKernel);
+  pairs = 0;
+  for (unsigned c : count.download()) pairs += c;
+  cudaEvent_t e0, e1;
+  VRSPH_CUDA_CHECK(cudaEventCreate(&e0));
+  VRSPH_CUDA_CHECK(cudaEventCreate(&e1));
+  VRSPH_CUDA_CHECK(cudaEventRecord(e0));
+  for (int k = 0; k < calls; ++k) barePairKernel<false><<<blocks, vrsph::gpu::kBlock>>>(a);
+  VRSPH_CUDA_CHECK(cudaEventRecord(e1));
+  VRSPH_CUDA_CHECK(cudaEventSynchronize(e1));
+  VRSPH_CUDA_LAUNCHED(barePairKernel);
+  float ms = 0;
+  VRSPH_CUDA_CHECK(cudaEventElapsedTime(&ms, e0, e1));
+  cudaEventDestroy(e0);
+  cudaEventDestroy(e1);
+  return calls > 0 ? 1e-3 * ms / calls : 0;
+}
+
 }  // namespace vrsph::bench::gpu

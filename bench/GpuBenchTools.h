@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -72,5 +73,14 @@ class PhaseEvents {
 /// off (the whole (2 reach + 1)^dim block of cells scanned), for the A/B ratio in one run.
 double timeInteraction(const Subdomain& sd, const SolverOptions& opt, int calls, std::size_t& extraBytes,
                        double* fullBlockSeconds = nullptr);
+
+/// The ceiling of the pair loop in float (docs/results/precision.md): a bare kernel of the solver's
+/// shape on the subdomain's fluid (one thread per particle, the same cells and rows; float4
+/// position+density and velocity+pressure, Wendland gradient, the symmetric pressure term,
+/// artificial viscosity, continuity, the viscous-dt maximum), without what the solver adds
+/// (density diffusion, shifting, walls, laminar viscosity, the double offsets). Seconds per launch
+/// over `calls` back-to-back launches after an untimed one; pairs gets the pairs within the
+/// support it evaluates per launch (counted once, untimed).
+double timeBarePairLoop(const Subdomain& sd, int calls, std::uint64_t& pairs);
 
 }  // namespace vrsph::bench::gpu

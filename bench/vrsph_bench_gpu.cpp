@@ -113,7 +113,7 @@ class TimedSubdomain : public Subdomain {
   void addBufferParticles(const std::vector<Real3>& x, int iface) override {
     s_.addBufferParticles(x, iface);
   }
-  std::uint64_t fillBuffer(const CouplingSource& partner, int iface, bool midStep) override {
+  BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) override {
     return s_.fillBuffer(partner, iface, midStep);
   }
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return s_.takeInterfaceEvents(); }
@@ -187,6 +187,8 @@ struct Row {
   double eventWall = 0;            // event block, wall
   double interactionCall = 0;      // seconds per interaction launch (kernels only)
   double interactionCallFull = 0;  // the same without the row trim (whole block of cells)
+  double bareCall = 0;             // seconds per launch of the bare float pair loop (the ceiling)
+  std::uint64_t barePairs = 0;     // pairs it evaluates per launch (fluid-fluid)
   double flopsPerPair = 0;
   double bytesPerParticle = 0;  // device memory of solver + interaction copy
   double setupSeconds = 0, totalSeconds = 0;
@@ -211,6 +213,7 @@ struct Row {
   double kernelPairsPerSecond() const {
     return interactionCall > 0 ? double(pairsPerStep) / (2 * interactionCall) : 0;
   }
+  double barePairsPerSecond() const { return bareCall > 0 ? double(barePairs) / bareCall : 0; }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -314,6 +317,7 @@ void measure(const CaseInfo& ci, double size, const Options& o, Row& r) {
   std::size_t extra = 0;
   r.interactionCall = g::timeInteraction(*gpuSd, solverOptionsFor(def, SubdomainDef{}), std::max(3, n / 2),
                                          extra, &r.interactionCallFull);
+  r.bareCall = g::timeBarePairLoop(*gpuSd, std::max(3, n / 2), r.barePairs);
   const std::size_t used = free0 > freeSolver ? free0 - freeSolver : 0;
   r.bytesPerParticle = double(used + extra) / double(std::max<std::size_t>(r.particles, 1));
   r.totalSeconds = nowSeconds() - t0;
@@ -330,15 +334,18 @@ void printHeader() {
       << "| case | dim | particles | of which boundary | steps timed | s/step | particle-steps/s | pairs/s | "
          "mean neighbours | IP | PRE | IC | COR | outside interaction kernels | kernel pairs/s | "
          "FLOP/pair | GFLOP/s | of FP64 peak | GB/s at 64 B/pair | of copy BW | kernel speed-up of the row "
-         "trim | corrector | other corrector: s/step, outside |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "trim | corrector | other corrector: s/step, outside | bare float loop pairs/s | kernel of bare | "
+         "device B/particle |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|--"
+         "-|---|"
+         "\n";
 }
 
 void printRow(const Row& r, const Ceilings& c) {
   if (!r.note.empty()) {
     std::cout << "| " << r.name << " | " << r.dim << " | "
               << (r.particles ? std::to_string(r.particles) : fmtSci(r.target)) << " | | " << r.note
-              << " | | | | | | | | | | | | | | | | | | |" << std::endl;
+              << " | | | | | | | | | | | | | | | | | | | | | |" << std::endl;
     return;
   }
   const double flops = r.pairsPerSecond() * r.flopsPerPair;
@@ -355,8 +362,10 @@ void printRow(const Row& r, const Ceilings& c) {
             << (c.copyBytesPerSecond > 0 ? pct(bytes / c.copyBytesPerSecond) : "?") << " | "
             << (r.interactionCall > 0 ? fmtFix(r.interactionCallFull / r.interactionCall, 3) : "?") << " | "
             << (r.fused ? "fused in IC" : "separate") << " | "
-            << (r.canFuse ? fmtStep(r.perStepOther()) + ", " + pct(r.outsideShareOther()) : "-") << " |"
-            << std::endl;
+            << (r.canFuse ? fmtStep(r.perStepOther()) + ", " + pct(r.outsideShareOther()) : "-") << " | "
+            << fmtSci(r.barePairsPerSecond()) << " | "
+            << (r.barePairsPerSecond() > 0 ? pct(r.kernelPairsPerSecond() / r.barePairsPerSecond()) : "?")
+            << " | " << fmtFix(r.bytesPerParticle, 0) << " |" << std::endl;
 }
 
 nlohmann::json rowJson(const Row& r, const Ceilings& c) {
@@ -388,6 +397,9 @@ nlohmann::json rowJson(const Row& r, const Ceilings& c) {
             {"seconds_per_step_other_corrector", r.perStepOther()},
             {"outside_interaction_share_other_corrector", r.outsideShareOther()},
             {"kernel_pairs_per_second", r.kernelPairsPerSecond()},
+            {"bare_float_loop_seconds_per_launch", r.bareCall},
+            {"bare_float_loop_pairs_per_launch", r.barePairs},
+            {"bare_float_loop_pairs_per_second", r.barePairsPerSecond()},
             {"flops_per_pair_assumed", r.flopsPerPair},
             {"flops_per_second", flops},
             {"fp64_vector_peak_share", c.dev.fp64VectorPeak > 0 ? flops / c.dev.fp64VectorPeak : 0},
@@ -564,7 +576,8 @@ int runVres(const Options& o, const Ceilings& c) {
 }
 
 int run(const Options& o) {
-  std::cout << "# vrsph-bench-gpu" << (o.quick ? " (quick)" : "") << "\n\n";
+  std::cout << "# vrsph-bench-gpu" << (o.quick ? " (quick)" : "") << ", " << kPrecisionName
+            << " precision\n\n";
   Ceilings c;
   c.dev = g::deviceProps();
   if (!c.dev.usable) {
@@ -655,6 +668,7 @@ int run(const Options& o) {
   std::cout << "\nTotal " << fmtFix(nowSeconds(), 1) << " s\n";
   if (!o.json.empty()) {
     nlohmann::json j = {{"quick", o.quick},
+                        {"precision", kPrecisionName},
                         {"target_seconds", o.target},
                         {"budget_seconds", o.budget},
                         {"device",

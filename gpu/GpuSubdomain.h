@@ -57,7 +57,7 @@ class GpuSubdomain : public Subdomain {
   CouplingSource couplingSource() override;
   std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
-  std::uint64_t fillBuffer(const CouplingSource& partner, int iface, bool midStep) override;
+  BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
   void couplingWritten() override;
 

@@ -22,6 +22,7 @@ using VresTable = KernelTable<VresBox, kMaxVresInterfaces>;  // the interfaces b
 
 /// counts[3 j + e - 1] for event e (VresEvent) at interface j, then the removals in all.
 constexpr int kRemovedAt = 3 * kMaxVresInterfaces;
+constexpr int kSampledAt = kRemovedAt + 1, kLoweredAt = kRemovedAt + 2;  // fillKernel's counts
 
 __global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* __restrict__ pos,
                                      std::uint8_t* __restrict__ zone, int* __restrict__ keep,
@@ -56,7 +57,7 @@ __global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargi
                            const Real3* __restrict__ pos, Freal3* __restrict__ vel, freal* __restrict__ rho,
                            Freal3* __restrict__ velStart, freal* __restrict__ rhoStart,
                            const std::uint8_t* __restrict__ zone, int* __restrict__ keep,
-                           int* __restrict__ removed) {
+                           int* __restrict__ counts) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   keep[i] = 1;
@@ -64,11 +65,13 @@ __global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargi
   if (!isVresRole(role) || vresInterfaceOf(role) != iface) return;
   const PointSample p =
       vresBufferSample<K>(role, shepardMargin, order, pos[i], s.grid, s.rho, s.vel, s.params, s.role);
+  atomicAdd(&counts[kSampledAt], 1);
+  if (p.order < vresBufferOrder(role, shepardMargin, order)) atomicAdd(&counts[kLoweredAt], 1);
   if (velStart != nullptr) {
     vresRefillMidStep(p, vel[i], rho[i], velStart[i], rhoStart[i]);
   } else if (!vresRefill(p, vel[i], rho[i])) {
     keep[i] = 0;
-    atomicAdd(removed, 1);
+    atomicAdd(&counts[kRemovedAt], 1);
   }
 }
 
@@ -78,7 +81,7 @@ void GpuSubdomain::assignVresRoles(const std::vector<Real3>& pos, std::vector<st
   ifaceEvents_.assign(opt_.interfaces.size(), InterfaceEvents{});
   vresAssignRoles(opt_.interfaces.data(), static_cast<int>(opt_.interfaces.size()), p_.dim, pos.data(),
                   zone.data(), zone.size());
-  vresCounts_.resize(kRemovedAt + 1);
+  vresCounts_.resize(kLoweredAt + 1);
 }
 
 void GpuSubdomain::applyVresTransitions() {
@@ -142,28 +145,28 @@ void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   keysReady_ = false;
 }
 
-std::uint64_t GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, bool midStep) {
+Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, bool midStep) {
   const int nf = static_cast<int>(pos_.size());
-  if (nf == 0) return 0;
+  if (nf == 0) return {};
   keep_.resize(nf);
   dst_.resize(nf);
   vresCounts_.zero();
-  int* removed = vresCounts_.data() + kRemovedAt;
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
   dispatchKernel(partner.kernel, [&](auto kernelTag) {
-    fillKernel<decltype(kernelTag)::value>
-        <<<blocksFor(nf), kBlock>>>(partner, nf, iface, shepardMargin, opt_.vresOrder, pos_.data(),
-                                    vel_.data(), rho_.data(), midStep ? vel0_.data() : nullptr,
-                                    midStep ? rho0_.data() : nullptr, zone_.data(), keep_.data(), removed);
+    fillKernel<decltype(kernelTag)::value><<<blocksFor(nf), kBlock>>>(
+        partner, nf, iface, shepardMargin, opt_.vresOrder, pos_.data(), vel_.data(), rho_.data(),
+        midStep ? vel0_.data() : nullptr, midStep ? rho0_.data() : nullptr, zone_.data(), keep_.data(),
+        vresCounts_.data());
   });
   VRSPH_CUDA_LAUNCHED(fillKernel);
-  int nOut = 0;
-  copyDeviceToHost(&nOut, removed, sizeof nOut);
-  if (nOut > 0) {
-    compactFluid(nf, nf - nOut);
+  int c[3] = {0, 0, 0};  // removed, sampled, lowered: adjacent
+  copyDeviceToHost(c, vresCounts_.data() + kRemovedAt, sizeof c);
+  if (c[0] > 0) {
+    compactFluid(nf, nf - c[0]);
     sortStale_ = true;
   }
-  return static_cast<std::uint64_t>(nOut);
+  return {static_cast<std::uint64_t>(c[1]), static_cast<std::uint64_t>(c[0]),
+          static_cast<std::uint64_t>(c[2])};
 }
 
 std::vector<Subdomain::InterfaceEvents> GpuSubdomain::takeInterfaceEvents() {

@@ -9,7 +9,10 @@
 namespace vrsph {
 
 namespace {
-constexpr std::size_t kCounters = 12;  // per interface in the saved state: 4 counts, 2 masses, 2 momenta
+// Per interface in the saved state: 4 counts, 2 masses, 2 momenta, the fill's 2 sample counts.
+// Checkpoints written before the momenta (6 values) or the sample counts (12) were kept still load.
+constexpr std::size_t kCounters = 14;
+constexpr std::size_t kCountersEarlier[] = {6, 12};
 }  // namespace
 
 VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g)
@@ -48,7 +51,9 @@ void VresCoupler::fill(const std::vector<int>& atTick, const std::vector<int>& p
   for (std::size_t k = 0; k < ifaces_.size(); ++k) {
     const Interface& f = ifaces_[k];
     if (!atTick[f.sd] || !atTick[f.partner]) continue;
-    stats_[k].removed += sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j, predicted[f.sd] != 0);
+    const Subdomain::BufferFill b =
+        sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j, predicted[f.sd] != 0);
+    stats_[k].removed += b.removed, stats_[k].sampled += b.sampled, stats_[k].lowered += b.lowered;
   }
   for (std::size_t s = 0; s < sd_.size(); ++s) {
     if (!atTick[s]) continue;
@@ -96,31 +101,42 @@ std::vector<double> VresCoupler::saveState() const {
     s.insert(s.end(), {double(st.created), double(st.removed), double(st.toBuffer), double(st.toFluid),
                        st.massIn, st.massOut});
     for (const Real3& m : {st.momentumIn, st.momentumOut}) s.insert(s.end(), {m.x, m.y, m.z});
+    s.insert(s.end(), {double(st.sampled), double(st.lowered)});
     s.insert(s.end(), ifaces_[k].mass.begin(), ifaces_[k].mass.end());
   }
   return s;
 }
 
 void VresCoupler::loadState(const std::vector<double>& s) {
-  // Checkpoints written before the momentum fluxes were kept have 6 counters per interface.
-  std::size_t need = sd_.size(), needOld = sd_.size();
-  for (const Interface& f : ifaces_) need += kCounters + f.mass.size(), needOld += 6 + f.mass.size();
-  const bool withMomentum = s.size() == need;
-  if (!withMomentum && s.size() != needOld)
+  std::size_t points = 0;
+  for (const Interface& f : ifaces_) points += f.mass.size();
+  const auto sizeWith = [&](std::size_t counters) { return sd_.size() + ifaces_.size() * counters + points; };
+  std::size_t counters = kCounters;
+  for (std::size_t c : kCountersEarlier)
+    if (s.size() == sizeWith(c)) counters = c;
+  if (s.size() != sizeWith(counters))
     throw std::runtime_error("checkpoint: the variable-resolution interfaces do not match the case (" +
-                             std::to_string(s.size()) + " values, " + std::to_string(need) + " expected)");
+                             std::to_string(s.size()) + " values, " + std::to_string(sizeWith(kCounters)) +
+                             " expected)");
   std::size_t at = 0;
   for (double& t : lastTime_) t = s[at++];
   for (std::size_t k = 0; k < ifaces_.size(); ++k) {
     InterfaceStats& st = stats_[k];
+    const InterfaceStats ids = st;
+    st = InterfaceStats{};  // what an earlier layout lacks is 0
+    st.subdomain = ids.subdomain, st.iface = ids.iface, st.partner = ids.partner;
     st.created = static_cast<std::uint64_t>(s[at]), st.removed = static_cast<std::uint64_t>(s[at + 1]);
     st.toBuffer = static_cast<std::uint64_t>(s[at + 2]), st.toFluid = static_cast<std::uint64_t>(s[at + 3]);
     st.massIn = s[at + 4], st.massOut = s[at + 5];
     at += 6;
-    if (withMomentum) {
+    if (counters >= 12) {
       st.momentumIn = Real3{s[at], s[at + 1], s[at + 2]};
       st.momentumOut = Real3{s[at + 3], s[at + 4], s[at + 5]};
       at += 6;
+    }
+    if (counters >= 14) {
+      st.sampled = static_cast<std::uint64_t>(s[at]), st.lowered = static_cast<std::uint64_t>(s[at + 1]);
+      at += 2;
     }
     for (real& m : ifaces_[k].mass) m = static_cast<real>(s[at++]);
   }

@@ -26,6 +26,7 @@ class VresCoupler : public Coupler {
     std::uint64_t toBuffer = 0, toFluid = 0;
     double massIn = 0, massOut = 0;  // mass that flowed into / out of the buffer through its far edge
     Real3 momentumIn, momentumOut;   // the momentum it carried: sum of |dm| times the partner's velocity
+    std::uint64_t sampled = 0, lowered = 0;  // buffer samples, and those below the order asked
   };
 
   VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g);
@@ -37,6 +38,8 @@ class VresCoupler : public Coupler {
   void loadState(const std::vector<double>& s) override;
 
   const std::vector<InterfaceStats>& stats() const { return stats_; }
+  /// Interface points (where inflow accumulates) of interface k, in stats() order.
+  std::size_t pointCount(std::size_t k) const { return ifaces_.at(k).points.size(); }
 
  private:
   struct Interface {

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every tests/test_*.cpp is one executable; labels: "unit" or "physics" by file name prefix.
+# Every tests/test_*.cpp is one executable; labels: "unit", "physics" or "long" by file name prefix.
 file(GLOB VRSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${VRSPH_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -26,7 +26,10 @@ foreach(src ${VRSPH_TEST_SOURCES})
   # runs last, in file order, one after another; a higher cost starts them first, the longest
   # (the reduced cylinder, about 4 minutes on 2 cores; the dam break against its fine run, 3)
   # before the rest so that they do not end the run alone.
-  if(name MATCHES "^test_physics_")
+  if(name MATCHES "^test_long_")
+    set(label long)  # minutes each: run by hand (ctest -L long), not by tools/run-tests.sh
+    set(cost 1)
+  elseif(name MATCHES "^test_physics_")
     set(label physics)
     if(name STREQUAL "test_physics_cylinder")
       set(cost 1000)

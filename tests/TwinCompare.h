@@ -6,10 +6,17 @@
 #include <cstddef>
 #include <unordered_map>
 
+#include "FieldPrecision.h"
+#include "case/ParticleSet.h"
 #include "core/SnapshotData.h"
 #include "physics/SimParams.h"
 
 namespace vrsph::test {
+
+/// The twin tests' bound on Divergence::worst(), and the share of it that RoundingGrowth lets a
+/// one-ulp start grow to; tests/test_gpu_backend.cpp's header says why, for each precision.
+inline constexpr double kTwinTol = kUlpScale > 1 ? 1e-3 : 1e-9;
+inline constexpr double kGrowthShare = kUlpScale > 1 ? 0.05 : 1e-3;
 
 /// Field differences in units of dp, c0 and rho0; particles of a not found in b (or of another
 /// type there) are counted as unmatched.
@@ -35,6 +42,17 @@ inline Divergence compareSnapshots(const SnapshotData& a, const SnapshotData& b,
     d.rho = std::max(d.rho, std::fabs(double(a.rho[i] - b.rho[j])) / p.rho0);
   }
   return d;
+}
+
+/// The one-ulp start of the RoundingGrowth tests: every fluid particle's position moved by one ulp
+/// of real (x and z) and its density by one ulp of freal, the precision the fields are rounded to
+/// (in the mixed build a position ulp of double vanishes in the float offsets).
+inline void perturbOneUlp(ParticleSet& s) {
+  for (std::size_t i = s.nBound; i < s.size(); ++i) {
+    s.pos[i].x = std::nextafter(s.pos[i].x, real(1e30));
+    s.pos[i].z = std::nextafter(s.pos[i].z, real(1e30));
+    s.rho[i] = real(std::nextafter(freal(s.rho[i]), freal(1e30)));
+  }
 }
 
 }  // namespace vrsph::test

@@ -67,7 +67,7 @@ class RecordingSubdomain : public Subdomain {
   CouplingSource couplingSource() override { return {}; }
   std::vector<PointSample> sampleFluid(const std::vector<Real3>&) override { return {}; }
   void addBufferParticles(const std::vector<Real3>&, int) override {}
-  std::uint64_t fillBuffer(const CouplingSource&, int, bool) override { return 0; }
+  BufferFill fillBuffer(const CouplingSource&, int, bool) override { return {}; }
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return {}; }
   void couplingWritten() override {}
   SnapshotData snapshot(double, std::int64_t) const override { return {}; }

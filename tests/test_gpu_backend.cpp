@@ -21,6 +21,17 @@
 // Taylor-Green runs 50 steps: near step 70 a threshold decision of the shifting (free-surface
 // test or cap) flips under a one-ulp change and runs split at 1e-10 dp, which is no discrepancy
 // of the backends but would need a looser bound.
+//
+// In the mixed build (fields, pair terms and their sums in float; tests/FieldPrecision.h) the
+// argument is the same: the same functions in the same order, float +, -, *, / and sqrt correctly
+// rounded on both backends, no contraction. But an ulp is now 6e-8, and a position ulp of double
+// no longer moves anything (pair offsets are rounded to float), so RoundingGrowth also moves every
+// density by one ulp of float (test::perturbOneUlp): that start grows to 9e-6 dp at most here
+// (Hydrostatic, 200 steps), 2e-5 in test_gpu_vres's still tank: about 150 ulps of float, the
+// amplification double shows. kTol is 1e-3 in mixed (test::kTwinTol), 50x that growth, and
+// RoundingGrowth fails above kTol / 20. The mixed twins are the coarser check, then: a wrong
+// neighbour or a missing term must move a field by 1e-3 of its scale within the steps run to
+// show; the exact comparison of the two backends is the double build's.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -55,7 +66,7 @@ namespace {
 
 using test::Divergence;
 
-constexpr double kTol = 1e-9;  // on Divergence::worst(); see the file comment
+constexpr double kTol = test::kTwinTol;  // on Divergence::worst(); see the file comment
 
 struct CaseSpec {
   const char* name;
@@ -299,17 +310,14 @@ TEST(RoundingGrowth, OneUlpStartStaysFarBelowTheGpuTolerance) {
   for (const CaseSpec& spec : cases()) {
     Prepared a = prepare(spec);
     Prepared b = prepare(spec);
-    for (std::size_t i = b.g.root().particles.nBound; i < b.g.root().particles.size(); ++i) {
-      Real3& x = b.g.root().particles.pos[i];
-      x.x = std::nextafter(x.x, real(1e30));
-      x.z = std::nextafter(x.z, real(1e30));
-    }
+    test::perturbOneUlp(b.g.root().particles);
     Solver sa = makeCpuSolver(a.c, a.g), sb = makeCpuSolver(b.c, b.g);
     const Outcome oa = advance(sa, spec.steps), ob = advance(sb, spec.steps);
     const Divergence d = compare(oa.snap, ob.snap, a.g.root().params);
     std::printf("%-26s %4d steps, %6zu particles: one-ulp start -> pos %.2e dp, vel %.2e c0, rho %.2e rho0\n",
                 spec.name, spec.steps, oa.snap.size(), d.pos, d.vel, d.rho);
-    EXPECT_LT(d.worst(), kTol / 1000) << spec.name << ": rounding grows faster than the GPU test assumes";
+    EXPECT_LT(d.worst(), kTol * test::kGrowthShare)
+        << spec.name << ": rounding grows faster than the GPU test assumes";
   }
 }
 

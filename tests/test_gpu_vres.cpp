@@ -4,7 +4,8 @@
 // a GPU run restarted from its own state (subdomains, coupler, driver) continues bit for bit. With
 // local time stepping the levels, local steps and repeated global steps are the same too.
 //
-// The tolerance is test_gpu_backend's (kTol = 1e-9 of dp, c0, rho0), for the same reason: both
+// The tolerance is test_gpu_backend's (kTol = 1e-9 of dp, c0, rho0; 1e-3 in the mixed build, as
+// that file's header says), for the same reason: both
 // backends evaluate the same physics/*.h functions, the interface rules included (VresZone.h,
 // PointInterpolation.h), over the same neighbours in the same order, and differ by an ulp at
 // most per operation. What VRes adds is threshold decisions (a particle past a buffer's edge, an
@@ -31,7 +32,7 @@ using namespace vrsph;
 
 namespace {
 
-constexpr double kTol = 1e-9;  // on Divergence::worst(); see the file comment
+constexpr double kTol = test::kTwinTol;  // on Divergence::worst(); see the file comment
 
 struct VresCase {
   const char* name;
@@ -119,6 +120,8 @@ Divergence compareRuns(const Prepared& p, const Solver& a, const std::vector<Sna
     EXPECT_EQ(ea[k].removed, eb[k].removed) << what << ": interface " << k;
     EXPECT_EQ(ea[k].toBuffer, eb[k].toBuffer) << what << ": interface " << k;
     EXPECT_EQ(ea[k].toFluid, eb[k].toFluid) << what << ": interface " << k;
+    EXPECT_EQ(ea[k].sampled, eb[k].sampled) << what << ": interface " << k;
+    EXPECT_EQ(ea[k].lowered, eb[k].lowered) << what << ": interface " << k;
     EXPECT_NEAR(ea[k].massIn, eb[k].massIn, kTol * std::max(1.0, ea[k].massIn)) << what;
     EXPECT_NEAR(ea[k].massOut, eb[k].massOut, kTol * std::max(1.0, ea[k].massOut)) << what;
   }
@@ -152,19 +155,15 @@ std::string caseName(const ::testing::TestParamInfo<VresCase>& i) {
 TEST(RoundingGrowthWithVres, OneUlpStartStaysFarBelowTheGpuTolerance) {
   for (const VresCase& spec : cases()) {
     Prepared a = prepare(spec), b = prepare(spec);
-    for (SubdomainDef& sd : b.g.subdomains)
-      for (std::size_t i = sd.particles.nBound; i < sd.particles.size(); ++i) {
-        Real3& x = sd.particles.pos[i];
-        x.x = std::nextafter(x.x, real(1e30));
-        x.z = std::nextafter(x.z, real(1e30));
-      }
+    for (SubdomainDef& sd : b.g.subdomains) test::perturbOneUlp(sd.particles);
     Solver sa = makeCpuSolver(a.c, a.g), sb = makeCpuSolver(b.c, b.g);
     const auto oa = advance(sa, spec.steps), ob = advance(sb, spec.steps);
     const Divergence d = compareRuns(a, sa, oa, sb, ob, spec.name);
     std::printf("%-22s %4d steps: one-ulp start -> pos %.2e dp, vel %.2e c0, rho %.2e rho0; events%s\n",
                 spec.name, spec.steps, d.pos, d.vel, d.rho, eventsLine(sa).c_str());
     EXPECT_EQ(d.unmatched, 0u) << spec.name;
-    EXPECT_LT(d.worst(), kTol / 1000) << spec.name << ": rounding grows faster than the GPU test assumes";
+    EXPECT_LT(d.worst(), kTol * test::kGrowthShare)
+        << spec.name << ": rounding grows faster than the GPU test assumes";
     if (a.c.lts.active) {  // the LTS cases run two levels, and repeat global steps without headroom
       const DriverState &da = sa.driver->state(), &db = sb.driver->state();
       std::printf("%-22s local steps %lld / %lld, %lld global steps repeated\n", spec.name,
@@ -192,6 +191,47 @@ TEST(VresTwinCases, UniformFlowCreatesRemovesAndConverts) {
   EXPECT_GT(removed, 10u);
   EXPECT_GT(toBuffer, 10u);
   EXPECT_GT(toFluid, 10u);
+  for (const VresCoupler::InterfaceStats& e : statsOf(s)) {
+    EXPECT_GT(e.sampled, 0u);  // every fill samples the buffer it refills
+    EXPECT_LE(e.lowered, e.sampled);
+  }
+}
+
+// CPU only: a coupler state saved before the fill's sample counts (12 values per interface) or
+// before the momenta (6) still loads: counts and masses as saved, the missing ones zero.
+TEST(VresCouplerState, LoadsTheLayoutsOfEarlierCheckpoints) {
+  const VresCase spec = cases().front();
+  Prepared p = prepare(spec);
+  Solver s = makeCpuSolver(p.c, p.g);
+  advance(s, spec.steps / 2);
+  const std::vector<double> now = s.coupler->saveState();
+  const std::vector<VresCoupler::InterfaceStats>& st = statsOf(s);
+  const std::size_t nsd = s.subdomains.size();
+  for (const std::size_t keep : {std::size_t(12), std::size_t(6)}) {
+    // The saved layout: one time per subdomain, then per interface 14 values and its points' masses.
+    const auto* coupler = dynamic_cast<const VresCoupler*>(s.coupler.get());
+    std::vector<double> old(now.begin(), now.begin() + static_cast<std::ptrdiff_t>(nsd));
+    std::size_t at = nsd;
+    for (std::size_t k = 0; k < st.size(); ++k) {
+      const auto from = now.begin() + static_cast<std::ptrdiff_t>(at);
+      old.insert(old.end(), from, from + static_cast<std::ptrdiff_t>(keep));
+      const std::size_t points = coupler->pointCount(k);
+      old.insert(old.end(), from + 14, from + 14 + static_cast<std::ptrdiff_t>(points));
+      at += 14 + points;
+    }
+    ASSERT_EQ(at, now.size());
+    Solver fresh = makeCpuSolver(p.c, p.g);
+    fresh.coupler->loadState(old);
+    const std::vector<VresCoupler::InterfaceStats>& got = statsOf(fresh);
+    ASSERT_EQ(got.size(), st.size());
+    for (std::size_t k = 0; k < st.size(); ++k) {
+      EXPECT_EQ(got[k].created, st[k].created) << keep;
+      EXPECT_EQ(got[k].toFluid, st[k].toFluid) << keep;
+      EXPECT_EQ(got[k].massIn, st[k].massIn) << keep;
+      EXPECT_EQ(got[k].sampled, 0u) << keep;
+      EXPECT_EQ(got[k].momentumIn.x, keep >= 12 ? st[k].momentumIn.x : 0.0) << keep;
+    }
+  }
 }
 
 TEST_P(GpuVsCpuVres, SameParticlesAndInterfaceEventsAfterNSteps) {

@@ -13,18 +13,21 @@
 # device was found.
 # TESTS="test_a test_b" adds those test programs (e.g. the VRes physics tests alone).
 # PHYSICS_TESTS=1 adds the physics tests (tests/test_physics_*, for VRSPH_TEST_BACKEND=gpu):
-# .device-bin then outgrows what a command carries (64 MiB), so it is also packed as
-# .device-bin.tar.xz (22 MB) to carry instead; gpu/run-device-validation.sh unpacks it.
+# .device-bin then outgrows what a command carries (64 MiB); it is always also packed as
+# .device-bin.tar.xz (22 MB with them) to carry instead; the gpu/run-device-*.sh scripts unpack it.
 set -euo pipefail
 root=$(git rev-parse --show-toplevel)
 src=$(realpath "${1:-$root}")
-build="$root/build-devicepack"
+# BUILD=folder reuses an existing CUDA build folder (its own precision and options stay);
+# DEST=.device-bin-mixed packs a second set (e.g. the mixed build) beside the first.
+build=${BUILD:+$(realpath "$BUILD")}
+build=${build:-$root/build-devicepack}
 # A build folder per source tree: CMake refuses a folder configured from another one.
-[ "$src" = "$root" ] || build="$root/build-devicepack-$(basename "$src")"
-dest="$root/.device-bin"
+[ -n "${BUILD:-}" ] || [ "$src" = "$root" ] || build="$root/build-devicepack-$(basename "$src")"
+dest="$root/${DEST:-.device-bin}"
 nvcc_args=()
 command -v nvcc >/dev/null 2>&1 || nvcc_args+=(-DCMAKE_CUDA_COMPILER=/usr/local/cuda/bin/nvcc)
-cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_WITH_VTK=OFF \
+[ -n "${BUILD:-}" ] || cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_WITH_VTK=OFF \
   -DVRSPH_BUILD_BENCH=ON -DCMAKE_CUDA_ARCHITECTURES=90 "${nvcc_args[@]}" >/dev/null
 physics=()
 if [ "${PHYSICS_TESTS:-0}" = 1 ]; then
@@ -45,7 +48,6 @@ cudart=$(ldd "$build/vrsph" | awk '/libcudart/ { print $3 }')
 [ -n "$cudart" ] && cp -L "$cudart" "$dest/lib/"
 if [ "$src" = "$root" ]; then git -C "$root" describe --always --dirty; else echo "$src"; fi >"$dest/SOURCE"
 du -sh "$dest"
-if [ ${#physics[@]} -gt 0 ]; then
-  tar -cJf "$dest.tar.xz" -C "$dest" .
-  ls -la "$dest.tar.xz"
-fi
+# Packed too (xz, about a fifth): two sets of programs unpacked outgrow what a command carries.
+tar -cJf "$dest.tar.xz" -C "$dest" .
+ls -la "$dest.tar.xz"

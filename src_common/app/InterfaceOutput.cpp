@@ -46,7 +46,10 @@ nlohmann::json InterfaceOutput::summary() const {
                     {"mass_in", s.massIn},
                     {"mass_out", s.massOut},
                     {"momentum_in", {s.momentumIn.x, s.momentumIn.y, s.momentumIn.z}},
-                    {"momentum_out", {s.momentumOut.x, s.momentumOut.y, s.momentumOut.z}}});
+                    {"momentum_out", {s.momentumOut.x, s.momentumOut.y, s.momentumOut.z}},
+                    {"buffer_samples", s.sampled},
+                    {"buffer_samples_below_order", s.lowered},
+                    {"buffer_fallback_rate", s.sampled > 0 ? double(s.lowered) / double(s.sampled) : 0.0}});
   return list;
 }
 

@@ -41,7 +41,7 @@ class CpuSubdomain : public Subdomain {
   CouplingSource couplingSource() override;
   std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
-  std::uint64_t fillBuffer(const CouplingSource& partner, int iface, bool midStep) override;
+  BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
   /// Nothing to invalidate: the pressure is computed at every interaction and sortStale_ follows
   /// the positions and the particle set, which the coupling's writes mark themselves.

@@ -85,19 +85,21 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   sortStale_ = true;
 }
 
-std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, bool midStep) {
+Subdomain::BufferFill CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, bool midStep) {
   const int nf = static_cast<int>(pos_.size());
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
   std::vector<char> out(nf, 0);
-  int nOut = 0;
+  int nOut = 0, nSampled = 0, nLowered = 0;
   dispatchKernel(partner.kernel, [&](auto kernelTag) {
     constexpr KernelType K = decltype(kernelTag)::value;
-#pragma omp parallel for reduction(+ : nOut) schedule(dynamic, 256) if (nf >= kOmpMinLight)
+#pragma omp parallel for reduction(+ : nOut, nSampled, nLowered) schedule(dynamic, 256) if (nf >= kOmpMinLight)
     for (int i = 0; i < nf; ++i) {
       if (!isVresRole(zone_[i]) || vresInterfaceOf(zone_[i]) != iface) continue;
       const PointSample s =
           vresBufferSample<K>(zone_[i], shepardMargin, opt_.vresOrder, pos_[i], partner.grid, partner.rho,
                               partner.vel, partner.params, partner.role);
+      ++nSampled;
+      if (s.order < vresBufferOrder(zone_[i], shepardMargin, opt_.vresOrder)) ++nLowered;
       if (midStep)
         vresRefillMidStep(s, vel_[i], rho_[i], vel0_[i], rho0_[i]);
       else if (!vresRefill(s, vel_[i], rho_[i]))
@@ -108,7 +110,8 @@ std::uint64_t CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface,
     compactFluid(out);
     sortStale_ = true;
   }
-  return static_cast<std::uint64_t>(nOut);
+  return {static_cast<std::uint64_t>(nSampled), static_cast<std::uint64_t>(nOut),
+          static_cast<std::uint64_t>(nLowered)};
 }
 
 std::vector<Subdomain::InterfaceEvents> CpuSubdomain::takeInterfaceEvents() {

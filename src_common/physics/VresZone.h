@@ -175,14 +175,26 @@ VRSPH_HD bool vresShepardMargin(const VresBox& b, real support) {
 /// its particles along and enter no integrated rate (a buffer particle takes only shifting from the
 /// interaction, the walls take no margin donors), and Shepard costs a quarter of the corrected form
 /// per neighbour for half of the buffers' particles.
+VRSPH_HD int vresBufferOrder(int role, bool shepardMargin, int order) {
+  const bool margin = isVresMarginRole(role);
+  if (order == 0 || (shepardMargin && margin)) return 0;
+  return order == 2 && !margin ? 2 : 1;
+}
+
+/// The sample of a buffer or margin particle (the order vresBufferOrder gives).
+
 template <KernelType K>
 VRSPH_HD PointSample vresBufferSample(int role, bool shepardMargin, int order, Real3 x, const GridView& g,
                                       const freal* rho, const Freal3* vel, const SimParams& partner,
                                       const std::uint8_t* donorRole) {
-  const bool margin = isVresMarginRole(role);
-  if (order == 0 || (shepardMargin && margin)) return sampleShepard<K>(g, rho, vel, partner, x, donorRole);
-  if (order == 2 && !margin) return samplePointQuadratic<K>(g, rho, vel, partner, x, donorRole);
-  return samplePoint<K>(g, rho, vel, partner, x, donorRole);
+  switch (vresBufferOrder(role, shepardMargin, order)) {
+    case 0:
+      return sampleShepard<K>(g, rho, vel, partner, x, donorRole);
+    case 2:
+      return samplePointQuadratic<K>(g, rho, vel, partner, x, donorRole);
+    default:
+      return samplePoint<K>(g, rho, vel, partner, x, donorRole);
+  }
 }
 
 /// The shifting displacement d of a particle of role `role` at x (the step's start): a buffer
