@@ -2,7 +2,7 @@
 # Nsight Compute on the interaction kernels of the 3D periodic box at 1e6 particles (the first
 # launches: the priming IP and the IC of the first step). Prints the Speed-of-Light, compute,
 # memory and occupancy sections, then the achieved FP64 FLOP/s (dadd + dmul + 2 dfma thread
-# instructions / kernel time) and DRAM throughput. Never fails the calling script: when ncu is
+# instructions / kernel time), the FP32 FLOP/s the same way, and DRAM throughput. Never fails the calling script: when ncu is
 # missing or lacks permission to the GPU counters it says why and exits 0.
 #
 # usage: bench/run-ncu.sh [BUILD_DIR]   (default build-gpubench; needs bench/vrsph-bench-gpu)
@@ -34,6 +34,9 @@ echo "== achieved FP64 FLOP/s and memory throughput"
 M=gpu__time_duration.sum,sm__sass_thread_inst_executed_op_dadd_pred_on.sum,sm__sass_thread_inst_executed_op_dmul_pred_on.sum
 M=$M,sm__sass_thread_inst_executed_op_dfma_pred_on.sum,dram__bytes.sum,dram__throughput.avg.pct_of_peak_sustained_elapsed
 M=$M,sm__pipe_fp64_cycles_active.avg.pct_of_peak_sustained_active,lts__t_bytes.sum,l1tex__t_bytes.sum
+# FP32 too: the mixed build's pair terms (docs/results/precision.md).
+M=$M,sm__sass_thread_inst_executed_op_fadd_pred_on.sum,sm__sass_thread_inst_executed_op_fmul_pred_on.sum
+M=$M,sm__sass_thread_inst_executed_op_ffma_pred_on.sum
 "$NCU" --kernel-name "$KERNELS" --launch-count 2 --metrics "$M" --csv --page raw "$BIN" "${ARGS[@]}" \
   > "$OUT/metrics.csv" 2> "$OUT/metrics.err"
 rc=$?
@@ -50,12 +53,16 @@ for r in rows[head + 2:]:
     t *= {"nsecond": 1e-9, "usecond": 1e-6, "msecond": 1e-3, "second": 1}.get(u["gpu__time_duration.sum"], 1e-9)
     fl = num(d["sm__sass_thread_inst_executed_op_dadd_pred_on.sum"]) + num(d["sm__sass_thread_inst_executed_op_dmul_pred_on.sum"]) \
         + 2 * num(d["sm__sass_thread_inst_executed_op_dfma_pred_on.sum"])
+    f32 = num(d.get("sm__sass_thread_inst_executed_op_fadd_pred_on.sum", "0")) \
+        + num(d.get("sm__sass_thread_inst_executed_op_fmul_pred_on.sum", "0")) \
+        + 2 * num(d.get("sm__sass_thread_inst_executed_op_ffma_pred_on.sum", "0"))
     scale = {"byte": 1, "Kbyte": 1e3, "Mbyte": 1e6, "Gbyte": 1e9}
     dram = num(d["dram__bytes.sum"]) * scale.get(u["dram__bytes.sum"], 1)
     l2 = num(d["lts__t_bytes.sum"]) * scale.get(u["lts__t_bytes.sum"], 1)
     l1 = num(d["l1tex__t_bytes.sum"]) * scale.get(u["l1tex__t_bytes.sum"], 1)
     print(f"{d['Kernel Name'][:60]}: {t*1e3:.3f} ms, FP64 {fl:.3e} FLOP -> {fl/t/1e12:.2f} TFLOP/s, "
-          f"FP64 pipe {d['sm__pipe_fp64_cycles_active.avg.pct_of_peak_sustained_active']}% active; "
+          f"FP64 pipe {d['sm__pipe_fp64_cycles_active.avg.pct_of_peak_sustained_active']}% active, "
+          f"FP32 {f32:.3e} FLOP -> {f32/t/1e12:.2f} TFLOP/s; "
           f"DRAM {dram/t/1e9:.0f} GB/s ({d['dram__throughput.avg.pct_of_peak_sustained_elapsed']}% of peak), "
           f"L2 {l2/t/1e9:.0f} GB/s, L1 {l1/t/1e9:.0f} GB/s")
 PY

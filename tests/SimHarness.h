@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdlib>
 #include <functional>
+#include <random>
 #include <string>
 
 #include "app/SolverSetup.h"
@@ -47,14 +48,33 @@ struct Sim {
   }
 };
 
-/// Reads the case, lets adjust() change it (resolution, options), generates and builds.
-inline Sim makeSim(const std::string& xml, const std::function<void(CaseDef&)>& adjust = {}) {
+/// Reads the case, lets adjust() change it (resolution, options), generates, lets generated()
+/// change the particles, and builds.
+inline Sim makeSim(const std::string& xml, const std::function<void(CaseDef&)>& adjust = {},
+                   const std::function<void(GeneratedCase&)>& generated = {}) {
   Sim s;
   s.c = readCaseXml(sourcePath(xml));
   if (adjust) adjust(s.c);
   s.g = generateCase(s.c);
+  if (generated) generated(s.g);
   s.solver = testOnGpu() ? makeGpuSolver(s.c, s.g) : makeCpuSolver(s.c, s.g);
   return s;
+}
+
+/// Moves every fluid particle of every subdomain by a uniform random offset of up to `fraction`
+/// of its dp along each axis of the case's plane or space (seeded: the same start every run).
+/// A perfect lattice is symmetric, and a symmetric start can keep errors cancelling that any
+/// rounding (float's, in the mixed build) would let grow; jittered, a run is the generic one.
+inline void jitterFluid(GeneratedCase& g, double fraction, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (SubdomainDef& sd : g.subdomains)
+    for (std::size_t i = sd.particles.nBound; i < sd.particles.size(); ++i) {
+      Real3& x = sd.particles.pos[i];
+      x.x += real(fraction * sd.params.dp * u(rng));
+      if (sd.params.dim == 3) x.y += real(fraction * sd.params.dp * u(rng));
+      x.z += real(fraction * sd.params.dp * u(rng));
+    }
 }
 
 }  // namespace vrsph::test
