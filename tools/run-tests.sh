@@ -18,16 +18,17 @@ OMP_NUM_THREADS=1 ctest --test-dir build --output-on-failure -j"$jobs" --timeout
 
 # The mixed-precision build (-DVRSPH_PRECISION=mixed, docs/results/precision.md) on the CPU: the
 # tests of what the precision changes (the physics functions and their tolerances in ulps of
-# float, the integrator, I/O and checkpoints, the drivers, the twin tests' rounding-growth
-# measurements) and four short physics runs (restart bit identity, LTS identity, dam break,
-# Taylor-Green's decay rate). At -O1, which rounds as -O3 does (no fast-math, no FMA on x86-64's
-# baseline) and builds in half the time: the whole of the mixed build's physics suite passes too
-# (precision.md), but CI's 25 minutes hold one full suite. VRSPH_TEST_MIXED=0 leaves it out.
+# float, the integrator, I/O and checkpoints, the drivers and the VRes zone rules) and short
+# physics runs (restart bit identity, with VRes and LTS too, LTS identity, Taylor-Green's decay
+# rate: the case where float shows, docs/results/precision.md). At -O1,
+# which rounds as -O3 does (no fast-math, no FMA on x86-64's baseline) and builds in half the time.
+# The whole of the mixed build's physics suite passes too (precision.md), and the twin tests'
+# rounding-growth measurements run with the mixed GPU programs (gpu/run-device-precision.sh), but
+# CI's 25 minutes hold one full suite. VRSPH_TEST_MIXED=0 leaves this out.
 if [ "${VRSPH_TEST_MIXED:-1}" = 1 ]; then
   mixed_targets=(test_eos test_kernels test_pair_terms test_integrator test_point_interpolation test_neighbour_search
-                 test_io test_driver test_schedule test_vres_zone test_vres_generation test_particle_generator
-                 test_probes test_boundary_geometry test_gpu_backend test_gpu_vres test_physics_restart
-                 test_physics_lts_identity test_physics_dambreak test_physics_taylor_green)
+                 test_io test_driver test_schedule test_vres_zone test_vres_generation test_physics_restart
+                 test_physics_lts_identity test_physics_taylor_green)
   gen_args=()
   if [ ! -f build-mixed/CMakeCache.txt ] && command -v ninja >/dev/null 2>&1; then gen_args+=(-G Ninja); fi
   cmake -S . -B build-mixed "${gen_args[@]}" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 -DVRSPH_PRECISION=mixed \
@@ -37,6 +38,7 @@ if [ "${VRSPH_TEST_MIXED:-1}" = 1 ]; then
   ctest --test-dir build-mixed --output-on-failure -j"$jobs" --timeout 1800 -LE "physics|long" \
     -E "NOT_BUILT|post_plot_scripts" || rc=1
   OMP_NUM_THREADS=1 ctest --test-dir build-mixed --output-on-failure -j"$jobs" --timeout 1800 -L physics \
-    -E NOT_BUILT -R "LtsIdentity|Restart|DamBreak.Surge|TaylorGreen.DecayRate" || rc=1
+    -E NOT_BUILT -R "LtsIdentity|Restart.BitIdentical|Restart.VariableResolutionWithLocal|Restart.Sigint|TaylorGreen.DecayRate" \
+    || rc=1
 fi
 exit $rc
