@@ -2,8 +2,8 @@
 # Both precisions on one card (docs/results/precision.md), from the repository root on the GPU
 # machine with .gpu-deps carried. The programs come either packed here (no device time spent on a
 # build):
-#   TESTS="" bash tools/pack-device-binaries.sh                      (double, into .device-bin)
-#   BUILD=<a mixed CUDA build folder, VTK off> DEST=.device-bin-mixed bash tools/pack-device-binaries.sh
+#   bash tools/pack-device-binaries.sh                      (double, into .device-bin)
+#   PRECISION=mixed bash tools/pack-device-binaries.sh      (mixed, into .device-bin-mixed)
 # then carry .gpu-deps, .device-bin.tar.xz and .device-bin-mixed.tar.xz and set PACKED=1;
 # or are built there (the default: double and mixed side by side, about 3 minutes on 16 cores).
 # STAGE=tests: the GPU-vs-CPU twin tests of each precision (the mixed build's twins carry the

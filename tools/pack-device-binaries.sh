@@ -18,17 +18,20 @@
 set -euo pipefail
 root=$(git rev-parse --show-toplevel)
 src=$(realpath "${1:-$root}")
-# BUILD=folder reuses an existing CUDA build folder (its own precision and options stay);
-# DEST=.device-bin-mixed packs a second set (e.g. the mixed build) beside the first.
+# PRECISION=mixed builds and packs the mixed-precision set (build-devicepack-mixed, into
+# .device-bin-mixed unless DEST says otherwise). BUILD=folder reuses an existing CUDA build folder
+# (VTK off; its own precision and options stay); DEST=name packs into another folder.
+precision=${PRECISION:-double}
 build=${BUILD:+$(realpath "$BUILD")}
-build=${build:-$root/build-devicepack}
+if [ "$precision" = double ]; then build=${build:-$root/build-devicepack}; else build=${build:-$root/build-devicepack-$precision}; fi
+[ "$precision" = double ] || DEST=${DEST:-.device-bin-$precision}
 # A build folder per source tree: CMake refuses a folder configured from another one.
 [ -n "${BUILD:-}" ] || [ "$src" = "$root" ] || build="$root/build-devicepack-$(basename "$src")"
 dest="$root/${DEST:-.device-bin}"
 nvcc_args=()
 command -v nvcc >/dev/null 2>&1 || nvcc_args+=(-DCMAKE_CUDA_COMPILER=/usr/local/cuda/bin/nvcc)
 [ -n "${BUILD:-}" ] || cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DVRSPH_WITH_CUDA=ON -DVRSPH_WITH_VTK=OFF \
-  -DVRSPH_BUILD_BENCH=ON -DCMAKE_CUDA_ARCHITECTURES=90 "${nvcc_args[@]}" >/dev/null
+  -DVRSPH_BUILD_BENCH=ON -DCMAKE_CUDA_ARCHITECTURES=90 -DVRSPH_PRECISION="$precision" "${nvcc_args[@]}" >/dev/null
 physics=()
 if [ "${PHYSICS_TESTS:-0}" = 1 ]; then
   mapfile -t physics < <(cd "$src/tests" && ls test_physics_*.cpp | sed 's/\.cpp$//')
