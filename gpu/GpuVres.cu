@@ -65,7 +65,10 @@ __global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargi
   if (!isVresRole(role) || vresInterfaceOf(role) != iface) return;
   const PointSample p =
       vresBufferSample<K>(role, shepardMargin, order, pos[i], s.grid, s.rho, s.vel, s.params, s.role);
-  atomicAdd(&counts[kSampledAt], 1);
+  // One atomic per warp for the count: every buffer particle of the interface passes here.
+  const unsigned active = __activemask();
+  if (static_cast<int>(threadIdx.x & 31u) == __ffs(static_cast<int>(active)) - 1)
+    atomicAdd(&counts[kSampledAt], __popc(active));
   if (p.order < vresBufferOrder(role, shepardMargin, order)) atomicAdd(&counts[kLoweredAt], 1);
   if (velStart != nullptr) {
     vresRefillMidStep(p, vel[i], rho[i], velStart[i], rhoStart[i]);
