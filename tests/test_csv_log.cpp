@@ -1,7 +1,9 @@
 // CsvLog: header on a fresh file, buffered appends, and resume after a restart keeping only the
 // rows up to the checkpoint time.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -167,6 +169,75 @@ TEST_F(CsvLogTest, UnwritablePathThrowsNamingIt) {
     EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
   }
   EXPECT_THROW(log.resume(0.0), std::runtime_error);
+}
+
+// A disk that fills, as a file size limit: with SIGXFSZ ignored, a write past RLIMIT_FSIZE fails
+// with EFBIG as one past a full disk fails with ENOSPC, without privileges or a mount.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    oldHandler_ = std::signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &old_);
+    rlimit lim = old_;
+    lim.rlim_cur = bytes;
+    ok_ = setrlimit(RLIMIT_FSIZE, &lim) == 0;
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &old_);
+    std::signal(SIGXFSZ, oldHandler_);
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  rlimit old_{};
+  void (*oldHandler_)(int) = nullptr;
+  bool ok_ = false;
+};
+
+std::string rows(int from, int to) {
+  std::string r;
+  for (int i = from; i < to; ++i) r += std::to_string(i) + ",1.5\n";
+  return r;
+}
+
+// A write that fails half way leaves the rows before it, whole, and the destructor adds no second
+// message (the run reports the first error once).
+TEST_F(CsvLogTest, FailedWriteKeepsWholeRowsAndReportsOnce) {
+  if (!FileSizeLimit(1 << 20).ok()) GTEST_SKIP() << "setrlimit(RLIMIT_FSIZE) refused";
+  const std::string p = file("forces.csv");
+  testing::internal::CaptureStderr();
+  {
+    CsvLog log(p, "time,fx");
+    const FileSizeLimit limit(4096);
+    log.append(rows(0, 100));
+    log.flush();
+    ASSERT_EQ(slurp(p), "time,fx\n" + rows(0, 100));
+    log.append(rows(100, 1000));  // about 7 kB more: the write stops at 4096 bytes
+    try {
+      log.flush();
+      ADD_FAILURE() << "expected the write to fail";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(p + ": write failed: File too large"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(slurp(p), "time,fx\n" + rows(0, 100));
+    log.append(rows(1000, 1001));
+    EXPECT_THROW(log.flush(), std::runtime_error);  // nothing after a failed write
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(slurp(p), "time,fx\n" + rows(0, 100));
+  // While another error unwinds, a destructor's failing flush stays silent too.
+  const std::string q = file("probes.csv");
+  testing::internal::CaptureStderr();
+  try {
+    const FileSizeLimit limit(4096);
+    CsvLog log(q, "time,p");
+    log.append(rows(0, 1000));
+    throw std::runtime_error("the frame writer failed first");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(slurp(q), "");
 }
 
 }  // namespace

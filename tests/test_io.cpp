@@ -15,6 +15,7 @@
 #include "app/Checkpoint.h"
 #include "io/AtomicFile.h"
 #include "io/BinaryStream.h"
+#include "io/Checksum.h"
 #include "io/PvdCollection.h"
 #include "io/SnapshotIO.h"
 #include "io/VtkParticleWriter.h"
@@ -126,6 +127,7 @@ TEST_F(IoTest, SnapshotArraysEmbedInAnotherFile) {
     w.string("before");
     writeSnapshotArrays(w, s);
     w.pod(std::int32_t{-17});
+    w.endSection();
     w.close();
   }
   BinaryReader r(path);
@@ -134,6 +136,7 @@ TEST_F(IoTest, SnapshotArraysEmbedInAnotherFile) {
   SnapshotData back;
   readSnapshotArrays(r, back);
   EXPECT_EQ(r.pod<std::int32_t>("trailer"), -17);
+  r.endSection("trailer");
   r.expectEnd();
   EXPECT_TRUE(sameBytes(back.pos, s.pos));
   EXPECT_TRUE(sameBytes(back.id, s.id));
@@ -179,11 +182,251 @@ TEST_F(IoTest, CheckpointOfAnotherPrecisionIsRefused) {
                                                         kPrecisionName, "-DVRSPH_PRECISION=" + c.precision});
 }
 
+// CRC-32's check value, continuation over pieces, and the built-in table (a build without zlib)
+// agreeing with what this build uses, so that files move between the two.
+TEST(Checksum, Crc32IsTheStandardOneInPiecesAndWithoutZlib) {
+  EXPECT_EQ(crc32(0, "123456789", 9), 0xCBF43926u);
+  EXPECT_EQ(crc32Table(0, "123456789", 9), 0xCBF43926u);
+  EXPECT_EQ(crc32(0x1234u, nullptr, 0), 0x1234u);  // an empty vector's data() continues the sum
+  EXPECT_EQ(crc32Table(0x1234u, nullptr, 0), 0x1234u);
+  std::mt19937 rng(5);
+  std::string bytes(100003, '\0');
+  for (char& c : bytes) c = static_cast<char>(rng());
+  const std::uint32_t whole = crc32(0, bytes.data(), bytes.size());
+  EXPECT_EQ(crc32Table(0, bytes.data(), bytes.size()), whole);
+  for (const std::size_t cut :
+       {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{4096}, bytes.size()}) {
+    EXPECT_EQ(crc32(crc32(0, bytes.data(), cut), bytes.data() + cut, bytes.size() - cut), whole) << cut;
+    EXPECT_EQ(crc32Table(crc32Table(0, bytes.data(), cut), bytes.data() + cut, bytes.size() - cut), whole)
+        << cut;
+  }
+}
+
+// Checksums (docs/design.md, "Output files and faults"). The byte offset of the first occurrence
+// of a value's bytes in a file, to corrupt that value.
+template <class T>
+std::size_t offsetOf(const std::string& path, const T& value) {
+  const std::string text = slurp(path);
+  const std::size_t at = text.find(std::string(reinterpret_cast<const char*>(&value), sizeof(T)));
+  EXPECT_NE(at, std::string::npos);
+  return at;
+}
+
+void overwrite(const std::string& path, std::size_t at, const std::string& bytes) {
+  std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+  f.seekp(static_cast<std::streamoff>(at));
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  ASSERT_TRUE(f.good());
+}
+
+// Writes path's bytes back after the test corrupted them.
+class Restore {
+ public:
+  explicit Restore(std::string path) : path_(std::move(path)), bytes_(slurp(path_)) {}
+  ~Restore() { std::ofstream(path_, std::ios::binary | std::ios::trunc) << bytes_; }
+
+ private:
+  std::string path_, bytes_;
+};
+
+void expectSameSnapshot(const SnapshotData& a, const SnapshotData& b) {
+  EXPECT_EQ(a.subdomain, b.subdomain);
+  EXPECT_EQ(std::memcmp(&a.time, &b.time, sizeof(double)), 0);
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_TRUE(sameBytes(a.pos, b.pos));
+  EXPECT_TRUE(sameBytes(a.vel, b.vel));
+  EXPECT_TRUE(sameBytes(a.rho, b.rho));
+  EXPECT_TRUE(sameBytes(a.press, b.press));
+  EXPECT_TRUE(sameBytes(a.mk, b.mk));
+  EXPECT_TRUE(sameBytes(a.id, b.id));
+  EXPECT_TRUE(sameBytes(a.type, b.type));
+}
+
+const char* kCorrupt = "checksum mismatch (file corrupt)";
+
+TEST_F(IoTest, CorruptSnapshotIsRefusedNamingTheArrayOrSection) {
+  const SnapshotData s = randomSnapshot(1000, 11);
+  const std::string path = file("parts_sd3_00007.vrs");
+  writeSnapshot(path, s);
+  {
+    Restore keep(path);
+    overwrite(path, offsetOf(path, s.pos[500]) + 3, "XXXXXXX");  // 7 bytes inside the positions
+    expectThrowContaining([&] { readSnapshot(path); }, {path, "subdomain 3 pos", kCorrupt});
+  }
+  {
+    Restore keep(path);
+    overwrite(path, offsetOf(path, s.time), "\x01");  // the time, a scalar of the header section
+    expectThrowContaining([&] { readSnapshot(path); }, {path, "snapshot header", kCorrupt});
+  }
+  {
+    // A corrupt particle count is refused as corrupt, not as arrays of the wrong length.
+    Restore keep(path);
+    overwrite(path, offsetOf(path, std::uint64_t{1000}), "\x02");
+    expectThrowContaining([&] { readSnapshot(path); }, {path, "snapshot header", kCorrupt});
+  }
+  {
+    Restore keep(path);
+    overwrite(path, offsetOf(path, s.id[999]), "\xff");  // the last array but one
+    expectThrowContaining([&] { readSnapshot(path); }, {path, "subdomain 3 id", kCorrupt});
+  }
+  expectSameSnapshot(readSnapshot(path), s);  // untouched again: loads bit for bit
+}
+
+CheckpointData sampleCheckpoint() {
+  CheckpointData c;
+  c.caseHash = 0x0123456789abcdefull;
+  c.driver.time = 0.3141592653589793;
+  c.driver.globalSteps = 4321;
+  c.driver.localSteps = {4321, 8642};
+  c.driver.dtMinSeen = 1e-5;
+  c.driver.dtMaxSeen = 2e-5;
+  c.driver.dtSum = 0.31;
+  c.driver.primed = true;
+  c.driver.levelMin = {0, 0};
+  c.driver.levelMax = {1, 0};
+  c.driver.levelSum = {4000, 0};
+  c.driver.repeats = 3;
+  c.nextFrame = 17;
+  c.excludedTotal = 5;
+  for (int k = 0; k < 2; ++k) {
+    ExcludedParticle e;
+    e.id = 900 + k;
+    e.reason = k ? "rhopmax" : "position";
+    e.pos = make3(1, 2, 3 + k);
+    c.excludedFirst.push_back(e);
+  }
+  for (int k = 0; k < 2; ++k) {
+    SubdomainState st;
+    st.particles = randomSnapshot(300 + 100 * k, 20 + k);
+    st.particles.subdomain = k;
+    st.velM1 = st.particles.vel;
+    st.rhoM1 = st.particles.rho;
+    st.stepCount = 55555 + k;
+    st.criteria.aceMax = 12.5;
+    st.zone.assign(st.particles.size(), 2);
+    st.nextId = 123456789;
+    st.time = c.driver.time;
+    st.created = 7;
+    c.subdomains.push_back(std::move(st));
+  }
+  c.coupler = {0.25, 1.5, -3};
+  return c;
+}
+
+void expectSameCheckpoint(const CheckpointData& a, const CheckpointData& b) {
+  EXPECT_EQ(a.caseHash, b.caseHash);
+  EXPECT_EQ(a.precision, b.precision);
+  EXPECT_EQ(std::memcmp(&a.driver.time, &b.driver.time, sizeof(double)), 0);
+  EXPECT_EQ(a.driver.globalSteps, b.driver.globalSteps);
+  EXPECT_EQ(a.driver.localSteps, b.driver.localSteps);
+  EXPECT_EQ(a.driver.levelMax, b.driver.levelMax);
+  EXPECT_EQ(a.driver.levelSum, b.driver.levelSum);
+  EXPECT_EQ(a.driver.repeats, b.driver.repeats);
+  EXPECT_EQ(a.nextFrame, b.nextFrame);
+  EXPECT_EQ(a.excludedTotal, b.excludedTotal);
+  ASSERT_EQ(a.excludedFirst.size(), b.excludedFirst.size());
+  for (std::size_t i = 0; i < a.excludedFirst.size(); ++i) {
+    EXPECT_EQ(a.excludedFirst[i].id, b.excludedFirst[i].id);
+    EXPECT_EQ(a.excludedFirst[i].reason, b.excludedFirst[i].reason);
+  }
+  ASSERT_EQ(a.subdomains.size(), b.subdomains.size());
+  for (std::size_t k = 0; k < a.subdomains.size(); ++k) {
+    expectSameSnapshot(a.subdomains[k].particles, b.subdomains[k].particles);
+    EXPECT_TRUE(sameBytes(a.subdomains[k].velM1, b.subdomains[k].velM1));
+    EXPECT_TRUE(sameBytes(a.subdomains[k].rhoM1, b.subdomains[k].rhoM1));
+    EXPECT_EQ(a.subdomains[k].stepCount, b.subdomains[k].stepCount);
+    EXPECT_TRUE(sameBytes(a.subdomains[k].zone, b.subdomains[k].zone));
+    EXPECT_EQ(a.subdomains[k].nextId, b.subdomains[k].nextId);
+  }
+  EXPECT_TRUE(sameBytes(a.coupler, b.coupler));
+}
+
+// A checkpoint with 7 bytes overwritten inside a position array used to restart silently.
+TEST_F(IoTest, CorruptCheckpointIsRefusedNamingTheSection) {
+  const CheckpointData c = sampleCheckpoint();
+  const std::string path = file("checkpoint.vrc");
+  writeCheckpoint(path, c);
+  {
+    Restore keep(path);
+    overwrite(path, offsetOf(path, c.subdomains[1].particles.pos[200]) + 1, "7 bytes");
+    expectThrowContaining([&] { readCheckpoint(path); }, {path, "subdomain 1 pos", kCorrupt});
+  }
+  {
+    Restore keep(path);
+    overwrite(path, offsetOf(path, c.driver.time) + 7, "\x40");
+    expectThrowContaining([&] { readCheckpoint(path); }, {path, "driver state", kCorrupt});
+  }
+  {
+    Restore keep(path);
+    overwrite(path, offsetOf(path, c.caseHash), std::string(1, '\0'));
+    expectThrowContaining([&] { readCheckpoint(path); }, {path, "header", kCorrupt});
+  }
+  {
+    // Checked before it is believed: a corrupt precision is not "written by another build".
+    Restore keep(path);
+    overwrite(path, slurp(path).find(kPrecisionName), "x");
+    expectThrowContaining([&] { readCheckpoint(path); }, {path, "precision", kCorrupt});
+  }
+  {
+    Restore keep(path);
+    overwrite(path, offsetOf(path, c.subdomains[0].stepCount), "\x09");
+    expectThrowContaining([&] { readCheckpoint(path); }, {path, "subdomain 0 state", kCorrupt});
+  }
+  expectSameCheckpoint(readCheckpoint(path), c);
+}
+
+// Every byte of a checkpoint is covered: one flipped bit anywhere is refused with an error (a
+// checksum, a magic or version, or a length that runs past the end), never loaded or crashed on.
+TEST_F(IoTest, EveryFlippedBitOfACheckpointIsRefused) {
+  CheckpointData c = sampleCheckpoint();
+  for (SubdomainState& st : c.subdomains) {
+    st.particles = randomSnapshot(6, 30);
+    st.velM1 = st.particles.vel;
+    st.rhoM1 = st.particles.rho;
+    st.zone.assign(6, 1);
+  }
+  const std::string path = file("checkpoint.vrc");
+  writeCheckpoint(path, c);
+  const std::string good = slurp(path);
+  std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);  // in place: no truncation
+  const auto put = [&f](std::size_t at, char byte) {
+    f.seekp(static_cast<std::streamoff>(at));
+    f.put(byte);
+    f.flush();
+  };
+  for (std::size_t at = 0; at < good.size(); ++at) {
+    put(at, static_cast<char>(good[at] ^ (1 << (at % 8))));
+    EXPECT_THROW(readCheckpoint(path), std::runtime_error) << "bit " << at % 8 << " of byte " << at;
+    put(at, good[at]);
+  }
+  EXPECT_EQ(slurp(path), good);
+}
+
+// The previous formats, which had no checksums, still load (checkpoints written before this
+// version restart; snapshots of earlier runs convert).
+TEST_F(IoTest, FilesFromBeforeChecksumsStillLoad) {
+  const CheckpointData c = sampleCheckpoint();
+  writeCheckpoint(file("v7.vrc"), c, 7);
+  writeCheckpoint(file("v8.vrc"), c);
+  expectSameCheckpoint(readCheckpoint(file("v7.vrc")), c);
+  // Version 8 is version 7's layout plus one 4-byte checksum per section, vector and string.
+  EXPECT_EQ(fs::file_size(file("v8.vrc")) - fs::file_size(file("v7.vrc")),
+            4u * (3 /* sections: header, driver, excluded */ + 1 /* precision */ + 2 /* excluded reasons */ +
+                  4 /* driver vectors */ + 2 * (2 + 7 + 3) /* per subdomain: sections, arrays, vectors */ +
+                  1 /* coupler */));
+  const SnapshotData s = randomSnapshot(100, 12);
+  writeSnapshot(file("v2.vrs"), s, 2);
+  expectSameSnapshot(readSnapshot(file("v2.vrs")), s);
+  writeSnapshot(file("v3.vrs"), s);
+  EXPECT_EQ(fs::file_size(file("v3.vrs")) - fs::file_size(file("v2.vrs")), 4u * (1 + 7));
+}
+
 TEST_F(IoTest, WrongMagicNamesFileAndBothMagics) {
   const std::string path = file("other.bin");
   {
     BinaryWriter w(path);
     w.header("NOTASNAP", 1);
+    w.endSection();
     w.close();
   }
   expectThrowContaining([&] { readSnapshot(path); }, {path, "VRSPHSNP", "NOTASNAP"});
@@ -194,9 +437,10 @@ TEST_F(IoTest, WrongVersionNamesBothVersions) {
   {
     BinaryWriter w(path);
     w.header("VRSPHSNP", 99);
+    w.endSection();
     w.close();
   }
-  expectThrowContaining([&] { readSnapshot(path); }, {path, "version 99", "expected version 2"});
+  expectThrowContaining([&] { readSnapshot(path); }, {path, "version 99", "expected version 2 to 3"});
 }
 
 TEST_F(IoTest, MissingFileNamesPath) {

@@ -1,6 +1,7 @@
 // A run stopped at T1 and restarted from its checkpoint to T2 ends bit for bit where a run
 // straight to T2 ends (same particles in the same order, same time and step count); so does a run
-// stopped by its wall limit; Ctrl-C (SIGINT) stops a run with a checkpoint and run.json.
+// stopped by its wall limit, and one killed (SIGKILL) again and again and restarted each time;
+// Ctrl-C (SIGINT) stops a run with a checkpoint and run.json.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -12,9 +13,11 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 #include <thread>
 
+#include "ChildProcess.h"
 #include "SimHarness.h"
 #include "app/Checkpoint.h"
 #include "app/RunCommand.h"
@@ -224,5 +227,74 @@ TEST(Restart, SigintStopsAfterTheStepWithACheckpoint) {
   struct sigaction after {};
   sigaction(SIGINT, nullptr, &after);
   EXPECT_EQ(after.sa_handler, SIG_DFL);
+  std::filesystem::remove_all(tmp);
+}
+
+std::string fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// SIGKILL at seeded moments (the checkpoint, a frame or a CSV may be half written), then --restart
+// from the latest checkpoint each time (a fresh start if none was written yet), until the run is
+// done: it ends bit for bit where the uninterrupted run ends, with the same frames, collection and
+// series. Variable resolution with local time stepping, so that the coupler's state and the levels
+// come back too.
+TEST(Restart, SigkillAtRandomMomentsThenRestartIsBitIdentical) {
+  const std::string vrsph = test::vrsphBinary();
+  if (vrsph.empty()) GTEST_SKIP() << "the vrsph program is not at " << VRSPH_BINARY;
+  const auto tmp = scratch("sigkill");
+  std::filesystem::create_directories(tmp);
+  const std::string straight = (tmp / "straight").string(), killed = (tmp / "killed").string();
+  const std::string err = (tmp / "stderr.txt").string();
+  const auto args = [](const std::string& out, bool restart) {
+    std::vector<std::string> a{"run",       test::sourcePath("examples/vres2d/vres_periodic2d.xml"),
+                               "-o",        out,
+                               "--timemax", "0.2",
+                               "--lts",     "on",
+                               "-q",        "--checkpoint-every",
+                               "0.1"};
+    if (restart) a.insert(a.end(), {"--restart", out});
+    if (test::testOnGpu()) a.push_back("--gpu");
+    return a;
+  };
+  {
+    test::ChildProcess run(vrsph, args(straight, false), err);
+    ASSERT_EQ(run.wait(120), 0) << fileBytes(err);
+  }
+  std::mt19937 rng(20261221);
+  std::uniform_real_distribution<double> delay(0.15, 0.8);  // wall seconds; the run takes about 4
+  int kills = 0, exitCode = -1;
+  for (int attempt = 0; attempt < 12 && exitCode != 0; ++attempt) {
+    const bool restart = std::filesystem::exists(killed + "/checkpoint.vrc");
+    test::ChildProcess run(vrsph, args(killed, restart), err);
+    if (attempt < 5) {
+      const double wait = delay(rng);
+      exitCode = run.wait(wait);
+      if (exitCode == -1) {
+        ++kills;  // wait() killed it with SIGKILL
+        continue;
+      }
+    } else {
+      exitCode = run.wait(120);
+    }
+    ASSERT_EQ(exitCode, 0) << fileBytes(err);
+  }
+  ASSERT_EQ(exitCode, 0);
+  EXPECT_GE(kills, 3) << "the run ended before most kills: make it longer";
+  const CheckpointData a = readCheckpoint(straight + "/checkpoint.vrc");
+  const CheckpointData b = readCheckpoint(killed + "/checkpoint.vrc");
+  expectSameState(a, b);
+  EXPECT_EQ(a.driver.levelSum, b.driver.levelSum);
+  EXPECT_EQ(a.nextFrame, b.nextFrame);
+  for (const char* f : {"diagnostics.csv", "interfaces.csv", "parts.pvd"})
+    EXPECT_EQ(fileBytes(straight + "/" + f), fileBytes(killed + "/" + f)) << f;
+  int frames = 0;
+  for (const auto& e : std::filesystem::directory_iterator(straight + "/particles")) {
+    EXPECT_EQ(fileBytes(e.path()), fileBytes(killed + "/particles/" + e.path().filename().string()))
+        << e.path().filename();
+    ++frames;
+  }
+  EXPECT_GT(frames, 4);
   std::filesystem::remove_all(tmp);
 }

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "app/ToVtkCommand.h"
 #include "io/PvdCollection.h"
@@ -39,6 +41,40 @@ TEST(ToVtk, ConvertsSnapshotsIntoACollection) {
     EXPECT_DOUBLE_EQ(pvd.entries()[k].time, 0.1 * k);
     EXPECT_TRUE(fs::exists(out / pvd.entries()[k].file));
   }
+  fs::remove_all(out);
+}
+
+// A snapshot whose bytes changed on disk is refused with one line naming it, not converted.
+TEST(ToVtk, CorruptSnapshotIsRefused) {
+  if (!vtkAvailable()) GTEST_SKIP() << "VRSPH built without VTK: tovtk cannot write .vtp here";
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("vrsph_tovtk_corrupt_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out / "particles");
+  SnapshotData s;
+  for (int i = 0; i < 50; ++i) {
+    s.pos.push_back(make3(0.25 * i, 0, 1));
+    s.vel.push_back(Real3{});
+    s.rho.push_back(1000);
+    s.press.push_back(0);
+    s.mk.push_back(0);
+    s.id.push_back(i);
+    s.type.push_back(1);
+  }
+  const std::string path = (out / "particles" / "parts_sd0_00000.vrs").string();
+  writeSnapshot(path, s);
+  {
+    std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(100);  // inside the positions
+    f.write("junk", 4);
+  }
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(tovtkCommand(out.string()), 4);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err.rfind("error: " + path + ": subdomain 0 pos", 0), 0u) << err;
+  EXPECT_NE(err.find("checksum mismatch (file corrupt)"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(out / "parts.pvd"));
   fs::remove_all(out);
 }
 

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make ninja-build pkg-config libtinyxml2-dev libvtk9-dev libgtest-dev libbenchmark-dev libfftw3-dev
-          libcli11-dev nlohmann-json3-dev python3-numpy python3-matplotlib)
+          libcli11-dev nlohmann-json3-dev zlib1g-dev python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -13,16 +13,22 @@ namespace vrsph {
 namespace {
 constexpr const char* kMagic = "VRSPHCKP";
 // 2: open-boundary state; 3: 64-bit particle ids; 4: coupler; 5: level history (local time stepping);
-// 6: repeated global steps (local time stepping's guard); 7: the build's precision
-constexpr std::uint32_t kVersion = 7;
+// 6: repeated global steps (local time stepping's guard); 7: the build's precision; 8: checksums
+// (io/BinaryStream.h: version 7 has the same layout without them and still loads, unchecked)
+constexpr std::uint32_t kOldestVersion = 7;
+constexpr std::uint32_t kFirstChecksummed = 8;
 }  // namespace
 
-void writeCheckpoint(const std::string& path, const CheckpointData& c) {
+void writeCheckpoint(const std::string& path, const CheckpointData& c, std::uint32_t version) {
+  if (version < kOldestVersion || version > kCheckpointVersion)
+    throw std::invalid_argument("writeCheckpoint: no layout for version " + std::to_string(version));
   writeFileAtomically(path, [&](const std::string& tmp) {
     BinaryWriter w(tmp);
-    w.header(kMagic, kVersion);
+    w.header(kMagic, version);
+    w.setChecksums(version >= kFirstChecksummed);
     w.pod(c.caseHash);
     w.string(c.precision);
+    w.endSection();
     const DriverState& d = c.driver;
     w.pod(d.time);
     w.pod(d.globalSteps);
@@ -39,6 +45,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
     w.pod(c.nextFrame);
     w.pod(c.excludedTotal);
     w.pod(static_cast<std::uint64_t>(c.excludedFirst.size()));
+    w.endSection();
     for (const ExcludedParticle& e : c.excludedFirst) {
       w.pod(e.id);
       w.pod(e.mk);
@@ -50,6 +57,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
       w.pod(e.rho);
     }
     w.pod(static_cast<std::uint64_t>(c.subdomains.size()));
+    w.endSection();
     for (const SubdomainState& s : c.subdomains) {
       writeSnapshotArrays(w, s.particles);
       w.vector(s.velM1);
@@ -62,6 +70,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
       w.pod(s.time);
       w.pod(s.created);
       w.pod(s.removed);
+      w.endSection();
     }
     w.vector(c.coupler);
     w.close();
@@ -70,10 +79,12 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c) {
 
 CheckpointData readCheckpoint(const std::string& path) {
   BinaryReader r(path);
-  r.header(kMagic, kVersion);
+  r.setChecksums(r.header(kMagic, kCheckpointVersion, kOldestVersion) >= kFirstChecksummed);
   CheckpointData c;
   c.caseHash = r.pod<std::uint64_t>("case hash");
   c.precision = r.string("precision");
+  // Each section is checked before its values are used (here the precision, below the counts).
+  r.endSection("header (magic, version, case hash)");
   if (c.precision != kPrecisionName)
     throw std::runtime_error(path + ": written by a " + c.precision + "-precision build, this one is " +
                              kPrecisionName + ": restart it with a build of the same precision (cmake " +
@@ -94,6 +105,7 @@ CheckpointData readCheckpoint(const std::string& path) {
   c.nextFrame = r.pod<int>("next frame");
   c.excludedTotal = r.pod<std::uint64_t>("excluded total");
   const auto ne = r.pod<std::uint64_t>("excluded count");
+  r.endSection("driver state (time, steps, levels, frame, excluded count)");
   for (std::uint64_t i = 0; i < ne; ++i) {
     ExcludedParticle e;
     e.id = r.pod<ParticleId>("excluded id");
@@ -107,6 +119,7 @@ CheckpointData readCheckpoint(const std::string& path) {
     c.excludedFirst.push_back(e);
   }
   const auto ns = r.pod<std::uint64_t>("subdomain count");
+  r.endSection("excluded particles and subdomain count");
   for (std::uint64_t i = 0; i < ns; ++i) {
     SubdomainState s;
     readSnapshotArrays(r, s.particles);
@@ -120,6 +133,7 @@ CheckpointData readCheckpoint(const std::string& path) {
     s.time = r.pod<double>("time");
     s.created = r.pod<std::uint64_t>("created");
     s.removed = r.pod<std::uint64_t>("removed");
+    r.endSection("subdomain " + std::to_string(i) + " state (step count, criteria, next id, time)");
     c.subdomains.push_back(std::move(s));
   }
   c.coupler = r.vector<double>("coupler");

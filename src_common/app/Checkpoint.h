@@ -25,9 +25,15 @@ struct CheckpointData {
   std::vector<double> coupler;  // Coupler::saveState (empty for a single resolution)
 };
 
-void writeCheckpoint(const std::string& path, const CheckpointData& c);
-/// Throws std::runtime_error naming the file for a bad or foreign file, or one written by a build
-/// of another precision.
+/// 8: checksums (docs/design.md, "Output files and faults"); 7, the layout without them, still loads.
+inline constexpr std::uint32_t kCheckpointVersion = 8;
+
+/// Written atomically. A version other than the current one writes that version's layout (7: no
+/// checksums), for tests of reading old files.
+void writeCheckpoint(const std::string& path, const CheckpointData& c,
+                     std::uint32_t version = kCheckpointVersion);
+/// Throws std::runtime_error naming the file for a bad or foreign file, a corrupt one (checksum
+/// mismatch, naming the section or array), or one written by a build of another precision.
 CheckpointData readCheckpoint(const std::string& path);
 
 /// FNV-1a of a file's bytes.

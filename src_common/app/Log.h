@@ -9,8 +9,10 @@ namespace vrsph {
 class Log {
  public:
   Log() = default;
-  void open(const std::string& path, bool append) {
+  /// False when path cannot be opened (the log then goes to the console only).
+  bool open(const std::string& path, bool append) {
     file_.open(path, append ? std::ios::app : std::ios::trunc);
+    return file_.is_open();
   }
   void info(const std::string& line) {
     if (!quiet_) std::cout << line << std::endl;

@@ -3,9 +3,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -321,9 +323,16 @@ int runCommand(const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   RunContext rc(opt);
   rc.log.setQuiet(opt.quiet);
+  bool folderMade = false;  // the output folder existed and took run.log
   try {
-    std::filesystem::create_directories(opt.outDir);
-    rc.log.open(opt.outDir + "/run.log", !opt.restartDir.empty());
+    // An output folder that cannot be written is found before the case is generated, and named.
+    std::error_code ec;
+    std::filesystem::create_directories(opt.outDir, ec);
+    if (ec) throw std::runtime_error(opt.outDir + ": cannot create the output folder: " + ec.message());
+    if (!rc.log.open(opt.outDir + "/run.log", !opt.restartDir.empty()))
+      throw std::runtime_error(opt.outDir +
+                               ": cannot write in the output folder (run.log: " + std::strerror(errno) + ")");
+    folderMade = true;
     rc.c = readCaseXml(opt.caseFile);
     if (opt.timeMax) rc.c.params.timeMax = *opt.timeMax;
     if (opt.lts) rc.c.lts.active = *opt.lts;
@@ -345,7 +354,11 @@ int runCommand(const RunOptions& opt) {
     rc.log.error(e.what());
     return 2;
   } catch (const std::exception& e) {
-    rc.log.error(e.what());
+    // A folder removed during the run fails the next write with "No such file or directory" for
+    // a file in it; say why.
+    std::error_code ec;
+    const bool gone = folderMade && !std::filesystem::is_directory(opt.outDir, ec);
+    rc.log.error(std::string(e.what()) + (gone ? " (the output folder " + opt.outDir + " is gone)" : ""));
     return 4;
   }
 }

@@ -48,8 +48,10 @@ void BinaryWriter::header(std::string_view magic, std::uint32_t version) {
 }
 
 void BinaryWriter::string(const std::string& s) {
+  const std::uint32_t section = beginOwnChecksum();
   pod(static_cast<std::uint64_t>(s.size()));
   put(s.data(), s.size());
+  endOwnChecksum(section);
 }
 
 void BinaryWriter::put(const void* data, std::size_t n) {
@@ -60,9 +62,44 @@ void BinaryWriter::put(const void* data, std::size_t n) {
                              std::strerror(errno));
   }
   written_ += n;
+  if (checksums_) crc_ = crc32(crc_, data, n);
+  if (!own_) pending_ = true;
+}
+
+void BinaryWriter::putChecksum(std::uint32_t crc) {
+  if (!checksums_) return;
+  out_.write(reinterpret_cast<const char*>(&crc), sizeof crc);
+  if (!out_) {
+    throw std::runtime_error(path_ + ": write failed at byte " + std::to_string(written_) + ": " +
+                             std::strerror(errno));
+  }
+  written_ += sizeof crc;
+}
+
+std::uint32_t BinaryWriter::beginOwnChecksum() {
+  const std::uint32_t section = crc_;
+  crc_ = 0;
+  own_ = true;
+  return section;
+}
+
+void BinaryWriter::endOwnChecksum(std::uint32_t section) {
+  putChecksum(crc_);
+  crc_ = section;
+  own_ = false;
+}
+
+void BinaryWriter::endSection() {
+  putChecksum(crc_);
+  crc_ = 0;
+  pending_ = false;
 }
 
 void BinaryWriter::close() {
+  if (checksums_ && pending_) {
+    throw std::logic_error(path_ +
+                           ": bytes written after the last section end have no checksum (call endSection)");
+  }
   out_.close();
   if (!out_) throw std::runtime_error(path_ + ": write failed on close: " + std::strerror(errno));
 }
@@ -74,7 +111,7 @@ BinaryReader::BinaryReader(const std::string& path) : path_(path), in_(path, std
   if (ec) throw std::runtime_error(path_ + ": cannot get file size: " + ec.message());
 }
 
-void BinaryReader::header(std::string_view magic, std::uint32_t version) {
+std::uint32_t BinaryReader::header(std::string_view magic, std::uint32_t newest, std::uint32_t oldest) {
   checkMagicLength(magic);
   char found[kMagicSize];
   get(found, kMagicSize, "file magic");
@@ -83,23 +120,39 @@ void BinaryReader::header(std::string_view magic, std::uint32_t version) {
                              std::string(magic) + "', found '" + printable(found, kMagicSize) + "')");
   }
   const auto foundVersion = pod<std::uint32_t>("format version");
-  if (foundVersion != version) {
+  if (foundVersion < oldest || foundVersion > newest) {
     throw std::runtime_error(path_ + ": " + std::string(magic) + " format version " +
                              std::to_string(foundVersion) + " is not supported (expected version " +
-                             std::to_string(version) + ")");
+                             (oldest == newest ? "" : std::to_string(oldest) + " to ") +
+                             std::to_string(newest) + ")");
   }
+  return foundVersion;
 }
 
 std::string BinaryReader::string(const char* what) {
+  const std::uint32_t section = beginOwnChecksum();
   std::string s(static_cast<std::size_t>(length(1, what)), '\0');
   get(s.data(), s.size(), what);
+  endOwnChecksum(section, what);
   return s;
+}
+
+void BinaryReader::endSection(const std::string& what) {
+  if (!checksums_) return;
+  check(sectionStart_, what);
+  crc_ = 0;
+  pending_ = false;
+  sectionStart_ = offset_;
 }
 
 void BinaryReader::expectEnd() const {
   if (offset_ != size_) {
     throw std::runtime_error(path_ + ": " + std::to_string(size_ - offset_) +
                              " unexpected bytes after the end at byte " + std::to_string(offset_));
+  }
+  if (checksums_ && pending_) {
+    throw std::logic_error(path_ +
+                           ": bytes read after the last section end were not checked (call endSection)");
   }
 }
 
@@ -114,6 +167,8 @@ void BinaryReader::get(void* data, std::size_t n, const char* what) {
                              what + ": " + std::strerror(errno));
   }
   offset_ += n;
+  if (checksums_) crc_ = crc32(crc_, data, n);
+  if (!own_) pending_ = true;
 }
 
 std::uint64_t BinaryReader::length(std::size_t elementSize, const char* what) {
@@ -126,9 +181,39 @@ std::uint64_t BinaryReader::length(std::size_t elementSize, const char* what) {
 }
 
 void BinaryReader::truncated(std::uint64_t needed, const char* what) const {
+  // With checksums the length that asked for the bytes may itself be what is corrupt.
   throw std::runtime_error(path_ + ": truncated at byte " + std::to_string(size_) + " while reading " + what +
                            " (" + std::to_string(needed) + " bytes needed from byte " +
-                           std::to_string(offset_) + ")");
+                           std::to_string(offset_) +
+                           (checksums_ ? "; the file is cut short or corrupt)" : ")"));
+}
+
+std::uint32_t BinaryReader::beginOwnChecksum() {
+  const std::uint32_t section = crc_;
+  crc_ = 0;
+  own_ = true;
+  ownStart_ = offset_;
+  return section;
+}
+
+void BinaryReader::endOwnChecksum(std::uint32_t section, const char* what) {
+  own_ = false;
+  if (checksums_) check(ownStart_, what);
+  crc_ = section;
+}
+
+void BinaryReader::check(std::uint64_t from, const std::string& what) {
+  const std::uint32_t computed = crc_;
+  const std::uint64_t end = offset_;
+  std::uint32_t stored = 0;
+  const bool wasOwn = own_;
+  own_ = true;  // the checksum word is in no checksum
+  get(&stored, sizeof stored, ("checksum of " + what).c_str());
+  own_ = wasOwn;
+  if (stored != computed) {
+    throw std::runtime_error(path_ + ": " + what + " (bytes " + std::to_string(from) + " to " +
+                             std::to_string(end) + "): checksum mismatch (file corrupt)");
+  }
 }
 
 }  // namespace vrsph

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <filesystem>
 #include <iostream>
 #include <iterator>
 #include <stdexcept>
@@ -41,10 +43,12 @@ std::string keptRows(const std::string& text, std::size_t from, double limit) {
 CsvLog::CsvLog(std::string path, std::string header) : path_(std::move(path)), header_(std::move(header)) {}
 
 CsvLog::~CsvLog() {
+  if (failed_) return;
+  const bool unwinding = std::uncaught_exceptions() > 0;
   try {
     flush();
   } catch (const std::exception& e) {
-    std::cerr << "vrsph: " << e.what() << "\n";
+    if (!unwinding) std::cerr << "vrsph: " << e.what() << "\n";
   }
 }
 
@@ -72,6 +76,7 @@ void CsvLog::resume(double t) {
   }
   writeTextAtomically(path_, content);
   openForAppend();
+  size_ = content.size();
 }
 
 void CsvLog::append(const std::string& rows) {
@@ -94,17 +99,28 @@ void CsvLog::discard() {
 }
 
 void CsvLog::flush() {
+  if (failed_) throw std::runtime_error(path_ + ": not written after an earlier write failed");
   if (!started_) {
     // First write of a fresh run: truncate whatever an earlier run left.
     out_.open(path_, std::ios::binary | std::ios::trunc);
     if (!out_) throw std::runtime_error(path_ + ": cannot open for writing: " + std::strerror(errno));
     started_ = true;
+    size_ = 0;
     buffer_.insert(0, header_ + "\n");
   }
   if (buffer_.empty()) return;
   out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
   out_.flush();
-  if (!out_) throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+  if (!out_) {
+    const int err = errno;
+    failed_ = true;
+    // Part of the rows may be on disk: cutting back (which needs no free space) leaves whole rows.
+    out_.close();
+    std::error_code ignored;
+    std::filesystem::resize_file(path_, size_, ignored);
+    throw std::runtime_error(path_ + ": write failed: " + std::strerror(err));
+  }
+  size_ += buffer_.size();
   buffer_.clear();
 }
 

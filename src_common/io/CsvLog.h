@@ -1,8 +1,9 @@
 // An appending CSV log for time series written during a run (forces.csv every step, probes.csv
 // at each probe interval). Rows are staged (until the global step they belong to is final), buffered and
 // written in one write per flush, so the file holds whole rows except, after a crash, possibly a cut last
-// line, which resume() drops.
+// line, which resume() drops. A write that fails (a full disk) is cut back to the rows before it.
 #pragma once
+#include <cstdint>
 #include <fstream>
 #include <string>
 
@@ -27,9 +28,13 @@ class CsvLog {
   void stage(const std::string& rows);
   void commit();
   void discard();
-  /// Writes the buffered rows with one write and flushes them (staged rows stay staged).
+  /// Writes the buffered rows with one write and flushes them (staged rows stay staged). If that
+  /// fails, the file is cut back to its size before it (whole rows) and std::runtime_error names
+  /// the file and the reason; the log then writes nothing more.
   void flush();
-  /// Flushes; errors are reported on stderr, since a destructor must not throw.
+  /// Flushes; errors are reported on stderr, since a destructor must not throw, unless an
+  /// exception is already on its way (the error it carries is the one to report: a full disk
+  /// that failed another file fails this one too) or a write failed before.
   ~CsvLog();
 
   CsvLog(const CsvLog&) = delete;
@@ -45,7 +50,9 @@ class CsvLog {
   std::string buffer_;
   std::string staged_;
   std::ofstream out_;
-  bool started_ = false;  // the file holds our header: later writes append
+  bool started_ = false;    // the file holds our header: later writes append
+  std::uint64_t size_ = 0;  // bytes of whole rows in the file
+  bool failed_ = false;
 };
 
 }  // namespace vrsph

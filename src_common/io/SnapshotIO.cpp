@@ -21,8 +21,10 @@ void checkLength(const std::vector<T>& v, std::size_t n, const char* name) {
 }
 
 template <class T>
-std::vector<T> readArray(BinaryReader& in, std::uint64_t n, const char* name) {
-  auto v = in.vector<T>(name);
+std::vector<T> readArray(BinaryReader& in, std::uint64_t n, const char* name, int subdomain) {
+  // In a checkpoint of several subdomains the label says whose array it is.
+  const std::string label = "subdomain " + std::to_string(subdomain) + " " + name;
+  auto v = in.vector<T>(label.c_str());
   if (v.size() != n) {
     throw std::runtime_error(in.path() + ": snapshot array '" + name + "' has " + std::to_string(v.size()) +
                              " elements, expected " + std::to_string(n));
@@ -46,6 +48,7 @@ void writeSnapshotArrays(BinaryWriter& out, const SnapshotData& data) {
   out.pod(static_cast<std::uint64_t>(n));
   // Recorded so a single-precision build refuses a double-precision file instead of misreading it.
   out.pod(static_cast<std::uint32_t>(sizeof(real)));
+  out.endSection();
   out.vector(data.pos);
   out.vector(data.vel);
   out.vector(data.rho);
@@ -61,24 +64,29 @@ void readSnapshotArrays(BinaryReader& in, SnapshotData& data) {
   data.step = in.pod<std::int64_t>("step");
   const auto n = in.pod<std::uint64_t>("particle count");
   const auto realSize = in.pod<std::uint32_t>("real size");
+  // Checked before the count and the real size are believed.
+  in.endSection("snapshot header (subdomain, time, step, particle count)");
   if (realSize != sizeof(real)) {
     throw std::runtime_error(in.path() + ": snapshot was written with " + std::to_string(realSize) +
                              "-byte reals, this build uses " + std::to_string(sizeof(real)) +
                              "-byte reals (a build of another real type)");
   }
-  data.pos = readArray<Real3>(in, n, "pos");
-  data.vel = readArray<Real3>(in, n, "vel");
-  data.rho = readArray<real>(in, n, "rho");
-  data.press = readArray<real>(in, n, "press");
-  data.mk = readArray<std::int32_t>(in, n, "mk");
-  data.id = readArray<ParticleId>(in, n, "id");
-  data.type = readArray<std::uint8_t>(in, n, "type");
+  data.pos = readArray<Real3>(in, n, "pos", data.subdomain);
+  data.vel = readArray<Real3>(in, n, "vel", data.subdomain);
+  data.rho = readArray<real>(in, n, "rho", data.subdomain);
+  data.press = readArray<real>(in, n, "press", data.subdomain);
+  data.mk = readArray<std::int32_t>(in, n, "mk", data.subdomain);
+  data.id = readArray<ParticleId>(in, n, "id", data.subdomain);
+  data.type = readArray<std::uint8_t>(in, n, "type", data.subdomain);
 }
 
-void writeSnapshot(const std::string& path, const SnapshotData& data) {
-  writeFileAtomically(path, [&data](const std::string& tmp) {
+void writeSnapshot(const std::string& path, const SnapshotData& data, std::uint32_t version) {
+  if (version < kSnapshotOldestVersion || version > kSnapshotVersion)
+    throw std::invalid_argument("writeSnapshot: no layout for version " + std::to_string(version));
+  writeFileAtomically(path, [&data, version](const std::string& tmp) {
     BinaryWriter out(tmp);
-    out.header(kSnapshotMagic, kSnapshotVersion);
+    out.header(kSnapshotMagic, version);
+    out.setChecksums(version >= 3);
     writeSnapshotArrays(out, data);
     out.close();
   });
@@ -86,7 +94,7 @@ void writeSnapshot(const std::string& path, const SnapshotData& data) {
 
 SnapshotData readSnapshot(const std::string& path) {
   BinaryReader in(path);
-  in.header(kSnapshotMagic, kSnapshotVersion);
+  in.setChecksums(in.header(kSnapshotMagic, kSnapshotVersion, kSnapshotOldestVersion) >= 3);
   SnapshotData data;
   readSnapshotArrays(in, data);
   in.expectEnd();

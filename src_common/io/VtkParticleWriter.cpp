@@ -11,6 +11,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -55,8 +56,11 @@ vtkNew<vtkAOSDataArrayTemplate<real>> vectorArray(const char* name, const std::v
 }
 
 // vtkErrorCode's own strings live in CommonMisc, which VRSPH does not link; these are the codes a
-// writer sets.
+// writer sets. Codes below FirstVTKErrorCode are the errno of a failed system call (a full disk's
+// ENOSPC).
 std::string describeVtkError(unsigned long code) {
+  if (code != vtkErrorCode::NoError && code < vtkErrorCode::FirstVTKErrorCode)
+    return std::strerror(static_cast<int>(code));
   switch (code) {
     case vtkErrorCode::NoError:
       return "write failed";
@@ -86,6 +90,13 @@ bool vtkAvailable() {
 }
 
 void writeVtkParticles(const std::string& path, const SnapshotData& data) {
+  // VTK prints its own errors as several lines on stderr (a full disk: its source file, line and
+  // object address) ahead of ours; the writer's error code below gives the one line instead.
+  static const bool silenced = [] {
+    vtkObject::GlobalWarningDisplayOff();
+    return true;
+  }();
+  (void)silenced;
   const std::size_t n = data.size();
   checkLength(data.vel, n, "vel");
   checkLength(data.rho, n, "rho");
@@ -138,8 +149,10 @@ void writeVtkParticles(const std::string& path, const SnapshotData& data) {
     writer->SetHeaderTypeToUInt64();  // arrays past 4 GiB
     errno = 0;
     if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError) {
-      std::string why = describeVtkError(writer->GetErrorCode());
-      if (errno != 0) why += std::string(": ") + std::strerror(errno);
+      const unsigned long code = writer->GetErrorCode();
+      std::string why = describeVtkError(code);
+      if (errno != 0 && (code == vtkErrorCode::NoError || code >= vtkErrorCode::FirstVTKErrorCode))
+        why += std::string(": ") + std::strerror(errno);
       throw std::runtime_error(path + ": VTK writer failed: " + why);
     }
   });
