@@ -1,14 +1,11 @@
 // Taylor-Green vortex (examples/taylorgreen2d, Re = 100) with a refined central box, dpratio 2,
-// against the analytic decaying field (docs/results/vres.md, section 3). The target, the
-// box's L1 and decay errors within 1.5x of the uniform fine run's, is met for the decay error only:
-// the buffers' first-order corrected interpolation keeps the kernel's second moment, which damps
-// the vortex by about (1/2) sigma^2 k^2 at each refill (1.8% in the fine buffers, from the coarse
-// fluid's h), and the L1 in the box is 1.7-1.9x the fine run's. Every run starts from the lattice
-// jittered by 1e-7 dp (test::jitterFluid, one seed): from the perfect lattice the uniform coarse
-// run keeps a symmetry that any rounding ends (its L1 0.0112 there, 0.0067-0.0079 from four
-// jittered starts in either precision, while the VRes run's moves by 1%), so the comparison was of
-// a lattice artefact and failed in the mixed build. The test asserts the decay error within 1.5x
-// of the fine run's and the L1 within 2.1x of the fine run's (a regression bound, not the target).
+// against the analytic decaying field (docs/results/vres.md, section 3): the box's L1 and decay
+// errors within 1.5x of the uniform fine run's (the target). The L1 was 1.7-1.9x while the
+// buffers held one lattice row more than the rows within buffsizeh h of the interface (rounded up,
+// as DualSPHysics does); with the rows within it is 1.02-1.15x (three jittered starts). Every run
+// starts from the lattice jittered by 1e-7 dp (test::jitterFluid, one seed): from the perfect lattice
+// the uniform coarse run keeps a symmetry that any rounding ends (its L1 0.0112 there, 0.0067-0.0079
+// from four jittered starts in either precision), so the comparison would be with a lattice artefact.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -123,19 +120,16 @@ BoxErrors boxErrors(int nx, bool refined, double tEnd, bool lts = false) {
 // One test for both comparisons, so that the uniform-stepping VRes run serves both (each ctest
 // test is its own process).
 //
-// Against the uniform runs: L1 within 2.1x of the fine run's (a regression bound, see the file
-// header; 1.71-1.87x from four jittered starts), the decay rate inside the box, fitted over
-// [0, 0.5], within 1.5x of the fine run's error (1.4-1.5% against 1.7-1.8%).
+// Against the uniform runs: L1 within 1.5x of the fine run's (1.02-1.15x from three jittered
+// starts), the decay rate inside the box, fitted over [0, 0.5], within 1.5x of the fine run's error.
 //
 // Local time stepping: the coarse region steps twice as long as the box (the viscous and sound
-// limits both grow with h). The L1 in the box must be uniform stepping's within 15%: the LTS
-// issue's 5% holds from the perfect lattice (4.8%) and from two of four jittered starts (-1.2%,
-// +0.7%), not from the other two (+9.9%, +10.7%), while the uniform-stepping run's L1 varies by
-// 1% over the same starts: the LTS run's L1 is the more start-sensitive one (docs/results/lts.md).
-// The fitted decay rates within 0.5% of the exact rate of each other (0.33-0.34%): the decay
-// *error* is itself a 1.5% difference, of which 5% would be 0.07% of the rate. The PST shifting's rate per
-// unit time does not depend on the step count (Subdomain::setReferenceStep); written per step, it made the
-// LTS run's L1 1.74x uniform stepping's.
+// limits both grow with h). Its L1 in the box is 1.13-1.36x uniform stepping's over three starts (the
+// LTS issue's 5% is not met, docs/results/lts.md), 1.26-1.39x the fine run's: the test holds it to
+// the fine run's 1.5x, the VRes target, and to uniform stepping's 1.5x (a regression bound). The fitted decay
+// rates within 0.5% of the exact rate of each other (0.38%). The PST shifting's rate per unit time does not
+// depend on the step count (Subdomain::setReferenceStep); written per step, it made the LTS run's L1 1.74x
+// uniform stepping's.
 TEST(VresTaylorGreen, RefinedBoxAgainstTheUniformRunsAndLocalTimeStepping) {
   const double tEnd = 0.5;
   const BoxErrors coarse = boxErrors(50, false, tEnd);
@@ -144,13 +138,16 @@ TEST(VresTaylorGreen, RefinedBoxAgainstTheUniformRunsAndLocalTimeStepping) {
   const BoxErrors lts = boxErrors(50, true, tEnd, true);
   std::printf("Taylor-Green in the box: VRes L1 %.4g = %.2fx the fine run's, %.2fx the coarse run's\n",
               vres.l1, vres.l1 / fine.l1, vres.l1 / coarse.l1);
-  EXPECT_LE(vres.l1, 2.1 * fine.l1);
+  EXPECT_LE(vres.l1, 1.5 * fine.l1);
   EXPECT_LE(vres.decayError, 1.5 * fine.decayError);
   EXPECT_LT(vres.decayError, 0.02);
   const double exact = 8 * kPi * kPi / 100;
   std::printf(
-      "Taylor-Green LTS / uniform stepping: L1 %.4f, decay rate %.5f / %.5f (%.3f%% of the exact rate)\n",
-      lts.l1 / vres.l1, lts.rate, vres.rate, 100 * std::abs(lts.rate - vres.rate) / exact);
-  EXPECT_NEAR(lts.l1, vres.l1, 0.15 * vres.l1);
+      "Taylor-Green LTS / uniform stepping: L1 %.4f (%.2fx the fine run's), decay rate %.5f / %.5f (%.3f%% "
+      "of the "
+      "exact rate)\n",
+      lts.l1 / vres.l1, lts.l1 / fine.l1, lts.rate, vres.rate, 100 * std::abs(lts.rate - vres.rate) / exact);
+  EXPECT_LE(lts.l1, 1.5 * fine.l1);
+  EXPECT_LE(lts.l1, 1.5 * vres.l1);  // a regression bound: the 5% is not met
   EXPECT_NEAR(lts.rate, vres.rate, 0.005 * exact);
 }

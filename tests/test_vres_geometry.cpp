@@ -122,13 +122,14 @@ TEST(VresGeometry, SnapsOutwardToHalfNodesIn3DFromPointMin) {
   EXPECT_NEAR(c.boxHi.z, 0.95, kEps);
   EXPECT_NEAR(c.origin.y, -0.975, kEps);
   EXPECT_NEAR(c.h, 0.065, kEps);
-  // Buffer 2 h = 0.13 and margin 2 h both round up to 0.15 (3 dp of 0.05).
+  // Buffer 2 h = 0.13 holds the 3 rows within it (2.6 dp of 0.05, to the nearest row); the margin
+  // 2 h rounds up to 0.15 too.
   ASSERT_EQ(c.interfaces.size(), 1u);
   EXPECT_NEAR(c.interfaces[0].width, 0.15, kEps);
   EXPECT_NEAR(c.interfaces[0].margin, 0.15, kEps);
   EXPECT_NEAR(c.gridMin.y, -0.85, kEps);
   EXPECT_NEAR(c.gridMax.z, 1.25, kEps);
-  // The hole: parent buffer 2 * 0.13 and margin round up to 0.3 (3 parent dp).
+  // The hole: parent buffer 2 * 0.13 (2.6 parent dp, 3 rows) and margin round up to 0.3 (3 parent dp).
   ASSERT_EQ(g[0].interfaces.size(), 1u);
   EXPECT_NEAR(g[0].interfaces[0].width, 0.3, kEps);
   EXPECT_NEAR(g[0].interfaces[0].margin, 0.3, kEps);
@@ -136,23 +137,23 @@ TEST(VresGeometry, SnapsOutwardToHalfNodesIn3DFromPointMin) {
 
 TEST(VresGeometry, InterfacesOfChildAndHole) {
   CaseDef def = with(case2D(), {box({0.5, 0, 0.2}, {0.6, 0, 0.5})});
-  def.vres.buffSizeH = 2.2;              // root buffer 0.088 -> 0.1 (5 root dp)
-  def.vres.boxes[0].buffSizeH = 2.6;     // child buffer 0.052 -> 0.06 (6 child dp)
+  def.vres.buffSizeH = 2.2;              // root buffer 0.088 -> 0.08 (4.4 root dp: 4 rows)
+  def.vres.boxes[0].buffSizeH = 2.6;     // child buffer 0.052 -> 0.05 (5.2 child dp: 5 rows)
   def.vres.boxes[0].overlappingH = 1.2;  // 0.024, then out to the parent's half nodes
   const auto g = decomposeDomain(def, kH2D);
   const VresBox& own = g[1].interfaces.at(0);
   EXPECT_EQ(own.inside, 1);
   EXPECT_EQ(own.partner, 0);
-  EXPECT_NEAR(own.width, 0.06, kEps);
+  EXPECT_NEAR(own.width, 0.05, kEps);
   EXPECT_NEAR(own.margin, 0.04, kEps);
   EXPECT_NEAR(own.lo.x, g[1].boxLo.x, kEps);
   EXPECT_NEAR(own.hi.z, g[1].boxHi.z, kEps);
-  EXPECT_NEAR(g[1].gridMin.x, g[1].boxLo.x - 0.1, kEps);
-  EXPECT_NEAR(g[1].gridMax.z, g[1].boxHi.z + 0.1, kEps);
+  EXPECT_NEAR(g[1].gridMin.x, g[1].boxLo.x - 0.09, kEps);
+  EXPECT_NEAR(g[1].gridMax.z, g[1].boxHi.z + 0.09, kEps);
   const VresBox& hole = g[0].interfaces.at(0);
   EXPECT_EQ(hole.inside, -1);
   EXPECT_EQ(hole.partner, 1);
-  EXPECT_NEAR(hole.width, 0.1, kEps);
+  EXPECT_NEAR(hole.width, 0.08, kEps);
   EXPECT_NEAR(hole.margin, 0.08, kEps);
   // The box shrunk by the overlap, snapped outward to the parent's half nodes (spacing 0.02).
   const auto onParentHalfNode = [&](double x, int a) {

@@ -18,6 +18,16 @@ constexpr double kTol = 1e-9;
 real roundUp(real x, real dp) {
   return static_cast<real>(std::max(0.0, std::ceil(double(x) / dp - kTol)) * dp);
 }
+// A buffer buffsizeh h thick holds the lattice rows whose centres lie within it, (k + 1/2) dp < width:
+// width rounded to the nearest multiple of dp (halves up), at least one row. The fluid's nearest
+// row is half a dp inside, so those rows cover every support of a lattice-placed fluid particle when
+// buffsizeh h is a support. DualSPHysics rounds up, one row more whenever a support is not a whole
+// number of dp: in 2D at coefh 1.2 (2h = 3.39 dp) that row lies 4 dp from the nearest fluid row, out
+// of every fluid particle's reach, and it made the Taylor-Green box's L1 1.8x its uniform fine run's
+// against 1.1x with the rows within (docs/results/vres.md, section 3).
+real roundToRows(real x, real dp) {
+  return static_cast<real>(std::max(1.0, std::floor(double(x) / dp + 0.5 + kTol)) * dp);
+}
 // Outward to the nearest half node origin + (k + 1/2) dp: no particle of the lattice sits on it.
 real halfNodeBelow(real x, real origin, real dp) {
   return static_cast<real>(origin + (std::floor((double(x) - origin) / dp - 0.5 + kTol) + 0.5) * dp);
@@ -89,7 +99,7 @@ class Decomposer {
     }
     g.h = hRoot_ * g.dp / def_.dp;
     g.loc = b.loc;
-    const real width = roundUp(b.buffSizeH * g.h, g.dp), margin = roundUp(2 * g.h, g.dp);
+    const real width = roundToRows(b.buffSizeH * g.h, g.dp), margin = roundUp(2 * g.h, g.dp);
     const real overlap = b.overlappingH * g.h;
     Real3 hole[2];
     for (int a = 0; a < 3; ++a) {
@@ -118,7 +128,7 @@ class Decomposer {
       setComponent(hole[0], a, halfNodeBelow(component(g.boxLo, a) + overlap, o, p.dp));
       setComponent(hole[1], a, halfNodeAbove(component(g.boxHi, a) - overlap, o, p.dp));
     }
-    const real pWidth = roundUp(parentBuffSizeH * p.h, p.dp), pMargin = roundUp(2 * p.h, p.dp);
+    const real pWidth = roundToRows(parentBuffSizeH * p.h, p.dp), pMargin = roundUp(2 * p.h, p.dp);
     const real tol = static_cast<real>(1e-6) * g.dp;
     const std::string parentName = p.root
                                        ? "the case domain (pointmin..pointmax)"
