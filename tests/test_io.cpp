@@ -89,6 +89,19 @@ void expectThrowContaining(const std::function<void()>& f, const std::vector<std
   }
 }
 
+void expectSameSnapshot(const SnapshotData& a, const SnapshotData& b) {
+  EXPECT_EQ(a.subdomain, b.subdomain);
+  EXPECT_EQ(std::memcmp(&a.time, &b.time, sizeof(double)), 0);
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_TRUE(sameBytes(a.pos, b.pos));
+  EXPECT_TRUE(sameBytes(a.vel, b.vel));
+  EXPECT_TRUE(sameBytes(a.rho, b.rho));
+  EXPECT_TRUE(sameBytes(a.press, b.press));
+  EXPECT_TRUE(sameBytes(a.mk, b.mk));
+  EXPECT_TRUE(sameBytes(a.id, b.id));
+  EXPECT_TRUE(sameBytes(a.type, b.type));
+}
+
 TEST_F(IoTest, SnapshotRoundTripIsBitExact) {
   const SnapshotData s = randomSnapshot(1000, 42);
   const std::string path = file("part_0000.vrs");
@@ -96,17 +109,8 @@ TEST_F(IoTest, SnapshotRoundTripIsBitExact) {
   EXPECT_EQ(listing(), std::vector<std::string>{"part_0000.vrs"});
 
   const SnapshotData r = readSnapshot(path);
-  EXPECT_EQ(r.subdomain, s.subdomain);
-  EXPECT_EQ(std::memcmp(&r.time, &s.time, sizeof(double)), 0);
-  EXPECT_EQ(r.step, s.step);
   ASSERT_EQ(r.size(), 1000u);
-  EXPECT_TRUE(sameBytes(r.pos, s.pos));
-  EXPECT_TRUE(sameBytes(r.vel, s.vel));
-  EXPECT_TRUE(sameBytes(r.rho, s.rho));
-  EXPECT_TRUE(sameBytes(r.press, s.press));
-  EXPECT_TRUE(sameBytes(r.mk, s.mk));
-  EXPECT_TRUE(sameBytes(r.id, s.id));
-  EXPECT_TRUE(sameBytes(r.type, s.type));
+  expectSameSnapshot(r, s);
 }
 
 TEST_F(IoTest, EmptySnapshotRoundTrips) {
@@ -228,19 +232,6 @@ class Restore {
  private:
   std::string path_, bytes_;
 };
-
-void expectSameSnapshot(const SnapshotData& a, const SnapshotData& b) {
-  EXPECT_EQ(a.subdomain, b.subdomain);
-  EXPECT_EQ(std::memcmp(&a.time, &b.time, sizeof(double)), 0);
-  EXPECT_EQ(a.step, b.step);
-  EXPECT_TRUE(sameBytes(a.pos, b.pos));
-  EXPECT_TRUE(sameBytes(a.vel, b.vel));
-  EXPECT_TRUE(sameBytes(a.rho, b.rho));
-  EXPECT_TRUE(sameBytes(a.press, b.press));
-  EXPECT_TRUE(sameBytes(a.mk, b.mk));
-  EXPECT_TRUE(sameBytes(a.id, b.id));
-  EXPECT_TRUE(sameBytes(a.type, b.type));
-}
 
 const char* kCorrupt = "checksum mismatch (file corrupt)";
 
