@@ -468,6 +468,18 @@ TEST_F(IoTest, AtomicWriteIntoMissingFolderNamesPath) {
                         {"x.txt", "cannot open"});
 }
 
+// What a process killed mid-write leaves (io/AtomicFile.h): its temporaries go at the next run's
+// start, a live process's and other files stay.
+TEST_F(IoTest, StaleTempsOfDeadProcessesAreRemoved) {
+  const std::string live = atomicTempPath("b.vrs");  // this process's pid
+  for (const std::string& name : {std::string("a.vrs.tmp.999999999"), live, std::string("c.vrs"),
+                                  std::string("d.tmp.12x"), std::string("checkpoint.vrc.tmp.999999998")})
+    writeTextAtomically(file(name), "x");
+  EXPECT_EQ(removeStaleTemps(dir_.string()), 2u);  // pids above Linux's pid_max (2^22)
+  EXPECT_EQ(listing(), (std::vector<std::string>{live, "c.vrs", "d.tmp.12x"}));
+  EXPECT_EQ(removeStaleTemps(file("no_such_folder")), 0u);
+}
+
 TEST_F(IoTest, PvdRoundTripAndTruncate) {
   PvdCollection pvd;
   for (int k = 0; k < 5; ++k) {

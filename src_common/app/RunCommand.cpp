@@ -333,6 +333,13 @@ int runCommand(const RunOptions& opt) {
       throw std::runtime_error(opt.outDir +
                                ": cannot write in the output folder (run.log: " + std::strerror(errno) + ")");
     folderMade = true;
+    // A run killed mid-write (SIGKILL, power loss) leaves its temporaries; the files they were
+    // to replace are whole (io/AtomicFile.h).
+    std::size_t stale = 0;
+    for (const std::string& d : {opt.outDir, opt.outDir + "/particles", opt.restartDir})
+      if (!d.empty()) stale += removeStaleTemps(d);
+    if (stale > 0)
+      rc.log.info("removed " + std::to_string(stale) + " temporary file(s) left by an interrupted run");
     rc.c = readCaseXml(opt.caseFile);
     if (opt.timeMax) rc.c.params.timeMax = *opt.timeMax;
     if (opt.lts) rc.c.lts.active = *opt.lts;

@@ -11,6 +11,7 @@
 #include <process.h>
 #define VRSPH_GETPID _getpid
 #else
+#include <signal.h>
 #include <unistd.h>
 #define VRSPH_GETPID getpid
 #endif
@@ -45,6 +46,26 @@ void writeFileAtomically(const std::string& path, const std::function<void(const
     fs::remove(tmp, ignored);
     throw std::runtime_error(path + ": cannot rename " + tmp + " to it: " + ec.message());
   }
+}
+
+std::size_t removeStaleTemps(const std::string& folder) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::size_t at = name.rfind(".tmp.");
+    if (at == std::string::npos || at == 0 || !it->is_regular_file(ec)) continue;
+    const std::string pid = name.substr(at + 5);
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+#ifndef _WIN32
+    // kill(pid, 0) probes without signalling: ESRCH means no such process (EPERM: one of another
+    // user's, alive).
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) == 0 || errno != ESRCH) continue;
+#endif
+    std::error_code gone;
+    if (fs::remove(it->path(), gone)) ++removed;
+  }
+  return removed;
 }
 
 void writeTextAtomically(const std::string& path, const std::string& text) {

@@ -1,6 +1,7 @@
 // Writing files so that a crash never leaves a half-written one behind: the content goes to a
 // temporary name in the same folder and is renamed over the target only once complete.
 #pragma once
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -17,5 +18,10 @@ void writeTextAtomically(const std::string& path, const std::string& text);
 
 // The temporary name writeFileAtomically uses for path ("<path>.tmp.<pid>").
 std::string atomicTempPath(const std::string& path);
+
+// Removes the temporaries that a process killed mid-write (SIGKILL, power loss) left in folder:
+// files named "<name>.tmp.<pid>" whose pid is no running process. A live writer's are kept. Returns
+// how many were removed; a missing folder has none.
+std::size_t removeStaleTemps(const std::string& folder);
 
 }  // namespace vrsph
