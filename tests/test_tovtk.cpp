@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "app/ToVtkCommand.h"
 #include "io/PvdCollection.h"
@@ -12,26 +13,39 @@
 #include "io/VtkParticleWriter.h"
 
 using namespace vrsph;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// An empty run folder with its particles/ subfolder, named after the test and this process.
+fs::path freshRunFolder(const std::string& name) {
+  const fs::path out = fs::temp_directory_path() / ("vrsph_tovtk_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out / "particles");
+  return out;
+}
+
+/// One fluid particle at rest at x.
+void addParticle(SnapshotData& s, Real3 x, int id) {
+  s.pos.push_back(x);
+  s.vel.push_back(Real3{});
+  s.rho.push_back(1000);
+  s.press.push_back(0);
+  s.mk.push_back(0);
+  s.id.push_back(id);
+  s.type.push_back(1);
+}
+
+}  // namespace
 
 TEST(ToVtk, ConvertsSnapshotsIntoACollection) {
   if (!vtkAvailable()) GTEST_SKIP() << "VRSPH built without VTK: tovtk cannot write .vtp here";
-  namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / ("vrsph_tovtk_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  fs::create_directories(out / "particles");
+  const fs::path out = freshRunFolder("collection");
   for (int k = 0; k < 3; ++k) {
     SnapshotData s;
     s.time = 0.1 * k;
     s.step = 10 * k;
-    for (int i = 0; i < 5; ++i) {
-      s.pos.push_back(make3(i, 0, k));
-      s.vel.push_back(Real3{});
-      s.rho.push_back(1000);
-      s.press.push_back(0);
-      s.mk.push_back(0);
-      s.id.push_back(i);
-      s.type.push_back(1);
-    }
+    for (int i = 0; i < 5; ++i) addParticle(s, make3(i, 0, k), i);
     writeSnapshot((out / "particles" / ("parts_sd0_0000" + std::to_string(k) + ".vrs")).string(), s);
   }
   ASSERT_EQ(tovtkCommand(out.string()), 0);
@@ -47,20 +61,9 @@ TEST(ToVtk, ConvertsSnapshotsIntoACollection) {
 // A snapshot whose bytes changed on disk is refused with one line naming it, not converted.
 TEST(ToVtk, CorruptSnapshotIsRefused) {
   if (!vtkAvailable()) GTEST_SKIP() << "VRSPH built without VTK: tovtk cannot write .vtp here";
-  namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / ("vrsph_tovtk_corrupt_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  fs::create_directories(out / "particles");
+  const fs::path out = freshRunFolder("corrupt");
   SnapshotData s;
-  for (int i = 0; i < 50; ++i) {
-    s.pos.push_back(make3(0.25 * i, 0, 1));
-    s.vel.push_back(Real3{});
-    s.rho.push_back(1000);
-    s.press.push_back(0);
-    s.mk.push_back(0);
-    s.id.push_back(i);
-    s.type.push_back(1);
-  }
+  for (int i = 0; i < 50; ++i) addParticle(s, make3(0.25 * i, 0, 1), i);
   const std::string path = (out / "particles" / "parts_sd0_00000.vrs").string();
   writeSnapshot(path, s);
   {
