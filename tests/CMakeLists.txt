@@ -9,7 +9,11 @@ foreach(src ${VRSPH_TEST_SOURCES})
     continue()  # the post-processing library was not built (no FFTW3)
   endif()
   add_executable(${name} ${src})
-  target_compile_options(${name} PRIVATE ${VRSPH_WARNINGS})
+  # -O1 for the test programs' own code in optimised builds: their runs' time is spent in the
+  # libraries (built as configured), and -O1 compiles the test files in a third to two thirds of
+  # -O3's time. Floating point rounds the same at both levels (no fast-math; no FMA on x86-64's
+  # baseline), so what a test computes itself does not change.
+  target_compile_options(${name} PRIVATE ${VRSPH_WARNINGS} $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
   if(name MATCHES "^test_post_")
     target_link_libraries(${name} PRIVATE vrsph_post_lib)  # vrsph-post stands apart from the solver
@@ -23,9 +27,8 @@ foreach(src ${VRSPH_TEST_SOURCES})
     endif()
   endif()
   # COST: a fresh clone has no timing history, so ctest -j would start the minute-long physics
-  # runs last, in file order, one after another; a higher cost starts them first, the longest
-  # (the reduced cylinder, about 4 minutes on 2 cores; the dam break against its fine run, 3)
-  # before the rest so that they do not end the run alone.
+  # runs last, in file order, one after another; a higher cost starts the longest (the reduced
+  # cylinder, 4 to 8 minutes on one core) before the rest so that it does not end the run alone.
   if(name MATCHES "^test_long_")
     set(label long)  # minutes each: run by hand (ctest -L long), not by tools/run-tests.sh
     set(cost 1)
@@ -33,8 +36,6 @@ foreach(src ${VRSPH_TEST_SOURCES})
     set(label physics)
     if(name STREQUAL "test_physics_cylinder")
       set(cost 1000)
-    elseif(name STREQUAL "test_physics_vres_dambreak")
-      set(cost 500)
     else()
       set(cost 100)
     endif()

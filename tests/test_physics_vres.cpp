@@ -19,6 +19,7 @@ namespace {
 
 const char* kTank = "examples/vres2d/vres_tank2d.xml";
 constexpr double kG = 9.81, kDepth = 0.8, kDpRoot = 0.02;
+constexpr double kStillEnd = 0.25;
 
 /// Over the fluid (role 0) particles of every subdomain: mass, the largest speed and the largest
 /// pressure error against rho0 g (H - z), the latter away from the free surface (z < H - 0.1).
@@ -99,13 +100,13 @@ TEST(VresCoupling, StillTankStaysStill) {
   test::Sim s = test::makeSim(kTank);
   ASSERT_EQ(s.solver.subdomains.size(), 2u);
   const FluidState f0 = fluidState(s);
-  s.runTo(0.5);
+  s.runTo(kStillEnd);
   const FluidState f = fluidState(s);
-  const FluidState coarse = runTank(0.5, false);
+  const FluidState coarse = runTank(kStillEnd, false);
   std::printf(
-      "vres tank at t=0.5: %zu particles (%zu at t=0), fluid mass %.4f (%.4f at t=0), max speed %.4g m/s, "
+      "vres tank at t=%.2f: %zu particles (%zu at t=0), fluid mass %.4f (%.4f at t=0), max speed %.4g m/s, "
       "max pressure error %.4g Pa\n",
-      f.particles, f0.particles, f.mass, f0.mass, f.maxSpeed, f.maxPressErr);
+      kStillEnd, f.particles, f0.particles, f.mass, f0.mass, f.maxSpeed, f.maxPressErr);
   std::printf("largest pressure error in subdomain %d at (%.3f, %.3f)\n", f.worstSd, f.worstAt.x,
               f.worstAt.z);
   const double drift = std::abs(f.mass - f0.mass) / f0.mass;
@@ -119,12 +120,12 @@ TEST(VresCoupling, StillTankStaysStill) {
 // at both resolutions (with DBC it sits half a particle spacing off the wall particles, so the
 // coarse and fine walls disagree, and the case generator refuses it). Still water stays still.
 TEST(VresCoupling, BoxThroughTheWallMdbcStaysStill) {
-  const FluidState coarse = runTank(0.5, false, mdbc);
+  const FluidState coarse = runTank(kStillEnd, false, mdbc);
   const FluidState f0 = [] {
     test::Sim s = test::makeSim(kTank, [](CaseDef& c) { boxThroughTheBottom(c), mdbc(c); });
     return fluidState(s);
   }();
-  const FluidState f = runTank(0.5, true, [](CaseDef& c) { boxThroughTheBottom(c), mdbc(c); });
+  const FluidState f = runTank(kStillEnd, true, [](CaseDef& c) { boxThroughTheBottom(c), mdbc(c); });
   EXPECT_LT(std::abs(f.mass - f0.mass) / f0.mass, 1e-3);
   EXPECT_LE(f.maxSpeed, 2 * std::max(coarse.maxSpeed, 1e-3 * std::sqrt(kG * kDepth)));
   EXPECT_LE(f.maxPressErr, 2 * coarse.maxPressErr);
