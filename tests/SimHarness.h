@@ -2,10 +2,10 @@
 #pragma once
 #include <cstdlib>
 #include <functional>
-#include <random>
 #include <string>
 
 #include "app/SolverSetup.h"
+#include "case/LatticeJitter.h"
 #include "case/ParticleGenerator.h"
 #include "case/XmlCaseReader.h"
 #include "core/SnapshotData.h"
@@ -59,22 +59,6 @@ inline Sim makeSim(const std::string& xml, const std::function<void(CaseDef&)>& 
   if (generated) generated(s.g);
   s.solver = testOnGpu() ? makeGpuSolver(s.c, s.g) : makeCpuSolver(s.c, s.g);
   return s;
-}
-
-/// Moves every fluid particle of every subdomain by a uniform random offset of up to `fraction`
-/// of its dp along each axis of the case's plane or space (seeded: the same start every run).
-/// A perfect lattice is symmetric, and a symmetric start can keep errors cancelling that any
-/// rounding (float's, in the mixed build) would let grow; jittered, a run is the generic one.
-inline void jitterFluid(GeneratedCase& g, double fraction, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (SubdomainDef& sd : g.subdomains)
-    for (std::size_t i = sd.particles.nBound; i < sd.particles.size(); ++i) {
-      Real3& x = sd.particles.pos[i];
-      x.x += real(fraction * sd.params.dp * u(rng));
-      if (sd.params.dim == 3) x.y += real(fraction * sd.params.dp * u(rng));
-      x.z += real(fraction * sd.params.dp * u(rng));
-    }
 }
 
 }  // namespace vrsph::test

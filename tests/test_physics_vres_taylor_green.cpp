@@ -3,7 +3,7 @@
 // errors within 1.5x of the uniform fine run's (the target). The L1 was 1.7-1.9x while the
 // buffers held one lattice row more than the rows within buffsizeh h of the interface (rounded up,
 // as DualSPHysics does); with the rows within it is 1.02-1.15x (three jittered starts). Every run
-// starts from the lattice jittered by 1e-7 dp (test::jitterFluid, one seed): from the perfect lattice
+// starts from the lattice jittered by 1e-7 dp (case/LatticeJitter.h, one seed): from the perfect lattice
 // the uniform coarse run keeps a symmetry that any rounding ends (its L1 0.0112 there, 0.0067-0.0079
 // from four jittered starts in either precision), so the comparison would be with a lattice artefact.
 #include <gtest/gtest.h>
@@ -68,7 +68,7 @@ BoxErrors boxErrors(int nx, bool refined, double tEnd, bool lts = false) {
         c.vres.present = true;
         c.vres.boxes.push_back(b);
       },
-      [](GeneratedCase& g) { test::jitterFluid(g, 1e-7, 1); });
+      [](GeneratedCase& g) { jitterFluid(g, 1e-7, 1); });
   std::vector<double> t{0}, logA{std::log(boxAmplitude(s))};
   double wall = 0;  // the solver's, sampling left out
   for (int k = 1; k * 0.05 <= tEnd + 1e-9; ++k) {

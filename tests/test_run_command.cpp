@@ -386,3 +386,22 @@ TEST(RunCommand, FailedCheckpointWriteKeepsThePreviousOne) {
   ASSERT_EQ(runVrsph(runArgs(caseFile, out.string(), 0.04, true), err), 0) << readFile(err);
   std::filesystem::remove_all(dir);
 }
+
+// `--jitter` starts from a disordered lattice and says so in run.json; with --restart it is a
+// command-line error (exit 1), since a restart continues the checkpoint's particles.
+TEST(RunCommand, JitterIsRecordedAndRefusedWithRestart) {
+  const auto dir = scratch("jitter");
+  const std::string caseFile = variant(dir, "<parameters>", "<parameters>");
+  const std::string out = (dir / "out").string(), err = (dir / "err.txt").string();
+  std::vector<std::string> args = runArgs(caseFile, out, 0.005, false);
+  args.insert(args.end(), {"--jitter", "0.25", "--jitter-seed", "3"});
+  ASSERT_EQ(runVrsph(args, err), 0) << readFile(err);
+  const auto j = nlohmann::json::parse(readFile(out + "/run.json"));
+  EXPECT_EQ(j["start"]["jitter"].get<double>(), 0.25);
+  EXPECT_EQ(j["start"]["jitter_seed"].get<int>(), 3);
+  EXPECT_EQ(j["status"], "done");
+  std::vector<std::string> again = runArgs(caseFile, out, 0.01, true);
+  again.insert(again.end(), {"--jitter", "0.25"});
+  EXPECT_EQ(runVrsph(again, err), 1);
+  EXPECT_NE(readFile(err).find("excludes"), std::string::npos) << readFile(err);
+}

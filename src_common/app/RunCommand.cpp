@@ -21,6 +21,7 @@
 #include "app/SolverSetup.h"
 #include "app/StopRequest.h"
 #include "case/CaseError.h"
+#include "case/LatticeJitter.h"
 #include "case/ParticleGenerator.h"
 #include "case/XmlCaseReader.h"
 #include "core/InstabilityError.h"
@@ -348,6 +349,13 @@ int runCommand(const RunOptions& opt) {
                       "local time stepping needs the symplectic integrator (StepAlgorithm 2); this case uses "
                       "Verlet (StepAlgorithm 1)");
     rc.g = generateCase(rc.c);
+    if (opt.jitter > 0 && opt.restartDir.empty()) {
+      jitterFluid(rc.g, opt.jitter, opt.jitterSeed);
+      rc.report.jitter = opt.jitter;
+      rc.report.jitterSeed = opt.jitterSeed;
+      rc.log.info("fluid lattice jittered by up to " + std::to_string(opt.jitter) + " dp per axis (seed " +
+                  std::to_string(opt.jitterSeed) + ")");
+    }
     for (const auto* list : {&rc.c.warnings, &rc.g.warnings})
       for (const std::string& w : *list)
         if (std::find(rc.report.warnings.begin(), rc.report.warnings.end(), w) == rc.report.warnings.end())

@@ -17,6 +17,9 @@ struct RunOptions {
   double progressEvery = 5;       // wall seconds between progress lines
   bool quiet = false;
   bool gpu = false;  // the CUDA backend instead of the CPU one
+  // A disordered start (case/LatticeJitter.h): fluid moved by up to jitter dp per axis; not on restart.
+  double jitter = 0;
+  unsigned jitterSeed = 1;
 };
 
 /// Exit codes: 0 done, 2 bad case, 3 unstable run, 4 I/O or internal error (or --gpu without a

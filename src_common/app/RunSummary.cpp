@@ -121,6 +121,7 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
                        {"relative_drift",
                         r.fluidMassStart > 0 ? (r.fluidMassEnd - r.fluidMassStart) / r.fluidMassStart : 0.0}};
   }
+  if (r.jitter > 0) j["start"] = {{"jitter", r.jitter}, {"jitter_seed", r.jitterSeed}};
   j["warnings"] = r.warnings;
   if (r.restartedFromStep >= 0) j["restarted_from_step"] = r.restartedFromStep;
   return j;

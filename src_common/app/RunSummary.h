@@ -39,6 +39,8 @@ struct RunReport {
   // run's start and end (null and 0 for a single resolution).
   nlohmann::json interfaces;
   double fluidMassStart = 0, fluidMassEnd = 0;
+  double jitter = 0;  // --jitter of a fresh start (0: the lattice as generated)
+  unsigned jitterSeed = 0;
 };
 
 nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const DriverState& d,

@@ -19,8 +19,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   runCmd->add_option("--timemax", timeMax, "Simulated time to reach (overrides TimeMax)")
       ->check(CLI::PositiveNumber);
-  runCmd->add_option("--restart", run.restartDir, "Continue from the checkpoint in this output folder")
-      ->check(CLI::ExistingDirectory);
+  CLI::Option* restartOpt =
+      runCmd->add_option("--restart", run.restartDir, "Continue from the checkpoint in this output folder")
+          ->check(CLI::ExistingDirectory);
   runCmd->add_option("--checkpoint-every", run.checkpointEvery, "Wall seconds between checkpoints")
       ->check(CLI::PositiveNumber);
   runCmd
@@ -32,6 +33,13 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   runCmd->add_flag("-q,--quiet", run.quiet, "No progress on the console (the log still gets it)");
   runCmd->add_flag("--gpu", run.gpu, "Run on the CUDA GPU backend (see vrsph info)");
+  runCmd
+      ->add_option("--jitter", run.jitter,
+                   "Start from a disordered lattice: move each fluid particle by a uniform random offset of "
+                   "up to this fraction of its dp per axis (not with --restart)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->excludes(restartOpt);  // a restart continues the checkpoint's particles
+  runCmd->add_option("--jitter-seed", run.jitterSeed, "Seed of --jitter's random offsets (default 1)");
   std::string lts;
   runCmd
       ->add_option("--lts", lts,
