@@ -73,6 +73,8 @@ def front_series(out):
     """time -> largest xmax over subdomains (diagnostics.csv has one row per subdomain and time)."""
     fronts = {}
     for r in read_rows(os.path.join(out, "diagnostics.csv")):
+        if r["xmax"] == "":  # a subdomain without fluid
+            continue
         t = float(r["time"])
         fronts[t] = max(fronts.get(t, -1e30), float(r["xmax"]))
     return sorted(fronts.items())

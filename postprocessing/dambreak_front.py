@@ -33,8 +33,15 @@ def main():
         rows = list(csv.DictReader(f))
     if not rows:
         sys.exit(f"{args.diagnostics}: no rows")
-    t = np.array([float(r["time"]) for r in rows])
-    x = np.array([float(r["xmax"]) for r in rows])
+    # One row per subdomain and time (variable resolution: several): the front is the largest xmax
+    # at each time over the subdomains holding fluid (an empty one has empty fields).
+    front = {}
+    for r in rows:
+        if r["xmax"] != "":
+            ti = float(r["time"])
+            front[ti] = max(front.get(ti, -math.inf), float(r["xmax"]))
+    t = np.array(sorted(front))
+    x = np.array([front[ti] for ti in t])
     a = args.width
     T = t * math.sqrt(2 * args.g / a)
     Z = (x - args.wall) / a

@@ -34,9 +34,15 @@ void Diagnostics::add(const SnapshotData& s, double mass) {
     }
   }
   char row[512];
-  std::snprintf(row, sizeof row, "%.9g,%lld,%d,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", s.time,
-                static_cast<long long>(s.step), s.subdomain, n, ekin, std::sqrt(vmax), rmin, rmax, lo[0],
-                hi[0], lo[1], hi[1], lo[2], hi[2]);
+  const int head = std::snprintf(row, sizeof row, "%.9g,%lld,%d,%zu,%.9g,%.9g", s.time,
+                                 static_cast<long long>(s.step), s.subdomain, n, ekin, std::sqrt(vmax));
+  // A subdomain without fluid (a box the flow has not reached) has no density or extent: empty
+  // fields, not the infinities of an empty minimum.
+  if (n > 0)
+    std::snprintf(row + head, sizeof row - head, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", rmin, rmax,
+                  lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
+  else
+    std::snprintf(row + head, sizeof row - head, ",,,,,,,,");
   rows_.push_back(row);
   times_.push_back(s.time);
   std::string text = std::string(kHeader) + "\n";
