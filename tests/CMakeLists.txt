@@ -60,3 +60,15 @@ if(TARGET vrsph-post)
     message(STATUS "VRSPH: post_plot_scripts test left out (no python3)")
   endif()
 endif()
+
+# The stability stress suite's script end to end on its cheapest run (Taylor-Green from a jittered
+# start, about 10 s): the case edits, the run, the verdict and the tables.
+find_program(VRSPH_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(VRSPH_PYTHON3 python3)
+if(VRSPH_PYTHON3)
+  add_test(NAME stress_suite_smoke
+           COMMAND ${VRSPH_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/stress/run-stress.py --groups jitter
+                   --only taylorgreen_jit0.1 --jobs 1 --vrsph $<TARGET_FILE:vrsph>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/stress_smoke)
+  set_tests_properties(stress_suite_smoke PROPERTIES LABELS physics)
+endif()
