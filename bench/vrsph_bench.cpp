@@ -327,6 +327,7 @@ struct VresCost {
   std::string perSubdomain;
   Timing t;
   double vr = 0, cor = 0, ip = 0;  // seconds in the timed steps
+  VresCoupler::Profile vrParts;    // of vr (VresCoupler::profile)
   std::uint64_t created = 0, removed = 0;
 };
 
@@ -350,8 +351,13 @@ VresCost measureVresCost(const CaseDef& def, int threads, double target) {
   };
   const std::uint64_t c0 = events(true), r0 = events(false);
   const auto p0 = s.driver->phaseSeconds();
+  const VresCoupler::Profile q0 = coupler ? coupler->profile() : VresCoupler::Profile{};
   c.t = timeSteps(s, threads, target, 3, 100000);
   const auto p1 = s.driver->phaseSeconds();
+  if (coupler) {
+    const VresCoupler::Profile& q1 = coupler->profile();
+    c.vrParts = {q1.sample - q0.sample, q1.spawn - q0.spawn, q1.fill - q0.fill};
+  }
   c.vr = p1[static_cast<int>(Phase::VR)] - p0[static_cast<int>(Phase::VR)];
   c.cor = p1[static_cast<int>(Phase::COR)] - p0[static_cast<int>(Phase::COR)];
   c.ip = p1[static_cast<int>(Phase::IP)] - p0[static_cast<int>(Phase::IP)];
@@ -367,10 +373,11 @@ int runVres(const Options& o) {
       << threads << " threads, load average at start " << loadAverage()
       << ". Shares from the driver's phase clock. The cell sort a coupler needs at the step's end is in VR; "
          "the IP that follows then skips it, so compare VR + IP with the uniform run's IP.\n\n"
-      << "| case | particles (per subdomain) | steps | s/step | particle-steps/s | VR share | IP share | COR "
-         "share "
-         "(incl. transitions) | created, removed per step | cpu share |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|\n";
+      << "| case | particles (per subdomain) | steps | s/step | particle-steps/s | VR share | of it: "
+         "sampling, "
+         "creation, buffer fill | IP share | COR share (incl. transitions) | created, removed per step | cpu "
+         "share |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (double size : o.sizes) {
     const VresCost v = measureVresCost(periodicVresCase(size), threads, o.target);
     const VresCost u = measureVresCost(makeCase(kCases[1], double(v.particles)), threads, o.target);
@@ -378,9 +385,12 @@ int runVres(const Options& o) {
       const double step = c->t.perStep();
       std::cout << "| " << c->name << " | " << c->particles << " (" << c->perSubdomain << ") | " << c->t.steps
                 << " | " << fmtStep(step) << " | " << fmtSci(double(c->particles) / step) << " | "
-                << fmtFix(100 * c->vr / c->t.seconds, 1) << "% | " << fmtFix(100 * c->ip / c->t.seconds, 1)
-                << "% | " << fmtFix(100 * c->cor / c->t.seconds, 1) << "% | "
-                << fmtFix(double(c->created) / c->t.steps, 1) << ", "
+                << fmtFix(100 * c->vr / c->t.seconds, 1) << "% | "
+                << fmtFix(100 * c->vrParts.sample / c->t.seconds, 1) << "%, "
+                << fmtFix(100 * c->vrParts.spawn / c->t.seconds, 1) << "%, "
+                << fmtFix(100 * c->vrParts.fill / c->t.seconds, 1) << "% | "
+                << fmtFix(100 * c->ip / c->t.seconds, 1) << "% | " << fmtFix(100 * c->cor / c->t.seconds, 1)
+                << "% | " << fmtFix(double(c->created) / c->t.steps, 1) << ", "
                 << fmtFix(double(c->removed) / c->t.steps, 1) << " | "
                 << fmtFix(c->t.cpuSeconds / (threads * c->t.seconds), 2) << " |" << std::endl;
     }

@@ -109,7 +109,8 @@ class TimedSubdomain : public Subdomain {
   void loadState(const SubdomainState& st) override { s_.loadState(st); }
   void setIdAllocator(IdAllocator* ids) override { s_.setIdAllocator(ids); }
   CouplingSource couplingSource() override { return s_.couplingSource(); }
-  std::vector<PointSample> sampleFluid(const std::vector<Real3>& x) override { return s_.sampleFluid(x); }
+  int addSamplePoints(const std::vector<Real3>& x) override { return s_.addSamplePoints(x); }
+  const std::vector<InterfaceSample>& sampleFluid(int set) override { return s_.sampleFluid(set); }
   void addBufferParticles(const std::vector<Real3>& x, int iface) override {
     s_.addBufferParticles(x, iface);
   }
@@ -465,6 +466,7 @@ struct VresRow {
   double seconds = 0;                      // the timed block, no synchronisation inside
   double syncedPerStep = 0;                // the block with the VR and COR intervals drained
   double vrPerStep = 0;                    // VR calls, per global step
+  VresCoupler::Profile vrParts;            // the VR's parts (VresCoupler::profile), per global step
   double corPerStep = 0;                   // COR of all subdomains, per global step
   double bytesPerParticle = 0;             // solver's device memory after the warm-up
   std::uint64_t created = 0, removed = 0;  // in the timed block, all interfaces
@@ -524,11 +526,17 @@ void measureVres(const CaseDef& def, const Options& o, VresRow& r) {
   r.removed = interfaceEvents(solver, false) - d0;
   if (coupler) coupler->on = true;
   for (auto& t : timed) t->on = true;
+  const auto* vres = dynamic_cast<const VresCoupler*>(solver.coupler.get());
+  const VresCoupler::Profile p0 = vres ? vres->profile() : VresCoupler::Profile{};
   const double b0 = nowSeconds();
   for (int k = 0; k < n; ++k) driver.advance();
   g::synchronize();
   r.syncedPerStep = (nowSeconds() - b0) / n;
   r.vrPerStep = coupler ? coupler->seconds / n : 0;
+  if (vres) {
+    const VresCoupler::Profile& p1 = vres->profile();
+    r.vrParts = {(p1.sample - p0.sample) / n, (p1.spawn - p0.spawn) / n, (p1.fill - p0.fill) / n};
+  }
   for (auto& t : timed) r.corPerStep += t->seconds / n;
 }
 
@@ -540,9 +548,9 @@ int runVres(const Options& o, const Ceilings& c) {
                "drained around each VR call and each corrector, whose intervals give the shares (of the "
                "synced step).\n\n"
             << "| case | particles (per subdomain) | steps | s/step | particle-steps/s | synced s/step | VR "
-               "share | "
+               "share | of it: sampling, creation, buffer fill | "
                "COR share (incl. transitions) | created, removed per step | device B/particle |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|\n";
+            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   int failures = 0;
   for (double size : o.sizes) {
     VresRow v, u;
@@ -558,7 +566,7 @@ int runVres(const Options& o, const Ceilings& c) {
     for (const VresRow* r : {&v, &u}) {
       if (!r->note.empty() || r->steps == 0) {
         std::cout << "| " << r->name << " | " << fmtSci(r->target) << " | " << r->note
-                  << " | | | | | | | |\n";
+                  << " | | | | | | | | |\n";
         continue;
       }
       std::string per;
@@ -567,9 +575,12 @@ int runVres(const Options& o, const Ceilings& c) {
       std::cout << "| " << r->name << " | " << r->total << " (" << per << ") | " << r->steps << " | "
                 << fmtStep(r->perStep()) << " | " << fmtSci(r->particleStepsPerSecond()) << " | "
                 << fmtStep(r->syncedPerStep) << " | " << pct(r->vrPerStep / r->syncedPerStep) << " | "
-                << pct(r->corPerStep / r->syncedPerStep) << " | " << fmtFix(double(r->created) / r->steps, 1)
-                << ", " << fmtFix(double(r->removed) / r->steps, 1) << " | " << fmtFix(r->bytesPerParticle, 0)
-                << " |" << std::endl;
+                << pct(r->vrParts.sample / r->syncedPerStep) << ", "
+                << pct(r->vrParts.spawn / r->syncedPerStep) << ", " << pct(r->vrParts.fill / r->syncedPerStep)
+                << " | " << pct(r->corPerStep / r->syncedPerStep) << " | "
+                << fmtFix(double(r->created) / r->steps, 1) << ", "
+                << fmtFix(double(r->removed) / r->steps, 1) << " | " << fmtFix(r->bytesPerParticle, 0) << " |"
+                << std::endl;
     }
   }
   return failures > 0 ? 1 : 0;

@@ -31,5 +31,11 @@ void copyDeviceToDevice(void* dst, const void* src, std::size_t bytes) {
 void deviceZero(void* p, std::size_t bytes) {
   VRSPH_CUDA_CHECK(cudaMemset(p, 0, bytes));
 }
+void hostPin(void* p, std::size_t bytes) {
+  VRSPH_CUDA_CHECK(cudaHostRegister(p, bytes, cudaHostRegisterDefault));
+}
+void hostUnpin(void* p) noexcept {
+  cudaHostUnregister(p);
+}
 
 }  // namespace vrsph::gpu

@@ -14,6 +14,10 @@ void copyHostToDevice(void* dst, const void* src, std::size_t bytes);
 void copyDeviceToHost(void* dst, const void* src, std::size_t bytes);
 void copyDeviceToDevice(void* dst, const void* src, std::size_t bytes);
 void deviceZero(void* p, std::size_t bytes);
+/// Page-locks host memory the program owns (cudaHostRegister), so that copies to and from it run
+/// at the link's speed without a staging copy; hostUnpin undoes it.
+void hostPin(void* p, std::size_t bytes);
+void hostUnpin(void* p) noexcept;
 
 template <class T>
 class DeviceArray {

@@ -79,6 +79,21 @@ void compact(const int* keep, const int* dst, int n, int kept, DeviceArray<T>& a
   a.swap(scratch);
 }
 
+template <class T>
+__global__ void setAllKernel(int n, T value, T* __restrict__ out) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) out[i] = value;
+}
+
+/// a[0..n) <- value.
+template <class T>
+void setAll(DeviceArray<T>& a, int n, T value) {
+  if (n > 0) {
+    setAllKernel<<<blocksFor(n), kBlock>>>(n, value, a.data());
+    VRSPH_CUDA_LAUNCHED(setAllKernel);
+  }
+}
+
 /// a <- a followed by tail.
 template <class T>
 void append(DeviceArray<T>& a, const DeviceArray<T>& tail) {

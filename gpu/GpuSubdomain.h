@@ -17,6 +17,7 @@
 #include "gpu/DeviceArray.h"
 #include "gpu/GpuCellSort.h"
 #include "gpu/GpuInteraction.h"
+#include "gpu/PinnedVector.h"
 
 namespace vrsph::gpu {
 
@@ -55,7 +56,8 @@ class GpuSubdomain : public Subdomain {
   // coupler's interpolations run in kernels on the device arrays; only interface points and
   // per-interface counts cross to the host.
   CouplingSource couplingSource() override;
-  std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) override;
+  int addSamplePoints(const std::vector<Real3>& points) override;
+  const std::vector<InterfaceSample>& sampleFluid(int set) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
   BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
@@ -156,11 +158,13 @@ class GpuSubdomain : public Subdomain {
   // Variable resolution: per-interface transition counts {toBuffer, toFluid, removed} and the
   // removal count of a refill, read back once per call; the points a coupler samples.
   DeviceArray<int> vresCounts_;
-  DeviceArray<Real3> samplePos_;
-  DeviceArray<PointSample> samples_;
-  std::vector<InterfaceEvents> ifaceEvents_;  // per interface, since the last take
-  std::int32_t vresMk_ = 0;                   // mk given to particles created at interfaces
-  bool sortStale_ = true;                     // positions or particles changed since the last sort
+  DeviceArray<int> fillList_;  // fillBuffer: the margin's particles (the buffer's go into dst_)
+  std::vector<DeviceArray<Real3>> samplePoints_;  // addSamplePoints' sets, uploaded once
+  DeviceArray<InterfaceSample> samples_;
+  PinnedVector<InterfaceSample> hostSamples_;  // sampleFluid's last answer
+  std::vector<InterfaceEvents> ifaceEvents_;   // per interface, since the last take
+  std::int32_t vresMk_ = 0;                    // mk given to particles created at interfaces
+  bool sortStale_ = true;                      // positions or particles changed since the last sort
 
   // Stability maxima since the last reset: the fluid pass's blocks fold theirs in atomically.
   DeviceArray<StabilityCriteria> crit_;

@@ -3,7 +3,12 @@
 // A partner's view holds its device arrays and cell table, so the corrected interpolations run in
 // kernels; what crosses to the host is the interface points and their samples (one per point,
 // not per particle), the new particles' positions and a few counts.
+#include <thrust/iterator/counting_iterator.h>
+#include <thrust/iterator/discard_iterator.h>
+
 #include <algorithm>
+#include <cub/device/device_partition.cuh>
+#include <cub/device/device_select.cuh>
 #include <stdexcept>
 
 #include "core/FeatureDispatch.h"
@@ -22,7 +27,8 @@ using VresTable = KernelTable<VresBox, kMaxVresInterfaces>;  // the interfaces b
 
 /// counts[3 j + e - 1] for event e (VresEvent) at interface j, then the removals in all.
 constexpr int kRemovedAt = 3 * kMaxVresInterfaces;
-constexpr int kSampledAt = kRemovedAt + 1, kLoweredAt = kRemovedAt + 2;  // fillKernel's counts
+constexpr int kLoweredAt = kRemovedAt + 1;  // fillKernel's count of samples below their order
+constexpr int kListsAt = kRemovedAt + 2;    // the counts of a fill's two lists (buffer, margin)
 
 __global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* __restrict__ pos,
                                      std::uint8_t* __restrict__ zone, int* __restrict__ keep,
@@ -42,34 +48,38 @@ __global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* _
   }
 }
 
+/// Resident blocks per SM asked of the sampling kernels: the first-order sums (32 doubles) need
+/// about 144 registers, which leaves one block of 256 per SM; capped at 128 they take two (no
+/// spills: ptxas -v).
+#ifndef VRSPH_COUPLING_MIN_BLOCKS
+#define VRSPH_COUPLING_MIN_BLOCKS 2
+#endif
+constexpr int kCouplingMinBlocks = VRSPH_COUPLING_MIN_BLOCKS;
+
 template <KernelType K>
-__global__ void sampleKernel(CouplingSource s, int n, const Real3* __restrict__ points,
-                             PointSample* __restrict__ out) {
+__global__ void __launch_bounds__(kBlock, kCouplingMinBlocks)
+    sampleKernel(CouplingSource s, int n, const Real3* __restrict__ points,
+                 InterfaceSample* __restrict__ out) {
   const int k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k < n) out[k] = samplePoint<K, true>(s.grid, s.rho, s.vel, s.params, points[k], s.role);
+  if (k < n)
+    out[k] = interfaceSampleOf(samplePoint<K, true>(s.grid, s.rho, s.vel, s.params, points[k], s.role));
 }
 
-/// Refills the buffer particles of one role from the partner; keep[i] = 0 for those to remove.
-/// velStart/rhoStart (the stored start of the step) are set only at a mid-step, where nothing is
-/// removed (vresRefillMidStep).
-template <KernelType K>
-__global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargin, int order,
-                           const Real3* __restrict__ pos, Freal3* __restrict__ vel, freal* __restrict__ rho,
-                           Freal3* __restrict__ velStart, freal* __restrict__ rhoStart,
-                           const std::uint8_t* __restrict__ zone, int* __restrict__ keep,
-                           int* __restrict__ counts) {
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  keep[i] = 1;
-  const int role = zone[i];
-  if (!isVresRole(role) || vresInterfaceOf(role) != iface) return;
-  const PointSample p =
-      vresBufferSample<K>(role, shepardMargin, order, pos[i], s.grid, s.rho, s.vel, s.params, s.role);
-  // One atomic per warp for the count: every buffer particle of the interface passes here.
-  const unsigned active = __activemask();
-  if (static_cast<int>(threadIdx.x & 31u) == __ffs(static_cast<int>(active)) - 1)
-    atomicAdd(&counts[kSampledAt], __popc(active));
-  if (p.order < vresBufferOrder(role, shepardMargin, order)) atomicAdd(&counts[kLoweredAt], 1);
+/// Refills the buffer or margin particles list[0..n) (all of one role, sampled at order kOrder)
+/// from the partner; keep[i] = 0 for those to remove. velStart/rhoStart (the stored start of the
+/// step) are set only at a mid-step, where nothing is removed (vresRefillMidStep). A launch over
+/// the list rather than over the subdomain: buffer particles are a thin shell among the fluid, so
+/// a thread per particle would leave most lanes of a sampling warp idle.
+template <KernelType K, int kOrder>
+__global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
+    fillKernel(CouplingSource s, const int* __restrict__ list, int n, const Real3* __restrict__ pos,
+               Freal3* __restrict__ vel, freal* __restrict__ rho, Freal3* __restrict__ velStart,
+               freal* __restrict__ rhoStart, int* __restrict__ keep, int* __restrict__ counts) {
+  const int k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k >= n) return;
+  const int i = list[k];
+  const PointSample p = vresSampleOfOrder<K, kOrder>(pos[i], s.grid, s.rho, s.vel, s.params, s.role);
+  if (p.order < kOrder) atomicAdd(&counts[kLoweredAt], 1);
   if (velStart != nullptr) {
     vresRefillMidStep(p, vel[i], rho[i], velStart[i], rhoStart[i]);
   } else if (!vresRefill(p, vel[i], rho[i])) {
@@ -78,13 +88,20 @@ __global__ void fillKernel(CouplingSource s, int n, int iface, bool shepardMargi
   }
 }
 
+/// Whether particle i has role a or role b (CUB's selection of a fill list).
+struct HasRole {
+  const std::uint8_t* zone;
+  int a, b;
+  __device__ bool operator()(int i) const { return zone[i] == a || zone[i] == b; }
+};
+
 }  // namespace
 
 void GpuSubdomain::assignVresRoles(const std::vector<Real3>& pos, std::vector<std::uint8_t>& zone) {
   ifaceEvents_.assign(opt_.interfaces.size(), InterfaceEvents{});
   vresAssignRoles(opt_.interfaces.data(), static_cast<int>(opt_.interfaces.size()), p_.dim, pos.data(),
                   zone.data(), zone.size());
-  vresCounts_.resize(kLoweredAt + 1);
+  vresCounts_.resize(kListsAt + 2);
 }
 
 void GpuSubdomain::applyVresTransitions() {
@@ -117,18 +134,24 @@ CouplingSource GpuSubdomain::couplingSource() {
                           zone_.empty() ? nullptr : zone_.data(), p_, opt_.kernel);
 }
 
-std::vector<PointSample> GpuSubdomain::sampleFluid(const std::vector<Real3>& points) {
-  if (points.empty()) return {};
-  const CouplingSource s = couplingSource();
+int GpuSubdomain::addSamplePoints(const std::vector<Real3>& points) {
+  samplePoints_.emplace_back(points);
+  return static_cast<int>(samplePoints_.size()) - 1;
+}
+
+const std::vector<InterfaceSample>& GpuSubdomain::sampleFluid(int set) {
+  const DeviceArray<Real3>& points = samplePoints_.at(static_cast<std::size_t>(set));
   const int n = static_cast<int>(points.size());
-  samplePos_.upload(points);
+  hostSamples_.resize(points.size());
+  if (n == 0) return hostSamples_.vector();
+  const CouplingSource s = couplingSource();
   samples_.resize(points.size());
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
-    sampleKernel<decltype(kernelTag)::value>
-        <<<blocksFor(n), kBlock>>>(s, n, samplePos_.data(), samples_.data());
+    sampleKernel<decltype(kernelTag)::value><<<blocksFor(n), kBlock>>>(s, n, points.data(), samples_.data());
   });
   VRSPH_CUDA_LAUNCHED(sampleKernel);
-  return samples_.download();
+  copyDeviceToHost(hostSamples_.data(), samples_.data(), hostSamples_.size() * sizeof(InterfaceSample));
+  return hostSamples_.vector();
 }
 
 void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int iface) {
@@ -153,23 +176,59 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
   if (nf == 0) return {};
   keep_.resize(nf);
   dst_.resize(nf);
+  fillList_.resize(nf);
   vresCounts_.zero();
+  setAll(keep_, nf, 1);
+  // The particles to sample, in index order (cell order, as the sampling reads the partner's
+  // cells): buffer and margin in one list into dst_ (free until compactFluid) when they take the
+  // same order, else the buffer's there and the margin's into fillList_; the counts at kListsAt.
+  const int bufferRole = kVresRole + iface, marginRole = kVresMarginRole + iface;
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
-  dispatchKernel(partner.kernel, [&](auto kernelTag) {
-    fillKernel<decltype(kernelTag)::value><<<blocksFor(nf), kBlock>>>(
-        partner, nf, iface, shepardMargin, opt_.vresOrder, pos_.data(), vel_.data(), rho_.data(),
-        midStep ? vel0_.data() : nullptr, midStep ? rho0_.data() : nullptr, zone_.data(), keep_.data(),
-        vresCounts_.data());
-  });
-  VRSPH_CUDA_LAUNCHED(fillKernel);
-  int c[3] = {0, 0, 0};  // removed, sampled, lowered: adjacent
+  const int order[2] = {vresBufferOrder(bufferRole, shepardMargin, opt_.vresOrder),
+                        vresBufferOrder(marginRole, shepardMargin, opt_.vresOrder)};
+  int* lists[2] = {dst_.data(), fillList_.data()};
+  int* counts = vresCounts_.data() + kListsAt;
+  const thrust::counting_iterator<int> index(0);
+  std::size_t bytes = 0;
+  const auto select = [&](void* temp) {
+    if (order[0] == order[1])
+      return cub::DeviceSelect::If(temp, bytes, index, lists[0], counts, nf,
+                                   HasRole{zone_.data(), bufferRole, marginRole});
+    return cub::DevicePartition::If(temp, bytes, index, lists[0], lists[1], thrust::discard_iterator<>(),
+                                    counts, nf, HasRole{zone_.data(), bufferRole, bufferRole},
+                                    HasRole{zone_.data(), marginRole, marginRole});
+  };
+  VRSPH_CUDA_CHECK(select(nullptr));
+  if (bytes > temp_.size()) temp_.resize(bytes);
+  VRSPH_CUDA_CHECK(select(temp_.data()));
+  int n[2] = {0, 0};
+  copyDeviceToHost(n, counts, sizeof n);
+  for (int l = 0; l < 2; ++l) {
+    if (n[l] == 0) continue;
+    dispatchKernel(partner.kernel, [&](auto kernelTag) {
+      constexpr KernelType K = decltype(kernelTag)::value;
+      auto launch = [&](auto kernel) {
+        kernel<<<blocksFor(n[l]), kBlock>>>(
+            partner, lists[l], n[l], pos_.data(), vel_.data(), rho_.data(), midStep ? vel0_.data() : nullptr,
+            midStep ? rho0_.data() : nullptr, keep_.data(), vresCounts_.data());
+      };
+      if (order[l] == 0)
+        launch(fillKernel<K, 0>);
+      else if (order[l] == 2)
+        launch(fillKernel<K, 2>);
+      else
+        launch(fillKernel<K, 1>);
+    });
+    VRSPH_CUDA_LAUNCHED(fillKernel);
+  }
+  int c[2] = {0, 0};  // removed, lowered: adjacent
   copyDeviceToHost(c, vresCounts_.data() + kRemovedAt, sizeof c);
   if (c[0] > 0) {
     compactFluid(nf, nf - c[0]);
     sortStale_ = true;
   }
-  return {static_cast<std::uint64_t>(c[1]), static_cast<std::uint64_t>(c[0]),
-          static_cast<std::uint64_t>(c[2])};
+  return {static_cast<std::uint64_t>(n[0] + n[1]), static_cast<std::uint64_t>(c[0]),
+          static_cast<std::uint64_t>(c[1])};
 }
 
 std::vector<Subdomain::InterfaceEvents> GpuSubdomain::takeInterfaceEvents() {

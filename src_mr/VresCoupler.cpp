@@ -1,5 +1,7 @@
 #include "src_mr/VresCoupler.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -9,6 +11,18 @@
 namespace vrsph {
 
 namespace {
+/// Interface points per chunk of the inflow loop, and what a chunk adds up.
+constexpr std::size_t kChunk = 4096;
+struct InflowChunk {
+  double massIn = 0, massOut = 0;
+  Real3 momentumIn, momentumOut;
+  std::vector<Real3> born;
+};
+
+double wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 // Per interface in the saved state: 4 counts, 2 masses, 2 momenta, the fill's 2 sample counts.
 // Checkpoints written before the momenta (6 values) or the sample counts (12) were kept still load.
 constexpr std::size_t kCounters = 14;
@@ -32,7 +46,9 @@ VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase
       // The case's periodic axes are the root's (a refinement box itself never wraps).
       f.points = interfacePoints(outer, f.j, f.dp, d.params.dim, d.params.domainMin, d.params.domainMax,
                                  g.root().params.periodic);
-      for (const InterfacePoint& p : f.points) f.pos.push_back(p.pos);
+      std::vector<Real3> pos;
+      for (const InterfacePoint& p : f.points) pos.push_back(p.pos);
+      f.pointSet = sd_.at(static_cast<std::size_t>(f.partner))->addSamplePoints(pos);
       f.mass.assign(f.points.size(), 0);
       InterfaceStats st;
       st.subdomain = f.sd, st.iface = f.j, st.partner = f.partner;
@@ -72,26 +88,46 @@ void VresCoupler::couple(const CouplingEvent& e) {
     Interface& f = ifaces_[k];
     if (!e.atTick[f.sd] || e.predicted[f.sd] || !e.atTick[f.partner]) continue;
     const double dt = e.time - lastTime_[f.sd];
-    const std::vector<PointSample> at = sd_[f.partner]->sampleFluid(f.pos);
+    const double t0 = wallSeconds();
+    const std::vector<InterfaceSample>& at = sd_[f.partner]->sampleFluid(f.pointSet);
+    const double t1 = wallSeconds();
+    profile_.sample += t1 - t0;
+    // Threads over fixed chunks of points, combined in chunk order: the same sums and the same
+    // new particles in the same order for any thread count (a 3D interface has 1e5 points and up).
+    const int nChunks = static_cast<int>((f.points.size() + kChunk - 1) / kChunk);
+    std::vector<InflowChunk> part(static_cast<std::size_t>(nChunks));
+#pragma omp parallel for schedule(static) if (nChunks > 1)
+    for (int c = 0; c < nChunks; ++c) {
+      InflowChunk& u = part[static_cast<std::size_t>(c)];
+      const std::size_t end = std::min(f.points.size(), (c + 1) * kChunk);
+      for (std::size_t q = c * kChunk; q < end; ++q) {
+        const InterfaceSample& s = at[q];
+        if (!s.usable) continue;  // no inflow is counted where the partner has no fluid
+        const InterfacePoint& p = f.points[q];
+        const real dm =
+            interfaceMassFlux(s.rho, s.vel, Real3{}, p.normal, s.share * p.area, static_cast<real>(dt));
+        (dm > 0 ? u.massIn : u.massOut) += std::abs(double(dm));
+        (dm > 0 ? u.momentumIn : u.momentumOut) += std::abs(dm) * s.vel;
+        f.mass[q] += dm;
+        if (interfaceSpawn(f.mass[q], f.particleMass))
+          u.born.push_back(interfaceSpawnPosition(p.pos, p.normal, f.dp));
+      }
+    }
     std::vector<Real3> born;
-    for (std::size_t q = 0; q < f.points.size(); ++q) {
-      const PointSample& s = at[q];
-      if (!vresSampleUsable(s)) continue;  // no inflow is counted where the partner has no fluid
-      const InterfacePoint& p = f.points[q];
-      const real dm = interfaceMassFlux(s.value[0], s.vel(), Real3{}, p.normal, vresWettedShare(s) * p.area,
-                                        static_cast<real>(dt));
-      (dm > 0 ? stats_[k].massIn : stats_[k].massOut) += std::abs(double(dm));
-      (dm > 0 ? stats_[k].momentumIn : stats_[k].momentumOut) += std::abs(dm) * s.vel();
-      f.mass[q] += dm;
-      if (interfaceSpawn(f.mass[q], f.particleMass))
-        born.push_back(interfaceSpawnPosition(p.pos, p.normal, f.dp));
+    for (const InflowChunk& u : part) {
+      stats_[k].massIn += u.massIn, stats_[k].massOut += u.massOut;
+      stats_[k].momentumIn += u.momentumIn, stats_[k].momentumOut += u.momentumOut;
+      born.insert(born.end(), u.born.begin(), u.born.end());
     }
     stats_[k].created += born.size();
     sd_[f.sd]->addBufferParticles(born, f.j);
+    profile_.spawn += wallSeconds() - t1;
   }
   for (std::size_t s = 0; s < sd_.size(); ++s)
     if (e.atTick[s] && !e.predicted[s]) lastTime_[s] = e.time;
+  const double t2 = wallSeconds();
   fill(e.atTick, e.predicted);
+  profile_.fill += wallSeconds() - t2;
 }
 
 std::vector<double> VresCoupler::saveState() const {

@@ -37,7 +37,15 @@ class VresCoupler : public Coupler {
   std::vector<double> saveState() const override;
   void loadState(const std::vector<double>& s) override;
 
+  /// Wall seconds of the VR calls so far, by part: sampling the interface points, accumulating
+  /// their inflow and creating particles, filling the buffers. The backends' coupling calls return
+  /// with their device work done, so on the GPU the parts hold their kernels.
+  struct Profile {
+    double sample = 0, spawn = 0, fill = 0;
+  };
+
   const std::vector<InterfaceStats>& stats() const { return stats_; }
+  const Profile& profile() const { return profile_; }
   /// Interface points (where inflow accumulates) of interface k, in stats() order.
   std::size_t pointCount(std::size_t k) const { return ifaces_.at(k).points.size(); }
 
@@ -46,7 +54,7 @@ class VresCoupler : public Coupler {
     int sd = 0, j = 0, partner = 0;
     real dp = 0, particleMass = 0;
     std::vector<InterfacePoint> points;  // on the far edge of buffer and margin
-    std::vector<Real3> pos;              // their positions, as sampleFluid takes them
+    int pointSet = -1;                   // their handle at the partner (Subdomain::addSamplePoints)
     std::vector<real> mass;              // accumulated inflow per point
   };
   void fill(const std::vector<int>& atTick, const std::vector<int>& predicted);
@@ -55,6 +63,7 @@ class VresCoupler : public Coupler {
   std::vector<Interface> ifaces_;
   std::vector<InterfaceStats> stats_;  // one per interface, in ifaces_ order
   std::vector<double> lastTime_;       // per subdomain: its last VR at a step end
+  Profile profile_;
 };
 
 }  // namespace vrsph

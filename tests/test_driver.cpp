@@ -65,7 +65,9 @@ class RecordingSubdomain : public Subdomain {
   std::uint64_t openRemoved() const override { return 0; }
   void setIdAllocator(IdAllocator*) override {}
   CouplingSource couplingSource() override { return {}; }
-  std::vector<PointSample> sampleFluid(const std::vector<Real3>&) override { return {}; }
+  int addSamplePoints(const std::vector<Real3>&) override { return 0; }
+  const std::vector<InterfaceSample>& sampleFluid(int) override { return noSamples; }
+  std::vector<InterfaceSample> noSamples;
   void addBufferParticles(const std::vector<Real3>&, int) override {}
   BufferFill fillBuffer(const CouplingSource&, int, bool) override { return {}; }
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return {}; }

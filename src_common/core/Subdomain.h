@@ -13,6 +13,7 @@
 #include "physics/PointInterpolation.h"
 #include "physics/SimParams.h"
 #include "physics/TimeStep.h"
+#include "physics/VresZone.h"
 
 namespace vrsph {
 
@@ -64,8 +65,12 @@ class Subdomain {
   /// The fluid as a partner reads it, with a cell grid current for the present positions (the
   /// backend re-sorts when its particles moved or changed since the last sort).
   virtual CouplingSource couplingSource() = 0;
-  /// The fluid (role 0 donors) sampled at a few host points: the interface points.
-  virtual std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) = 0;
+  /// Registers a fixed set of points (an interface's points) to sample at every VR; returns its
+  /// handle for sampleFluid. A device backend keeps them there.
+  virtual int addSamplePoints(const std::vector<Real3>& points) = 0;
+  /// The fluid (role 0 donors) sampled at the points of set `set`, in their order; the reference
+  /// stays valid until the next sampleFluid call.
+  virtual const std::vector<InterfaceSample>& sampleFluid(int set) = 0;
   /// Appends buffer particles of interface iface at the given points (values from the next fill).
   virtual void addBufferParticles(const std::vector<Real3>& points, int iface) = 0;
   /// Sets velocity and density of the buffer particles of interface iface by corrected

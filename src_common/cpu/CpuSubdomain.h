@@ -39,7 +39,8 @@ class CpuSubdomain : public Subdomain {
   void setIdAllocator(IdAllocator* ids) override { ids_ = ids; }
 
   CouplingSource couplingSource() override;
-  std::vector<PointSample> sampleFluid(const std::vector<Real3>& points) override;
+  int addSamplePoints(const std::vector<Real3>& points) override;
+  const std::vector<InterfaceSample>& sampleFluid(int set) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
   BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
@@ -104,9 +105,11 @@ class CpuSubdomain : public Subdomain {
   // Role of each fluid-array particle (physics/BufferRole.h): open-boundary and variable-resolution
   // buffers; empty without either.
   std::vector<std::uint8_t> zone_;
-  std::vector<InterfaceEvents> ifaceEvents_;  // per interface, since the last take
-  std::int32_t vresMk_ = 0;                   // mk given to particles created at interfaces
-  bool sortStale_ = true;                     // positions or particles changed since the last sort
+  std::vector<InterfaceEvents> ifaceEvents_;      // per interface, since the last take
+  std::vector<std::vector<Real3>> samplePoints_;  // addSamplePoints' sets
+  std::vector<InterfaceSample> samples_;          // sampleFluid's last answer
+  std::int32_t vresMk_ = 0;                       // mk given to particles created at interfaces
+  bool sortStale_ = true;                         // positions or particles changed since the last sort
   std::vector<OpenZone> zones_;
   CellSort sort_;
   std::vector<Real3> scratchP_;

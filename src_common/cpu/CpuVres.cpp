@@ -57,17 +57,25 @@ CouplingSource CpuSubdomain::couplingSource() {
                           zone_.empty() ? nullptr : zone_.data(), p_, opt_.kernel);
 }
 
-std::vector<PointSample> CpuSubdomain::sampleFluid(const std::vector<Real3>& points) {
+int CpuSubdomain::addSamplePoints(const std::vector<Real3>& points) {
+  samplePoints_.push_back(points);
+  return static_cast<int>(samplePoints_.size()) - 1;
+}
+
+const std::vector<InterfaceSample>& CpuSubdomain::sampleFluid(int set) {
+  const std::vector<Real3>& points = samplePoints_.at(static_cast<std::size_t>(set));
+  samples_.resize(points.size());
+  if (points.empty()) return samples_;
   const CouplingSource s = couplingSource();
-  std::vector<PointSample> out(points.size());
   const int n = static_cast<int>(points.size());
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
     constexpr KernelType K = decltype(kernelTag)::value;
 #pragma omp parallel for schedule(static) if (n >= kOmpMinLight)
     for (int k = 0; k < n; ++k)
-      out[k] = samplePoint<K, true>(s.grid, s.rho, s.vel, s.params, points[k], s.role);
+      samples_[k] =
+          interfaceSampleOf(samplePoint<K, true>(s.grid, s.rho, s.vel, s.params, points[k], s.role));
   });
-  return out;
+  return samples_;
 }
 
 void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int iface) {

@@ -124,16 +124,22 @@ VRSPH_HD PointSample samplePoint(const GridView& g, const freal* rho, const Frea
   s.wet = wet;
   if (!(A[0][0] > real(1e-6))) return s;
   const real shep[4] = {B[0][0] / A[0][0], B[0][1] / A[0][0], B[0][2] / A[0][0], B[0][3] / A[0][0]};
+  // The solve pivots by a row index known only at run time, which puts its operands in local
+  // memory on the GPU: it works on copies, so that the sums above (32 per neighbour) stay in
+  // registers.
+  real M[4][4], X[4][4];
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) M[r][k] = A[r][k], X[r][k] = B[r][k];
   if (p.dim == 2) {  // the flat axis (y) carries nothing: identity row and column
-    for (int k = 0; k < 4; ++k) A[2][k] = A[k][2] = 0, B[2][k] = 0;
-    A[2][2] = 1;
+    for (int k = 0; k < 4; ++k) M[2][k] = M[k][2] = 0, X[2][k] = 0;
+    M[2][2] = 1;
   }
-  const real det = detail::solve4(A, B);
+  const real det = detail::solve4(M, X);
   if (fabs(det) >= kCorrectionDetMin) {
     s.order = 1;
     for (int k = 0; k < 4; ++k) {
-      s.value[k] = B[0][k];
-      s.grad[k] = make3(B[1][k], B[2][k], B[3][k]);
+      s.value[k] = X[0][k];
+      s.grad[k] = make3(X[1][k], X[2][k], X[3][k]);
     }
   } else {
     s.order = 0;

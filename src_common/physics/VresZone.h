@@ -138,6 +138,26 @@ VRSPH_HD real vresWettedShare(const PointSample& s) {
   return r < 0 ? real(0) : (r > 1 ? real(1) : r);
 }
 
+/// What the coupler takes of an interface point's sample: the partner's density and velocity
+/// there and the wetted share of the point's area, nothing where the sample found no fluid (a
+/// third of a PointSample, which is what crosses from a device to the host per point and VR).
+struct InterfaceSample {
+  real rho = 0;
+  Real3 vel;
+  real share = 0;       // vresWettedShare
+  bool usable = false;  // vresSampleUsable; the rest is zero without
+};
+
+VRSPH_HD InterfaceSample interfaceSampleOf(const PointSample& s) {
+  InterfaceSample o;
+  if (!vresSampleUsable(s)) return o;
+  o.rho = s.value[0];
+  o.vel = s.vel();
+  o.share = vresWettedShare(s);
+  o.usable = true;
+  return o;
+}
+
 /// The refill of a buffer particle whose subdomain is at its own mid-step (local time stepping: a
 /// coarse predictor meets a finer level's step end). The symplectic corrector rebuilds the step
 /// from the stored start values with the buffer's zero rates, so those take the sample too, and the
@@ -181,19 +201,33 @@ VRSPH_HD int vresBufferOrder(int role, bool shepardMargin, int order) {
   return order == 2 && !margin ? 2 : 1;
 }
 
-/// The sample of a buffer or margin particle (the order vresBufferOrder gives).
+/// The partner's sample at x of order kOrder (VResOrder's values); a GPU kernel takes the order
+/// as a template argument so that it holds only that order's sums (the quadratic's 10x10 system
+/// would otherwise set every thread's register count and stack).
+template <KernelType K, int kOrder>
+VRSPH_HD PointSample vresSampleOfOrder(Real3 x, const GridView& g, const freal* rho, const Freal3* vel,
+                                       const SimParams& partner, const std::uint8_t* donorRole) {
+  static_assert(kOrder >= 0 && kOrder <= 2, "VResOrder is 0, 1 or 2");
+  if constexpr (kOrder == 0)
+    return sampleShepard<K>(g, rho, vel, partner, x, donorRole);
+  else if constexpr (kOrder == 2)
+    return samplePointQuadratic<K>(g, rho, vel, partner, x, donorRole);
+  else
+    return samplePoint<K>(g, rho, vel, partner, x, donorRole);
+}
 
+/// The sample of a buffer or margin particle (the order vresBufferOrder gives).
 template <KernelType K>
 VRSPH_HD PointSample vresBufferSample(int role, bool shepardMargin, int order, Real3 x, const GridView& g,
                                       const freal* rho, const Freal3* vel, const SimParams& partner,
                                       const std::uint8_t* donorRole) {
   switch (vresBufferOrder(role, shepardMargin, order)) {
     case 0:
-      return sampleShepard<K>(g, rho, vel, partner, x, donorRole);
+      return vresSampleOfOrder<K, 0>(x, g, rho, vel, partner, donorRole);
     case 2:
-      return samplePointQuadratic<K>(g, rho, vel, partner, x, donorRole);
+      return vresSampleOfOrder<K, 2>(x, g, rho, vel, partner, donorRole);
     default:
-      return samplePoint<K>(g, rho, vel, partner, x, donorRole);
+      return vresSampleOfOrder<K, 1>(x, g, rho, vel, partner, donorRole);
   }
 }
 
