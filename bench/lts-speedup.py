@@ -12,8 +12,8 @@ wall time, the seed's N_step = sum_i Np_i Nstep_i / sum_i Np_i, and three speed-
                per step of its child (all weighted alike), so a coarse interface exchanges less
                often under LTS.
 
-Usage: bench/lts-speedup.py CASE.xml [--vrsph build/vrsph] [--timemax T] [--threads N] [--out DIR]
-       [--json FILE]
+Usage: bench/lts-speedup.py CASE.xml [--vrsph build/vrsph] [--timemax T] [--threads N] [--gpu]
+       [--out DIR] [--json FILE]
 """
 import argparse
 import json
@@ -23,8 +23,8 @@ import sys
 import tempfile
 
 
-def run(vrsph, case, out, lts, timemax, threads):
-    cmd = [vrsph, "run", case, "-o", out, "--lts", lts, "-q"]
+def run(vrsph, case, out, lts, timemax, threads, gpu):
+    cmd = [vrsph, "run", case, "-o", out, "--lts", lts, "-q"] + (["--gpu"] if gpu else [])
     if timemax:
         cmd += ["--timemax", str(timemax)]
     if threads:
@@ -56,12 +56,13 @@ def main():
     ap.add_argument("--vrsph", default="build/vrsph")
     ap.add_argument("--timemax", type=float)
     ap.add_argument("--threads", type=int)
+    ap.add_argument("--gpu", action="store_true", help="both runs on the GPU backend (vrsph run --gpu)")
     ap.add_argument("--out", help="folder for the two runs (default: a temporary one)")
     ap.add_argument("--json", help="write the table as JSON here too")
     a = ap.parse_args()
     root = a.out or tempfile.mkdtemp(prefix="vrsph_lts_")
-    off = run(a.vrsph, a.case, os.path.join(root, "off"), "off", a.timemax, a.threads)
-    on = run(a.vrsph, a.case, os.path.join(root, "on"), "on", a.timemax, a.threads)
+    off = run(a.vrsph, a.case, os.path.join(root, "off"), "off", a.timemax, a.threads, a.gpu)
+    on = run(a.vrsph, a.case, os.path.join(root, "on"), "on", a.timemax, a.threads, a.gpu)
     so, sn = subdomains(off), subdomains(on)
     np_ = [s["particles"] for s in so]
     nstep = {k: sum(p * s["local_steps"] for p, s in zip(np_, v)) / sum(np_) for k, v in (("off", so), ("on", sn))}
