@@ -3,10 +3,12 @@
 // 0.8 m deep, with a refinement box in the interior: the coupling must keep it still and hydrostatic,
 // conserve the fluid mass, and neither create nor lose particles.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "SimHarness.h"
 #include "physics/BufferRole.h"
@@ -188,20 +190,23 @@ TEST(VresCoupling, UniformFlowCrossesTheInterfaces) {
 // the bookkeeping must balance as in 2D, to within the one layer of particles in transit (creation
 // starts once a point has gathered a particle mass, dp / U after the start; the initial lattice
 // leaves at once downstream).
-TEST(VresCoupling, UniformFlowCrossesTheInterfacesIn3D) {
+/// vres_periodic2d made 3D: a periodic cube of side 1.2 at dp 0.05, a box of 0.6 at dp 0.025.
+void uniformFlow3D(CaseDef& c) {
   constexpr real kDp = real(0.05), kPeriod = real(1.2);
+  c.dim = 3;
+  c.dp = kDp;
+  c.constants.hdp = real(1.2);  // a 2D-like support keeps the test small; the hole needs 4 h + 4 h
+  c.pointMax = make3(kPeriod, kPeriod, kPeriod);
+  for (GeoCommand& g : c.commands)
+    if (g.kind == GeoCommandKind::DrawBox) g.size = make3(kPeriod - kDp, kPeriod - kDp, kPeriod - kDp);
+  c.params.periodic = {true, true, true};
+  c.vres.boxes[0].point = make3(0.3, 0.3, 0.3);
+  c.vres.boxes[0].size = make3(0.6, 0.6, 0.6);
+}
+
+TEST(VresCoupling, UniformFlowCrossesTheInterfacesIn3D) {
   constexpr double kEnd = 0.1;
-  test::Sim s = test::makeSim("examples/vres2d/vres_periodic2d.xml", [](CaseDef& c) {
-    c.dim = 3;
-    c.dp = kDp;
-    c.constants.hdp = real(1.2);  // a 2D-like support keeps the test small; the hole needs 4 h + 4 h
-    c.pointMax = make3(kPeriod, kPeriod, kPeriod);
-    for (GeoCommand& g : c.commands)
-      if (g.kind == GeoCommandKind::DrawBox) g.size = make3(kPeriod - kDp, kPeriod - kDp, kPeriod - kDp);
-    c.params.periodic = {true, true, true};
-    c.vres.boxes[0].point = make3(0.3, 0.3, 0.3);
-    c.vres.boxes[0].size = make3(0.6, 0.6, 0.6);
-  });
+  test::Sim s = test::makeSim("examples/vres2d/vres_periodic2d.xml", uniformFlow3D);
   ASSERT_EQ(s.solver.subdomains.size(), 2u);
   const double m0 = fluidMass(s);
   s.runTo(kEnd);
@@ -226,6 +231,58 @@ TEST(VresCoupling, UniformFlowCrossesTheInterfacesIn3D) {
   }
   EXPECT_LT(std::abs(m1 - m0) / m0, 1e-3);
   EXPECT_LT(maxDev, 0.05);
+}
+
+// The coupler's inflow loop runs over fixed chunks of interface points on the OpenMP threads
+// (src_mr/VresCoupler.cpp): its sums, the particles it creates and so the whole run must not
+// depend on how many threads there are. The box's interface in the 3D uniform flow has more points
+// than a chunk (4096), and creation starts after dp / U = 0.025 s.
+TEST(VresCoupling, InflowDoesNotDependOnTheThreadCount) {
+  if (test::testOnGpu()) GTEST_SKIP() << "a CPU thread count";
+  struct Run {
+    std::vector<VresCoupler::InterfaceStats> stats;
+    std::vector<SnapshotData> snaps;
+    std::size_t maxPoints = 0;
+  };
+  const auto run = [](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    test::Sim s = test::makeSim("examples/vres2d/vres_periodic2d.xml", uniformFlow3D);
+    s.runTo(0.03);
+    omp_set_num_threads(before);
+    Run r;
+    const auto& c = dynamic_cast<const VresCoupler&>(*s.solver.coupler);
+    r.stats = c.stats();
+    for (std::size_t k = 0; k < r.stats.size(); ++k) r.maxPoints = std::max(r.maxPoints, c.pointCount(k));
+    for (const auto& sd : s.solver.subdomains) r.snaps.push_back(sd->snapshot(s.time(), 0));
+    return r;
+  };
+  const Run one = run(1), two = run(2);
+  ASSERT_GT(one.maxPoints, 4096u);  // more than one chunk
+  ASSERT_EQ(one.stats.size(), two.stats.size());
+  for (std::size_t k = 0; k < one.stats.size(); ++k) {
+    const VresCoupler::InterfaceStats &a = one.stats[k], &b = two.stats[k];
+    std::printf("interface %zu: created %llu / %llu, mass in %.17g / %.17g\n", k,
+                static_cast<unsigned long long>(a.created), static_cast<unsigned long long>(b.created),
+                a.massIn, b.massIn);
+    EXPECT_GT(a.massIn, 0.0);
+    EXPECT_EQ(a.created, b.created);
+    EXPECT_EQ(a.massIn, b.massIn);
+    EXPECT_EQ(a.massOut, b.massOut);
+    EXPECT_EQ(a.momentumIn.x, b.momentumIn.x);
+    EXPECT_EQ(a.momentumOut.x, b.momentumOut.x);
+  }
+  EXPECT_GT(one.stats[0].created + one.stats[1].created, 0u);
+  for (std::size_t k = 0; k < one.snaps.size(); ++k) {
+    const SnapshotData &a = one.snaps[k], &b = two.snaps[k];
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      differ += !(a.id[i] == b.id[i] && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y &&
+                  a.pos[i].z == b.pos[i].z && a.vel[i].x == b.vel[i].x && a.vel[i].z == b.vel[i].z &&
+                  a.rho[i] == b.rho[i]);
+    EXPECT_EQ(differ, 0u) << "subdomain " << k;
+  }
 }
 
 // Three levels (a box in a box, dpratio 2 each): the middle subdomain has two interfaces (its own
