@@ -158,7 +158,7 @@ class GpuSubdomain : public Subdomain {
   // Variable resolution: per-interface transition counts {toBuffer, toFluid, removed} and the
   // removal count of a refill, read back once per call; the points a coupler samples.
   DeviceArray<int> vresCounts_;
-  DeviceArray<int> fillList_;  // fillBuffer: the margin's particles (the buffer's go into dst_)
+  DeviceArray<int> fillList_;                     // fillBuffer: the margin's particles when its order differs
   std::vector<DeviceArray<Real3>> samplePoints_;  // addSamplePoints' sets, uploaded once
   DeviceArray<InterfaceSample> samples_;
   PinnedVector<InterfaceSample> hostSamples_;  // sampleFluid's last answer

@@ -176,9 +176,8 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
   if (nf == 0) return {};
   keep_.resize(nf);
   dst_.resize(nf);
-  fillList_.resize(nf);
   vresCounts_.zero();
-  setAll(keep_, nf, 1);
+  if (!midStep) setAll(keep_, nf, 1);  // a mid-step removes nothing: keep_ is not read then
   // The particles to sample, in index order (cell order, as the sampling reads the partner's
   // cells): buffer and margin in one list into dst_ (free until compactFluid) when they take the
   // same order, else the buffer's there and the margin's into fillList_; the counts at kListsAt.
@@ -186,6 +185,7 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
   const int order[2] = {vresBufferOrder(bufferRole, shepardMargin, opt_.vresOrder),
                         vresBufferOrder(marginRole, shepardMargin, opt_.vresOrder)};
+  if (order[0] != order[1]) fillList_.resize(nf);  // else one list: no second array held
   int* lists[2] = {dst_.data(), fillList_.data()};
   int* counts = vresCounts_.data() + kListsAt;
   const thrust::counting_iterator<int> index(0);
