@@ -43,12 +43,20 @@ VRSPH_HD float sq(float x) {
 
 /// Calls f(j, rab, r2) for the particles j in [begin, end) within the support of paShift. The
 /// offset is taken between real positions and then rounded to freal (physics/Real3.h).
+/// The next candidate's position is loaded before the current one's pair is evaluated, so that on
+/// the GPU its memory latency overlaps the pair's arithmetic instead of following it (a thread's
+/// loop is a chain of dependent loads: in a small subdomain, with few warps per SM, that chain is
+/// the kernel's time).
 template <class F>
 VRSPH_HD void scanRange(const GridView& g, int begin, int end, Real3 paShift, F& f) {
+  if (begin >= end) return;
+  Real3 pj = g.pos[begin];
   for (int j = begin; j < end; ++j) {
-    const Freal3 rab = toFreal3(paShift - g.pos[j]);
+    const Real3 next = j + 1 < end ? g.pos[j + 1] : pj;
+    const Freal3 rab = toFreal3(paShift - pj);
     const freal r2 = norm2(rab);
     if (r2 < g.support2) f(j, rab, r2);
+    pj = next;
   }
 }
 
