@@ -29,6 +29,8 @@ ForceComparison::ForceComparison(std::array<std::string, 2> labels, std::array<s
   add("cl_amplitude", &ForceStats::clAmplitude);
   add("st_frequency", &ForceStats::stFrequency);
   if (stats_[0].st && stats_[1].st) rows_.push_back({"st", *stats_[0].st, *stats_[1].st, std::nullopt});
+  if (stats_[0].stCrossings && stats_[1].stCrossings)
+    rows_.push_back({"st_crossings", *stats_[0].stCrossings, *stats_[1].stCrossings, std::nullopt});
   for (ComparisonRow& r : rows_) {
     if (r.a != 0.0) r.relDiffPercent = 100.0 * (r.b - r.a) / r.a;
   }

@@ -22,6 +22,9 @@ nlohmann::ordered_json statsJson(const ForceStats& st) {
               {"segments", st.segmentCount},
               {"frequency_resolution", st.frequencyResolution},
               {"periods_in_window", st.periods}};
+  nlohmann::ordered_json zc = {{"frequency", st.crossings.frequency}, {"periods", st.crossings.periods}};
+  if (st.stCrossings) zc["st"] = *st.stCrossings;
+  j["zero_crossings"] = zc;
   if (st.stFrequency > 0 && st.frequencyResolution > st.stFrequency / kFewPeriods)
     j["warning"] = "the PSD's frequency resolution (" + std::to_string(st.frequencyResolution) +
                    " Hz) is coarse against its peak (" + std::to_string(st.stFrequency) +

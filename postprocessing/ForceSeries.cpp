@@ -155,6 +155,32 @@ double lobeHalfPeakToPeak(const std::vector<double>& time, const std::vector<dou
   return 0.5 * (maxSum / static_cast<double>(maxCount) - minSum / static_cast<double>(minCount));
 }
 
+CrossingFrequency upwardCrossingFrequency(const std::vector<double>& time, const std::vector<double>& v) {
+  const double m = mean(v), threshold = 0.25 * rmsAboutMean(v);
+  std::vector<double> at;
+  bool armed = false;   // been below the band since the last counted crossing
+  double lastUp = 0.0;  // time of the latest upward crossing of the mean
+  bool haveLastUp = false;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double x = v[i] - m;
+    if (i > 0 && v[i - 1] - m <= 0.0 && x > 0.0) {
+      const double x0 = v[i - 1] - m;
+      lastUp = time[i - 1] + (time[i] - time[i - 1]) * (-x0 / (x - x0));
+      haveLastUp = true;
+    }
+    if (x < -threshold) armed = true;
+    if (x > threshold && armed && haveLastUp) {
+      at.push_back(lastUp);
+      armed = false;
+    }
+  }
+  CrossingFrequency c;
+  if (at.size() < 2) return c;
+  c.periods = at.size() - 1;
+  c.frequency = static_cast<double>(c.periods) / (at.back() - at.front());
+  return c;
+}
+
 ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
                         std::optional<double> velocity, std::size_t nseg) {
   ForceStats st;
@@ -184,6 +210,7 @@ ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
     for (std::size_t i = 0; i < t.size(); ++i) t[i] = u.t0 + static_cast<double>(i) * u.dt;
     st.clAmplitude = lobeHalfPeakToPeak(t, u.values);
     if (st.clAmplitude == 0.0) st.clAmplitude = halfPeakToPeak(t, u.values);  // less than a cycle
+    st.crossings = upwardCrossingFrequency(t, u.values);
   } else {
     st.clAmplitude = halfPeakToPeak(series.time, series.cl);
   }
@@ -192,7 +219,10 @@ ForceStats computeStats(const ForceSeries& series, std::optional<double> length,
   st.dt = psd.dt;
   st.frequencyResolution = psd.resolution;
   st.periods = st.stFrequency * (st.tEnd - st.tStart);
-  if (length && velocity && *velocity != 0.0) st.st = st.stFrequency * *length / *velocity;
+  if (length && velocity && *velocity != 0.0) {
+    st.st = st.stFrequency * *length / *velocity;
+    if (st.crossings.periods > 0) st.stCrossings = st.crossings.frequency * *length / *velocity;
+  }
   return st;
 }
 

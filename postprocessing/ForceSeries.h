@@ -41,6 +41,17 @@ double halfPeakToPeak(const std::vector<double>& time, const std::vector<double>
 // are left out. Returns 0 with fewer than one whole positive and one whole negative lobe.
 double lobeHalfPeakToPeak(const std::vector<double>& time, const std::vector<double>& v);
 
+// Frequency from the upward crossings of the mean: a crossing counts when the series passes from
+// below mean - threshold to above mean + threshold (threshold a quarter of the rms, as the lobes),
+// at the time where it last crossed the mean in between (linear interpolation). frequency =
+// (n - 1) / (t_n - t_1) over the n crossings; 0 with fewer than two. Independent of the PSD's bins:
+// the window's length, not its resolution, sets its accuracy.
+struct CrossingFrequency {
+  double frequency = 0.0;
+  std::size_t periods = 0;  // n - 1
+};
+CrossingFrequency upwardCrossingFrequency(const std::vector<double>& time, const std::vector<double>& v);
+
 struct ForceStats {
   std::size_t samples = 0;
   double tStart = 0.0, tEnd = 0.0;
@@ -49,9 +60,11 @@ struct ForceStats {
   double stFrequency = 0.0;  // Hz, peak of the PSD of Cl
   std::optional<double> st;  // stFrequency * length / velocity
   std::size_t segmentLength = 0, segmentCount = 0;
-  double dt = 0.0;                   // spacing of the uniform grid the PSD used
-  double frequencyResolution = 0.0;  // Hz, 1 / (segment length): the PSD's resolution
-  double periods = 0.0;              // stFrequency times the window's length
+  double dt = 0.0;                    // spacing of the uniform grid the PSD used
+  double frequencyResolution = 0.0;   // Hz, 1 / (segment length): the PSD's resolution
+  double periods = 0.0;               // stFrequency times the window's length
+  CrossingFrequency crossings;        // of Cl low-passed at 3 stFrequency
+  std::optional<double> stCrossings;  // crossings.frequency * length / velocity
 };
 
 /// Fewer shedding periods in the window than this and the frequency's resolution is coarse (an

@@ -84,15 +84,17 @@ TEST_F(PostCompare, ValuesAndRelativeDifferences) {
   EXPECT_NEAR(cmp.row("st").b, 2.0 * kB.f, 0.005 * 2.0 * kB.f);
   EXPECT_NEAR(cmp.row("st_frequency").b, kB.f, 0.005 * kB.f);
   EXPECT_NEAR(*cmp.row("st").relDiffPercent, relDiff(kA.f, kB.f), 0.5);
+  EXPECT_NEAR(cmp.row("st_crossings").a, 2.0 * kA.f, 0.005 * 2.0 * kA.f);  // the zero-crossing St
+  EXPECT_NEAR(cmp.row("st_crossings").b, 2.0 * kB.f, 0.005 * 2.0 * kB.f);
   std::printf("%s", cmp.table().c_str());
 }
 
 TEST_F(PostCompare, TableJsonAndCsvHoldTheSameRows) {
   const ForceComparison cmp = compare();
   const std::string quantities[] = {"cd_mean",      "cd_rms",       "cl_mean", "cl_rms",
-                                    "cl_amplitude", "st_frequency", "st"};
-  ASSERT_EQ(cmp.rows().size(), 7u);
-  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(cmp.rows()[i].quantity, quantities[i]);
+                                    "cl_amplitude", "st_frequency", "st",      "st_crossings"};
+  ASSERT_EQ(cmp.rows().size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(cmp.rows()[i].quantity, quantities[i]);
 
   const std::string table = cmp.table();
   EXPECT_NE(table.find("uniform"), std::string::npos);
@@ -114,7 +116,7 @@ TEST_F(PostCompare, TableJsonAndCsvHoldTheSameRows) {
   EXPECT_EQ(line, "quantity,uniform,lts,rel_diff_percent");
   std::size_t rows = 0;
   while (std::getline(lines, line)) ++rows;
-  EXPECT_EQ(rows, 7u);
+  EXPECT_EQ(rows, 8u);
 }
 
 TEST(PostCompareRows, NoRelativeDifferenceAgainstZeroAndNoStWithoutScales) {

@@ -45,6 +45,20 @@ std::string syntheticCsv() {
   return out.str();
 }
 
+// 60 s of Cl = 0.33 sin(2 pi f t) with white noise of rms 0.05, sampled every 2 ms.
+ForceSeries noisyShedding() {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  ForceSeries s;
+  for (double t = 0; t < 60; t += 0.002) {
+    s.time.push_back(t);
+    s.cl.push_back(kClAmp * std::sin(2.0 * kPi * kF * t) + noise(rng));
+    s.cd.push_back(kCdMean);
+    s.fx.push_back(0), s.fy.push_back(0), s.fz.push_back(0);
+  }
+  return s;
+}
+
 TEST(PostForces, RecoversMeanAmplitudeAndStrouhal) {
   std::istringstream in(syntheticCsv());
   const ForceSeries all = readForcesCsv(in, "synthetic.csv", std::string("1"));
@@ -71,15 +85,7 @@ TEST(PostForces, RecoversMeanAmplitudeAndStrouhal) {
 // SPH forces carry high-frequency noise far larger than the step-to-step change of the shedding
 // signal: the amplitude must come from Cl's shedding content, not from every noisy extremum.
 TEST(PostForces, AmplitudeOfANoisySignal) {
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 0.05);
-  ForceSeries s;
-  for (double t = 0; t < 60; t += 0.002) {
-    s.time.push_back(t);
-    s.cl.push_back(kClAmp * std::sin(2.0 * kPi * kF * t) + noise(rng));
-    s.cd.push_back(kCdMean);
-    s.fx.push_back(0), s.fy.push_back(0), s.fz.push_back(0);
-  }
+  const ForceSeries s = noisyShedding();
   const ForceStats st = computeStats(s, 1.0, 1.0, s.size() * 99 / 100);
   std::printf(
       "noisy Cl (noise rms %.2f of amplitude %.2f): cl_amplitude %.4f, raw half peak-to-peak %.4f, St %.4f\n",
@@ -131,6 +137,33 @@ TEST(PostForces, AFirstLobeThatBeginsInsideTheWindowCounts) {
     v.push_back(std::sin(2.0 * kPi * x) * (x < 0.5 ? 2.0 : 1.0));
   }
   EXPECT_NEAR(lobeHalfPeakToPeak(t, v), 1.125, 1e-3);
+}
+
+// The frequency from the upward mean crossings of Cl, the second measure of St beside the PSD peak:
+// hysteresis keeps a ripple near the mean from adding crossings, and the window's cut ends add none.
+TEST(PostForces, UpwardCrossingsCountOnePerPeriod) {
+  std::vector<double> t, v;
+  const double f = 0.7;
+  for (double x = 0.3; x < 20.3 / f; x += 0.001) {  // opens above the mean: no crossing counted there
+    t.push_back(x);
+    v.push_back(std::sin(2.0 * kPi * f * x) + 0.1 * std::sin(2.0 * kPi * 37.0 * x) + 0.5);
+  }
+  const CrossingFrequency c = upwardCrossingFrequency(t, v);
+  std::printf("rippled sine: %zu periods, frequency %.5f of %.5f\n", c.periods, c.frequency, f);
+  EXPECT_EQ(c.periods, 19u);  // crossings at k / f, k = 1 .. 20
+  EXPECT_NEAR(c.frequency, f, 0.002 * f);
+  EXPECT_EQ(upwardCrossingFrequency({0, 1, 2, 3}, {-1, 1, -1, 1}).periods, 1u);
+  EXPECT_EQ(upwardCrossingFrequency({0, 1, 2}, {1, -1, 1}).frequency, 0.0);  // one crossing: no period
+}
+
+TEST(PostForces, CrossingFrequencyOfANoisySignal) {
+  const ForceSeries s = noisyShedding();
+  const ForceStats st = computeStats(s, 1.0, 1.0);
+  std::printf("noisy Cl: zero-crossing St %.5f over %zu periods, PSD St %.5f (exact %.3f)\n",
+              st.stCrossings.value_or(0.0), st.crossings.periods, *st.st, kF);
+  EXPECT_EQ(st.crossings.periods, 8u);  // up-crossings at k / f, k = 1 .. 9 (t = 0 opens the window)
+  ASSERT_TRUE(st.stCrossings.has_value());
+  EXPECT_NEAR(*st.stCrossings, kF, 0.002 * kF);
 }
 
 TEST(PostForces, TransientIsExcluded) {
