@@ -12,8 +12,13 @@ wall time, the seed's N_step = sum_i Np_i Nstep_i / sum_i Np_i, and three speed-
                per step of its child (all weighted alike), so a coarse interface exchanges less
                often under LTS.
 
+On the GPU a phase returns before its kernels end, so its time lands on whichever later call
+waits on the device: give --sync-timing (each phase's clock then waits for the device, `vrsph run
+--sync-timing`) for per-subdomain times, and so an achievable figure, that hold. It removes the
+overlap of host and device work, so its measured ratio is that of two synchronised runs.
+
 Usage: bench/lts-speedup.py CASE.xml [--vrsph build/vrsph] [--timemax T] [--threads N] [--gpu]
-       [--out DIR] [--json FILE]
+       [--sync-timing] [--out DIR] [--json FILE]
 """
 import argparse
 import json
@@ -23,8 +28,9 @@ import sys
 import tempfile
 
 
-def run(vrsph, case, out, lts, timemax, threads, gpu):
+def run(vrsph, case, out, lts, timemax, threads, gpu, sync):
     cmd = [vrsph, "run", case, "-o", out, "--lts", lts, "-q"] + (["--gpu"] if gpu else [])
+    cmd += ["--sync-timing"] if sync else []
     if timemax:
         cmd += ["--timemax", str(timemax)]
     if threads:
@@ -57,12 +63,14 @@ def main():
     ap.add_argument("--timemax", type=float)
     ap.add_argument("--threads", type=int)
     ap.add_argument("--gpu", action="store_true", help="both runs on the GPU backend (vrsph run --gpu)")
+    ap.add_argument("--sync-timing", action="store_true",
+                    help="each phase's clock waits for the device (vrsph run --sync-timing): GPU per-subdomain times")
     ap.add_argument("--out", help="folder for the two runs (default: a temporary one)")
     ap.add_argument("--json", help="write the table as JSON here too")
     a = ap.parse_args()
     root = a.out or tempfile.mkdtemp(prefix="vrsph_lts_")
-    off = run(a.vrsph, a.case, os.path.join(root, "off"), "off", a.timemax, a.threads, a.gpu)
-    on = run(a.vrsph, a.case, os.path.join(root, "on"), "on", a.timemax, a.threads, a.gpu)
+    off = run(a.vrsph, a.case, os.path.join(root, "off"), "off", a.timemax, a.threads, a.gpu, a.sync_timing)
+    on = run(a.vrsph, a.case, os.path.join(root, "on"), "on", a.timemax, a.threads, a.gpu, a.sync_timing)
     so, sn = subdomains(off), subdomains(on)
     np_ = [s["particles"] for s in so]
     nstep = {k: sum(p * s["local_steps"] for p, s in zip(np_, v)) / sum(np_) for k, v in (("off", so), ("on", sn))}
@@ -86,7 +94,7 @@ def main():
         rows.append({"subdomain": s0["index"], "particles": s0["particles"], "steps_off": s0["local_steps"],
                      "steps_on": s1["local_steps"], "level_on": lv, "wall_off": s0["wall_seconds"],
                      "wall_on": s1["wall_seconds"]})
-    res = {"case": a.case, "n_step_off": nstep["off"], "n_step_on": nstep["on"],
+    res = {"case": a.case, "sync_timing": a.sync_timing, "n_step_off": nstep["off"], "n_step_on": nstep["on"],
            "wall_off": w_off, "wall_on": w_on, "vr_off": vr_off, "vr_on": on["wall_seconds"]["per_phase"].get("VR", 0.0),
            "measured": w_off / w_on, "theoretical": nstep["off"] / nstep["on"], "achievable": achievable,
            "subdomains": rows}

@@ -403,4 +403,8 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   excludeAndWrap(tEnd, "symplectic corrector", flagHere);
 }
 
+void GpuSubdomain::finish() {
+  VRSPH_CUDA_CHECK(cudaDeviceSynchronize());
+}
+
 }  // namespace vrsph::gpu

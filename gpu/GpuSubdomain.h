@@ -70,6 +70,7 @@ class GpuSubdomain : public Subdomain {
   /// between device arrays; the host copy of Subdomain's default would cross PCIe twice per step).
   void keepState() override;
   void restoreKeptState() override;
+  void finish() override;
 
   /// Count neighbour pairs at each interaction (a separate pass; for benchmarks).
   void setPairCounting(bool on) { countPairs_ = on; }

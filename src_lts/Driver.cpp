@@ -125,6 +125,7 @@ std::optional<StepRepeat> Driver::runEvents(const std::vector<Event>& events, in
         coupler_->couple(couplingEvent(e.tick, tickLen));
         break;
     }
+    if (syncTiming_) (s ? s : sd_.front())->finish();  // VR: the coupler's work on any subdomain
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     phaseSeconds_[static_cast<int>(e.phase)] += seconds;
     if (e.subdomain >= 0) subdomainSeconds_[static_cast<std::size_t>(e.subdomain)] += seconds;

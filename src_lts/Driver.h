@@ -89,6 +89,11 @@ class Driver {
   const std::array<double, kPhaseCount>& phaseSeconds() const { return phaseSeconds_; }
   /// Wall seconds spent in each subdomain's own phases (IP, PRE, IC, COR), indexed by subdomain.
   const std::vector<double>& subdomainSeconds() const { return subdomainSeconds_; }
+  /// With on, each event's clock waits for the backend to finish its work (Subdomain::finish) so
+  /// that a subdomain's wall time is its own on an asynchronous backend (the GPU books a phase's
+  /// kernels to whichever later call waits on them otherwise), at the cost of the overlap of
+  /// host and device work between events. For measurement (vrsph run --sync-timing).
+  void setSynchronousTiming(bool on) { syncTiming_ = on; }
   /// Particle-steps advanced by this object (not those before a restart): each subdomain's
   /// particle count at each of its local steps, so that inflow and outflow are counted as they happen.
   double particleSteps() const { return particleSteps_; }
@@ -118,6 +123,7 @@ class Driver {
   double keptParticleSteps_ = 0;
   std::vector<double> keptCoupler_;
   double keepSeconds_ = 0, repeatSeconds_ = 0;
+  bool syncTiming_ = false;
   std::optional<StepRepeat> guardPeak_;
   std::array<double, kPhaseCount> phaseSeconds_{};
   std::vector<double> subdomainSeconds_;

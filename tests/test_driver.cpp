@@ -80,6 +80,7 @@ class RecordingSubdomain : public Subdomain {
     st.criteria = crit_;
     return st;
   }
+  void finish() override { log_.lines.push_back("FIN " + id()); }
   void loadState(const SubdomainState& st) override {
     log_.lines.push_back("RESTORE " + id() + " t " + fmt(st.time));
     t_ = st.time;
@@ -167,6 +168,22 @@ TEST(DriverLts, TwoLevelsMeetAtTheFineStepEndsAndTheCoarsePredictor) {
   EXPECT_EQ(r.driver->levels(), (std::vector<int>{0, 1}));
   EXPECT_DOUBLE_EQ(r.driver->time(), 2e-3);
   EXPECT_EQ(r.driver->state().localSteps, (std::vector<std::int64_t>{2, 1}));
+}
+
+// --sync-timing: every event's clock waits for its own subdomain's work (a VR for the coupler's,
+// through any subdomain), so that an asynchronous backend books each subdomain's time to it.
+TEST(DriverLts, SynchronousTimingWaitsAfterEachEvent) {
+  Rig r({1e-3, 2e-3}, ltsConfig({{0, 1}}));
+  const std::vector<std::string> unsynced = r.step();
+  for (const std::string& l : unsynced) EXPECT_NE(l.rfind("FIN", 0), 0u) << r.log.str();
+  r.driver->setSynchronousTiming(true);
+  const std::vector<std::string> l = r.step();
+  ASSERT_EQ(l.size(), 2 * unsynced.size());
+  for (std::size_t i = 0; i < l.size(); i += 2) {
+    const bool vr = l[i].rfind("VR", 0) == 0;
+    const std::string who = vr ? "0" : l[i].substr(l[i].find(' ') + 1, 1);
+    EXPECT_EQ(l[i + 1], "FIN " + who) << "after " << l[i];
+  }
 }
 
 TEST(DriverLts, ThreeLevelsExchangeOnlyBetweenSidesAtTheSameTick) {

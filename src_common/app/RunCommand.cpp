@@ -362,6 +362,7 @@ int runCommand(const RunOptions& opt) {
           rc.report.warnings.push_back(w);
     logCase(rc);
     rc.solver = makeSolver(rc.c, rc.g, opt.gpu);
+    rc.solver.driver->setSynchronousTiming(opt.syncTiming);
     if (opt.gpu) rc.log.info("GPU backend: " + gpuBackendStatus());
     for (auto& s : rc.solver.subdomains) rc.sds.push_back(s.get());
     return loop(rc);

@@ -16,7 +16,8 @@ struct RunOptions {
   double wallLimit = 0;           // > 0: stop with a checkpoint before this many wall seconds
   double progressEvery = 5;       // wall seconds between progress lines
   bool quiet = false;
-  bool gpu = false;  // the CUDA backend instead of the CPU one
+  bool gpu = false;         // the CUDA backend instead of the CPU one
+  bool syncTiming = false;  // each phase's clock waits for the device (Driver::setSynchronousTiming)
   // A disordered start (case/LatticeJitter.h): fluid moved by up to jitter dp per axis; not on restart.
   double jitter = 0;
   unsigned jitterSeed = 1;

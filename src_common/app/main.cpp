@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   runCmd->add_flag("-q,--quiet", run.quiet, "No progress on the console (the log still gets it)");
   runCmd->add_flag("--gpu", run.gpu, "Run on the CUDA GPU backend (see vrsph info)");
+  runCmd->add_flag("--sync-timing", run.syncTiming,
+                   "Each phase's clock waits for the GPU to finish it, so that run.json's per-subdomain wall "
+                   "times are each subdomain's own (removes the overlap of host and device work)");
   runCmd
       ->add_option("--jitter", run.jitter,
                    "Start from a disordered lattice: move each fluid particle by a uniform random offset of "

@@ -102,6 +102,10 @@ class Subdomain {
   /// may keep it where its data lives.
   virtual void keepState() { kept_ = saveState(); }
   virtual void restoreKeptState() { loadState(kept_); }
+  /// Waits until the work its phases queued has ended. A CPU phase ends when it returns; a GPU
+  /// phase returns once its kernels are launched, so a phase clock that must book each
+  /// subdomain's own time (Driver::setSynchronousTiming) calls this before reading the clock.
+  virtual void finish() {}
 
  protected:
   /// dt's share of the reference step: 1 (exactly) when they are equal or no reference was set.
