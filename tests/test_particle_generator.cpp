@@ -292,6 +292,52 @@ TEST_F(GeneratorTest, UniformInitialVelocityPerMk) {
   EXPECT_NE(errorOf(s).find("no fluid particles with mkfluid=5"), std::string::npos);
 }
 
+// DualSPHysics's <onlypos> box and uniform profile (<direction> + <velocity v=>), applied in file
+// order: the box's particles take the later velocity, the rest of the mk the earlier one.
+TEST_F(GeneratorTest, InitialVelocityInABoxAndAsAProfile) {
+  Spec s;
+  s.mainlist = kFluidCube;
+  s.casedefExtra = R"(<initials><velocity mkfluid="0" x="1" y="0" z="0" />
+    <velocity mkfluid="0"><direction x="0" y="0" z="2" /><velocity v="3" />
+      <onlypos><posmin x="0" y="0" z="0" /><posmax x="0.25" y="1" z="1" /></onlypos></velocity></initials>)";
+  const GeneratedCase g = gen(s);
+  std::size_t inside = 0, fluid = 0;
+  for (std::size_t i = g.root().particles.nBound; i < g.root().particles.size(); ++i) {
+    const Real3 x = g.root().particles.pos[i], v = g.root().particles.vel[i];
+    const bool in = x.x <= 0.25;
+    inside += in, ++fluid;
+    EXPECT_DOUBLE_EQ(v.x, in ? 0.0 : 1.0) << x.x;
+    EXPECT_DOUBLE_EQ(v.z, in ? 3.0 : 0.0) << x.x;
+  }
+  EXPECT_GT(inside, 0u);
+  EXPECT_LT(inside, fluid);
+}
+
+// <simulationdomain> as DualSPHysics reads it: "default - X" lowers posmin, "default + X" raises
+// posmax; the inward signs are refused.
+TEST_F(GeneratorTest, SimulationDomainIncrementsGrowTheDomain) {
+  Spec s;
+  s.mainlist = kFluidCube;
+  s.params =
+      R"(<simulationdomain><posmin z="default - 0.3" x="default - 50%" /><posmax y="default + 0.2" /></simulationdomain>)";
+  const GeneratedCase plain = [&] {
+    Spec t = s;
+    t.params.clear();
+    return gen(t);
+  }();
+  const GeneratedCase g = gen(s);
+  const SimParams &p0 = plain.root().params, &p = g.root().params;
+  EXPECT_NEAR(p.domainMin.z, p0.domainMin.z - 0.3, 1e-12);
+  EXPECT_LT(p.domainMin.x, p0.domainMin.x - 0.1);  // half the fluid's extent lower
+  EXPECT_NEAR(p.domainMax.y, p0.domainMax.y + 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(p.domainMax.z, p0.domainMax.z);
+  s.params = R"(<simulationdomain><posmin z="default + 0.3" /></simulationdomain>)";
+  EXPECT_NE(errorOf(s).find("would shrink the domain; posmin grows it with 'default - X'"), std::string::npos)
+      << errorOf(s);
+  s.params = R"(<simulationdomain><posmax z="default - 10%" /></simulationdomain>)";
+  EXPECT_NE(errorOf(s).find("posmax grows it with 'default + X'"), std::string::npos) << errorOf(s);
+}
+
 TEST_F(GeneratorTest, Refusals) {
   Spec s;
   s.mainlist = "<setmkbound mk=\"0\"/>" + box("solid", 0, 0, 0, 1, 1, 0.1);

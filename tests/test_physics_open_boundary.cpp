@@ -39,7 +39,8 @@ TEST(OpenBoundary, UniformFlowStaysUniform) {
     c.inout[0].velocityMode = 0;
     c.inout[0].velTimes = {0};
     c.inout[0].velValues = {1};
-    for (int mk = 0; mk < 3; ++mk) c.initials.velocities.push_back(VelocityInit{mk, Real3{1, 0, 0}, {}});
+    for (int mk = 0; mk < 3; ++mk)
+      c.initials.velocities.push_back(VelocityInit{mk, Real3{1, 0, 0}, false, {}, {}, {}});
   });
   const std::size_t n0 = s.sd().fluidCount();
   s.runTo(1.0);
@@ -96,7 +97,8 @@ TEST(OpenBoundary, UniformFlowStaysUniformIn3D) {
     c.inout[0].velocityMode = 0;
     c.inout[0].velTimes = {0};
     c.inout[0].velValues = {1};
-    for (int mk = 0; mk < 3; ++mk) c.initials.velocities.push_back(VelocityInit{mk, Real3{1, 0, 0}, {}});
+    for (int mk = 0; mk < 3; ++mk)
+      c.initials.velocities.push_back(VelocityInit{mk, Real3{1, 0, 0}, false, {}, {}, {}});
   });
   const std::size_t n0 = s.sd().fluidCount();
   s.runTo(0.5);
@@ -127,7 +129,8 @@ TEST(OpenBoundary, UniformFlowStaysUniformIn3D) {
 TEST(OpenBoundary, DrainingChannelCountsParticleStepsAsTheyHappen) {
   test::Sim s = test::makeSim("tests/cases/channel2d.xml", [](CaseDef& c) {
     c.inout.erase(c.inout.begin());  // mk 1, the inlet buffer, becomes plain fluid
-    for (int mk = 0; mk < 3; ++mk) c.initials.velocities.push_back(VelocityInit{mk, Real3{1, 0, 0}, {}});
+    for (int mk = 0; mk < 3; ++mk)
+      c.initials.velocities.push_back(VelocityInit{mk, Real3{1, 0, 0}, false, {}, {}, {}});
   });
   const std::size_t n0 = s.sd().particleCount();
   double expected = 0;

@@ -205,7 +205,7 @@ TEST_F(XmlReaderTest, UnsupportedDualSphysicsPartsWarn) {
 
 TEST_F(XmlReaderTest, ReadsParametersAndDomain) {
   const CaseDef def = readCaseXml(write(caseXml("", R"(
-      <parameter key="ViscoTreatment" value="2" />
+      <parameter key="ViscoTreatment" value="3" />
       <parameter key="Visco" value="1e-6" />
       <parameter key="DensityDT" value="2" />
       <parameter key="Shifting" value="3" />
@@ -232,6 +232,37 @@ TEST_F(XmlReaderTest, ReadsParametersAndDomain) {
   EXPECT_FALSE(p.domain.posMax[1].percent);
   EXPECT_DOUBLE_EQ(p.domain.posMax[1].value, 0.1);
   EXPECT_TRUE(p.domain.posMax[2].useDefault);
+}
+
+// DualSPHysics's numbering (JSph::LoadConfigParameters): 1 artificial, 2 laminar + SPS, 3 laminar.
+// Without an SPS model, 2 runs laminar and says so; keys this solver does not apply warn.
+TEST_F(XmlReaderTest, DualSPHysicsKeysThatDoNotApplyWarn) {
+  const CaseDef laminar = readCaseXml(write(caseXml("", R"(<parameter key="ViscoTreatment" value="3" />)")));
+  EXPECT_EQ(laminar.params.viscoType, ViscoType::Laminar);
+  EXPECT_TRUE(std::none_of(laminar.warnings.begin(), laminar.warnings.end(), [](const std::string& w) {
+    return w.find("ViscoTreatment") != std::string::npos;
+  }));
+  const CaseDef sps = readCaseXml(
+      write(caseXml("", R"(<parameter key="ViscoTreatment" value="2" />
+      <parameter key="DtIni" value="1e-4" /><parameter key="NoPenetration" value="1" />
+      <parameter key="#Shifting" value="oops" />)",
+                    R"(<initials><velocity mkfluid="0" x="1" y="0" z="0" active="false" /></initials>)")));
+  EXPECT_EQ(sps.params.viscoType, ViscoType::Laminar);
+  EXPECT_TRUE(sps.initials.velocities.empty());
+  const auto warned = [&](const std::string& what) {
+    return std::any_of(sps.warnings.begin(), sps.warnings.end(),
+                       [&](const std::string& w) { return w.find(what) != std::string::npos; });
+  };
+  EXPECT_TRUE(warned("laminar + SPS; VRSPH has no SPS turbulence model"));
+  EXPECT_TRUE(warned("DtIni is read but not applied"));
+  EXPECT_TRUE(warned("NoPenetration"));
+  EXPECT_TRUE(warned("parameter #Shifting (commented out)"));
+  const std::string msg = errorOf(caseXml(
+      "", "",
+      R"(<initials><velocity mkfluid="0"><direction x="1" y="0" z="0" /><velocity2 v="1" v2="3" z="1" z2="2" /></velocity></initials>)"));
+  EXPECT_NE(msg.find("<velocity2> (a linear or parabolic velocity profile) is not supported"),
+            std::string::npos)
+      << msg;
 }
 
 TEST_F(XmlReaderTest, ViscoZeroMeansNone) {

@@ -55,7 +55,7 @@
     <parameters>
       <parameter key="StepAlgorithm" value="2" comment="1:Verlet, 2:Symplectic" />
       <parameter key="Kernel" value="2" comment="1:Cubic spline, 2:Wendland" />
-      <parameter key="ViscoTreatment" value="1" comment="1:Artificial, 2:Laminar" />
+      <parameter key="ViscoTreatment" value="1" comment="1:Artificial, 2:Laminar+SPS, 3:Laminar" />
       <parameter key="Visco" value="0.1" comment="as the DualSPHysics dam-break example" />
       <parameter key="ViscoBoundFactor" value="1" />
       <parameter key="DensityDT" value="2" comment="0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full)" />

@@ -56,7 +56,7 @@
     <parameters>
       <parameter key="StepAlgorithm" value="2" />
       <parameter key="Kernel" value="2" />
-      <parameter key="ViscoTreatment" value="2" comment="laminar" />
+      <parameter key="ViscoTreatment" value="3" comment="laminar" />
       <parameter key="Visco" value="1e-6" comment="kinematic viscosity (m^2/s)" />
       <parameter key="ViscoBoundFactor" value="1" />
       <parameter key="WallNoSlip" value="1" comment="VRSPH: walls take 2 v_wall - v_fluid in the viscous terms (Adami et al. 2012)" />

@@ -46,7 +46,7 @@
     <parameters>
       <parameter key="StepAlgorithm" value="2" />
       <parameter key="Kernel" value="2" />
-      <parameter key="ViscoTreatment" value="2" comment="laminar" />
+      <parameter key="ViscoTreatment" value="3" comment="laminar" />
       <parameter key="Visco" value="0.01" comment="nu = U L / Re" />
       <parameter key="DensityDT" value="1" comment="Molteni-Colagrossi (no gravity)" />
       <parameter key="DensityDTvalue" value="0.1" />

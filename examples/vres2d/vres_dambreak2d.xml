@@ -72,7 +72,7 @@
     <parameters>
       <parameter key="StepAlgorithm" value="2" comment="1:Verlet, 2:Symplectic" />
       <parameter key="Kernel" value="2" comment="1:Cubic spline, 2:Wendland" />
-      <parameter key="ViscoTreatment" value="1" comment="1:Artificial, 2:Laminar" />
+      <parameter key="ViscoTreatment" value="1" comment="1:Artificial, 2:Laminar+SPS, 3:Laminar" />
       <parameter key="Visco" value="0.1" comment="as the DualSPHysics dam-break example" />
       <parameter key="ViscoBoundFactor" value="1" />
       <parameter key="Boundary" value="2" comment="1:DBC, 2:mDBC" />

@@ -99,9 +99,14 @@ struct DomainSpec {
 };
 
 /// <initials><velocity mkfluid= x= y= z=>: a uniform initial velocity for one fluid mk.
+/// <initials><velocity mkfluid= x= y= z=> or, as DualSPHysics's uniform profile, <direction> with
+/// <velocity v=>; with <onlypos><posmin/><posmax/></onlypos> only the particles inside that box.
+/// Applied in file order: a later one overrides an earlier one where both apply.
 struct VelocityInit {
   int mkFluid = 0;
   Real3 velocity;
+  bool onlyPos = false;
+  Real3 posMin, posMax;
   SourceLoc loc;
 };
 

@@ -394,12 +394,13 @@ ParticleSet Generator::emit(const SimParams& p, const std::vector<VresBox>& regi
   const auto hydro = [&](real depth) {
     return c.rho0 * std::pow(1 + c.rho0 * g * std::max<real>(depth, 0) / p.B, 1 / c.gamma);
   };
-  std::map<int, Real3> velocity;
   for (const VelocityInit& v : def_.initials.velocities) {
     if (!root_ && !fluidPerMk_.count(v.mkFluid))
       throw CaseError(v.loc, "no fluid particles with mkfluid=" + std::to_string(v.mkFluid));
-    velocity[v.mkFluid] = v.velocity;
   }
+  const auto inBox = [](const Real3& x, const Real3& lo, const Real3& hi) {
+    return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+  };
   const TaylorGreenInit& tg = def_.initials.taylorGreen;
   if (!root_ && tg.enabled && !fluidPerMk_.count(tg.mkFluid))
     throw CaseError(tg.loc, "no fluid particles with mkfluid=" + std::to_string(tg.mkFluid));
@@ -430,7 +431,8 @@ ParticleSet Generator::emit(const SimParams& p, const std::vector<VresBox>& regi
                         : hydro(dp_ * real(colTop_[static_cast<std::size_t>(j * n_[0] + i)] - k));
           }
           if (fluid) {
-            if (const auto it = velocity.find(mk); it != velocity.end()) v = it->second;
+            for (const VelocityInit& vi : def_.initials.velocities)
+              if (vi.mkFluid == mk && (!vi.onlyPos || inBox(x, vi.posMin, vi.posMax))) v = vi.velocity;
             if (tg.enabled && mk == tg.mkFluid) {
               const real kx = 2 * kPi * x.x / tg.length, kz = 2 * kPi * x.z / tg.length;
               v = Real3{-tg.u0 * std::cos(kx) * std::sin(kz), 0, tg.u0 * std::sin(kx) * std::cos(kz)};
@@ -466,12 +468,14 @@ void setDomain(const CaseDef& def, const ParticleSet& ps, SimParams& p) {
     const real size = hi - lo;
     const bool periodic = p.periodic[a] != 0;
     const real margin = periodic ? p.dp / 2 : p.h;  // periodic: the period is the extent plus dp
-    const auto bound = [&](const DomainBound& b, real byDefault, real outward) {
+    // The increment keeps its sign ("default - 10%" on posmin lowers the bound, the reader refuses
+    // an inward one), as DualSPHysics's JSph::ResizeMapLimits applies it.
+    const auto bound = [&](const DomainBound& b, real byDefault) {
       if (!b.useDefault) return b.value;
-      return byDefault + outward * (b.percent ? b.value / 100 * size : b.value);
+      return byDefault + (b.percent ? b.value / 100 * size : b.value);
     };
-    const real dmin = bound(spec.posMin[a], lo - margin, -1);
-    const real dmax = bound(spec.posMax[a], hi + margin, 1);
+    const real dmin = bound(spec.posMin[a], lo - margin);
+    const real dmax = bound(spec.posMax[a], hi + margin);
     if (!(dmax > dmin)) throw CaseError(loc, std::string("simulation domain is empty on axis ") + kAxis[a]);
     if (periodic && dmax - dmin < 3 * p.support)
       throw CaseError(loc, std::string("periodic length on axis ") + kAxis[a] +

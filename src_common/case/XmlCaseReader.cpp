@@ -13,6 +13,7 @@
 #include <initializer_list>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,15 +27,18 @@ namespace {
 
 using namespace xmlread;
 
-// Reads one <simulationdomain> bound: "default", "default + 0.1", "default - 10%" or a number.
-DomainBound parseDomainBound(const XmlElementReader& r, const XMLElement* e, const char* axis) {
+// Reads one <simulationdomain> bound: "default", "default - 0.1" or "default - 10%" (posmin),
+// "default + 0.1" or "default + 10%" (posmax), or a number. As in DualSPHysics, the sign must
+// grow the domain (an inward one is refused) and the increment is kept with its sign.
+DomainBound parseDomainBound(const XmlElementReader& r, const XMLElement* e, const char* axis, bool isMin) {
   DomainBound b;
   if (!r.has(e, axis)) return b;
   const std::string raw = r.text(e, axis);
   const std::string s = trim(raw);
+  const char* const grow = isMin ? "-" : "+";
   const auto bad = [&]() {
-    r.fail(e, "bad domain value '" + raw + "' for attribute " + axis +
-                  "; expected default, default + X, default + X% or a number");
+    r.fail(e, "bad domain value '" + raw + "' for attribute " + axis + "; expected default, default " + grow +
+                  " X, default " + grow + " X% or a number");
   };
   if (lower(s).rfind("default", 0) != 0) {
     b.useDefault = false;
@@ -45,6 +49,9 @@ DomainBound parseDomainBound(const XmlElementReader& r, const XMLElement* e, con
   if (rest.empty()) return b;
   if (rest[0] != '+' && rest[0] != '-') bad();
   const real sign = rest[0] == '-' ? -1 : 1;
+  if ((sign < 0) != isMin)
+    r.fail(e, "domain value '" + raw + "' for attribute " + axis + " would shrink the domain; " +
+                  (isMin ? "posmin" : "posmax") + " grows it with 'default " + grow + " X'");
   rest = trim(rest.substr(1));
   if (!rest.empty() && rest.back() == '%') {
     b.percent = true;
@@ -83,6 +90,9 @@ class CaseReader {
                                 r_.checkAttributes(e, {"boundcount", "fluidcount"});
                                 if (r_.has(e, "boundcount")) r_.integer(e, "boundcount", 0, 1 << 20);
                                 if (r_.has(e, "fluidcount")) r_.integer(e, "fluidcount", 0, 1 << 20);
+                                // The output's mk is the case's own mkfluid / mkbound, not
+                                // DualSPHysics's global MK; fluid orientation is not kept.
+                                r_.forChildren(e, {{"mkorientfluid", r_.ignorer("mkconfig mkorientfluid")}});
                               }},
                              {"geometry",
                               [&](const XMLElement* e) {
@@ -101,6 +111,8 @@ class CaseReader {
   /// <normals>: <geometryfile file=> (legacy .vtk or .vtp polydata; [CaseName] is the case file's
   /// stem without "_Def", a relative path is taken from the case file's folder) and <distanceh>.
   void readNormals(const XMLElement* ne) {
+    r_.checkAttributes(ne, {"active"});
+    if (!r_.flag(ne, "active", true)) return;
     NormalsDef& n = def_.normals;
     n.loc = r_.loc(ne);
     bool haveFile = false;
@@ -385,26 +397,72 @@ class CaseReader {
   void readInitials(const XMLElement* in) {
     Initials& ini = def_.initials;
     r_.forChildren(
-        in, {{"velocity",
-              [&](const XMLElement* e) {
-                r_.checkAttributes(e, {"mkfluid", "x", "y", "z"});
-                VelocityInit v;
-                v.mkFluid = r_.integer(e, "mkfluid", 0, 1000000);
-                v.velocity = Real3{r_.number(e, "x", 0.0), r_.number(e, "y", 0.0), r_.number(e, "z", 0.0)};
-                v.loc = r_.loc(e);
-                ini.velocities.push_back(v);
-              }},
-             {"taylorgreen", [&](const XMLElement* e) {
-                r_.checkAttributes(e, {"mkfluid", "u0", "length"});
-                TaylorGreenInit& tg = ini.taylorGreen;
-                if (tg.enabled) r_.fail(e, "only one <taylorgreen> is allowed");
-                tg.enabled = true;
-                tg.mkFluid = r_.has(e, "mkfluid") ? r_.integer(e, "mkfluid", 0, 1000000) : 0;
-                tg.u0 = r_.number(e, "u0");
-                tg.length = r_.number(e, "length");
-                r_.require(e, tg.length > 0, "length must be > 0");
-                tg.loc = r_.loc(e);
-              }}});
+        in,
+        {{"velocity",
+          [&](const XMLElement* e) {
+            r_.checkAttributes(e, {"mkfluid", "x", "y", "z", "active"});
+            if (!r_.flag(e, "active", true)) return;
+            VelocityInit v;
+            v.mkFluid = r_.integer(e, "mkfluid", 0, 1000000);
+            v.velocity = Real3{r_.number(e, "x", 0.0), r_.number(e, "y", 0.0), r_.number(e, "z", 0.0)};
+            v.loc = r_.loc(e);
+            std::optional<Real3> direction;
+            std::optional<real> speed;
+            const auto profile = [&](const XMLElement* c) {
+              r_.fail(c, std::string("<") + c->Name() +
+                             "> (a linear or parabolic velocity profile) is not supported; use <velocity v=> "
+                             "with <direction> for a uniform one");
+            };
+            r_.forChildren(
+                e,
+                {{"onlypos",
+                  [&](const XMLElement* o) {
+                    r_.checkAttributes(o, {});
+                    bool lo = false, hi = false;
+                    const auto corner = [&](Real3& x, bool& seen) {
+                      return [&](const XMLElement* q) {
+                        r_.checkAttributes(q, {"x", "y", "z"});
+                        x = r_.xyz(q);
+                        seen = true;
+                      };
+                    };
+                    r_.forChildren(o, {{"posmin", corner(v.posMin, lo)}, {"posmax", corner(v.posMax, hi)}});
+                    r_.require(o, lo && hi, "<onlypos> needs <posmin> and <posmax>");
+                    v.onlyPos = true;
+                  }},
+                 {"direction",
+                  [&](const XMLElement* d) {
+                    r_.checkAttributes(d, {"x", "y", "z"});
+                    direction = r_.xyz(d);
+                    r_.require(d, norm(*direction) > 0, "the direction must not be zero");
+                  }},
+                 {"velocity",
+                  [&](const XMLElement* s) {
+                    r_.checkAttributes(s, {"v"});
+                    speed = r_.number(s, "v");
+                  }},
+                 {"velocity2", profile},
+                 {"velocity3", profile}});
+            if (direction || speed) {
+              r_.require(e, direction && speed,
+                         "a velocity profile needs both <direction> and <velocity v=>");
+              r_.require(e, !r_.has(e, "x") && !r_.has(e, "y") && !r_.has(e, "z"),
+                         "give the velocity either as x, y, z or as <direction> and <velocity v=>, not both");
+              v.velocity = *direction * (*speed / norm(*direction));
+            }
+            ini.velocities.push_back(v);
+          }},
+         {"taylorgreen", [&](const XMLElement* e) {
+            r_.checkAttributes(e, {"mkfluid", "u0", "length"});
+            TaylorGreenInit& tg = ini.taylorGreen;
+            if (tg.enabled) r_.fail(e, "only one <taylorgreen> is allowed");
+            tg.enabled = true;
+            tg.mkFluid = r_.has(e, "mkfluid") ? r_.integer(e, "mkfluid", 0, 1000000) : 0;
+            tg.u0 = r_.number(e, "u0");
+            tg.length = r_.number(e, "length");
+            r_.require(e, tg.length > 0, "length must be > 0");
+            tg.loc = r_.loc(e);
+          }}});
   }
 
   void readExecution(const XMLElement* ex) {
@@ -463,24 +521,29 @@ class CaseReader {
 
 void CaseReader::readParameters(const XMLElement* ps) {
   paramsLoc_ = r_.loc(ps);
-  r_.forChildren(ps, {{"parameter", [&](const XMLElement* e) { readParameter(e); }},
-                      {"simulationdomain", [&](const XMLElement* e) {
-                         DomainSpec& d = def_.params.domain;
-                         d.loc = r_.loc(e);
-                         const auto bounds = [&](std::array<DomainBound, 3>& b) {
-                           return [&](const XMLElement* p) {
-                             r_.checkAttributes(p, {"x", "y", "z"});
-                             for (int a = 0; a < 3; ++a)
-                               b[a] = parseDomainBound(r_, p, a == 0 ? "x" : a == 1 ? "y" : "z");
-                           };
-                         };
-                         r_.forChildren(e, {{"posmin", bounds(d.posMin)}, {"posmax", bounds(d.posMax)}});
-                       }}});
+  r_.forChildren(
+      ps, {{"parameter", [&](const XMLElement* e) { readParameter(e); }},
+           {"simulationdomain", [&](const XMLElement* e) {
+              DomainSpec& d = def_.params.domain;
+              d.loc = r_.loc(e);
+              const auto bounds = [&](std::array<DomainBound, 3>& b, bool isMin) {
+                return [&, isMin](const XMLElement* p) {
+                  r_.checkAttributes(p, {"x", "y", "z"});
+                  for (int a = 0; a < 3; ++a)
+                    b[a] = parseDomainBound(r_, p, a == 0 ? "x" : a == 1 ? "y" : "z", isMin);
+                };
+              };
+              r_.forChildren(e, {{"posmin", bounds(d.posMin, true)}, {"posmax", bounds(d.posMax, false)}});
+            }}});
 }
 
 void CaseReader::readParameter(const XMLElement* e) {
   r_.checkAttributes(e, {"key", "value"});
   const std::string key = r_.text(e, "key");
+  if (!key.empty() && key[0] == '#') {  // DualSPHysics's way of commenting a key out: it never asks for it
+    r_.ignore(e, "parameter " + key + " (commented out)");
+    return;
+  }
   const std::string ctx = " of parameter " + key;
   Parameters& p = def_.params;
   const auto num = [&]() { return r_.number(e, "value", ctx); };
@@ -502,9 +565,13 @@ void CaseReader::readParameter(const XMLElement* e) {
       {"Kernel", [&] { p.kernel = static_cast<KernelType>(integer(1, 2)); }},
       {"ViscoTreatment",
        [&] {
+         // DualSPHysics: 1 artificial, 2 laminar + SPS, 3 laminar (JSph::LoadConfigParameters).
          const int v = integer(1, 3);
-         if (v == 3) r_.fail(e, "ViscoTreatment 3 (laminar + SPS) is not supported; use 1 or 2");
-         p.viscoType = static_cast<ViscoType>(v);
+         if (v == 2)
+           r_.warn(e,
+                   "ViscoTreatment 2 is DualSPHysics's laminar + SPS; VRSPH has no SPS turbulence model and "
+                   "runs it as laminar (ViscoTreatment 3)");
+         p.viscoType = v == 1 ? ViscoType::Artificial : ViscoType::Laminar;
        }},
       {"Visco", [&] { p.visco = nonNeg(); }},
       {"ViscoBoundFactor", [&] { p.viscoBoundFactor = nonNeg(); }},
@@ -532,7 +599,13 @@ void CaseReader::readParameter(const XMLElement* e) {
       {"TimeOut", [&] { p.timeOut = positive(); }},
       {"RhopOutMin", [&] { p.rhopOutMin = num(); }},
       {"RhopOutMax", [&] { p.rhopOutMax = num(); }},
-      {"DtIni", [&] { p.dtIni = nonNeg(); }},
+      {"DtIni",
+       [&] {
+         p.dtIni = nonNeg();
+         r_.warn(e,
+                 "parameter DtIni is read but not applied: the first step's dt comes from the stability "
+                 "criteria of the initial state");
+       }},
       {"DtMin", [&] { p.dtMin = nonNeg(); }},
       {"DtFixed", [&] { p.dtFixed = nonNeg(); }},
       {"CoefDtMin", [&] { p.coefDtMin = nonNeg(); }},
@@ -567,13 +640,14 @@ void CaseReader::readParameter(const XMLElement* e) {
          if (lower(trim(r_.text(e, "value"))) != "none") r_.ignore(e, "parameter DtFixedFile");
        }},
   };
-  // Harmless here: double positions are the default, and the mDBC options only matter with mDBC.
-  static const char* const kHarmless[] = {"SavePosDouble", "PosDouble",      "WrnPartsOut",
-                                          "NoPenetration", "MdbcFastSingle", "MdbcThreshold"};
+  // Harmless here: double positions are the default.
+  static const char* const kHarmless[] = {"SavePosDouble", "PosDouble", "WrnPartsOut"};
   static const char* const kIgnored[] = {
-      "RigidAlgorithm",  "FtPause",         "FtIgnoreRadius",  "DtAllParticles",  "MinFluidStop",
-      "NstepsBreak",     "SvTimers",        "DomainFixed",     "DomainFixedXmin", "DomainFixedXmax",
-      "DomainFixedYmin", "DomainFixedYmax", "DomainFixedZmin", "DomainFixedZmax"};
+      "RigidAlgorithm", "FtPause", "FtIgnoreRadius", "DtAllParticles", "MinFluidStop", "NstepsBreak",
+      "SvTimers", "DomainFixed", "DomainFixedXmin", "DomainFixedXmax", "DomainFixedYmin", "DomainFixedYmax",
+      "DomainFixedZmin", "DomainFixedZmax",
+      // mDBC options of DualSPHysics this mDBC does not have (NoPenetration changes its physics).
+      "NoPenetration", "MdbcFastSingle", "MdbcThreshold"};
   if (const auto it = keys.find(key); it != keys.end()) {
     it->second();
     return;

@@ -76,7 +76,7 @@
     <parameters>
       <parameter key="StepAlgorithm" value="2" />
       <parameter key="Kernel" value="2" />
-      <parameter key="ViscoTreatment" value="2" comment="laminar" />
+      <parameter key="ViscoTreatment" value="3" comment="laminar" />
       <parameter key="Visco" value="0.01" comment="nu = U D / Re" />
       <parameter key="ViscoBoundFactor" value="1" />
       <parameter key="DensityDT" value="1" />
