@@ -265,6 +265,21 @@ TEST_F(XmlReaderTest, DualSPHysicsKeysThatDoNotApplyWarn) {
       << msg;
 }
 
+// A refused case still shows the warnings gathered before the error (vrsph gencase and run print
+// them first), so that a DualSPHysics case's problems do not come one per attempt.
+TEST_F(XmlReaderTest, AnErrorCarriesTheWarningsBeforeIt) {
+  path_ = write(caseXml("", R"(<parameter key="NoSuchKey" value="1" />)", "<floatings />"));
+  try {
+    readCaseXml(path_);
+    ADD_FAILURE() << "no CaseError";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown parameter key 'NoSuchKey'"), std::string::npos) << e.what();
+    EXPECT_TRUE(std::any_of(e.warnings().begin(), e.warnings().end(), [](const std::string& w) {
+      return w.find("ignored: floatings") != std::string::npos;
+    }));
+  }
+}
+
 TEST_F(XmlReaderTest, ViscoZeroMeansNone) {
   const CaseDef def = readCaseXml(write(caseXml("", R"(<parameter key="Visco" value="0" />)")));
   EXPECT_EQ(def.params.viscoType, ViscoType::None);

@@ -19,8 +19,10 @@
 namespace vrsph {
 
 int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
+  std::vector<std::string> readerWarnings;  // printed before a generation error too
   try {
     const CaseDef c = readCaseXml(caseFile);
+    readerWarnings = c.warnings;
     const GeneratedCase g = generateCase(c);
     for (const std::string& w : g.warnings) std::cerr << "warning: " << w << "\n";
     std::filesystem::create_directories(outDir);
@@ -75,12 +77,15 @@ int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
         {"domain_min", {p.domainMin.x, p.domainMin.y, p.domainMin.z}},
         {"domain_max", {p.domainMax.x, p.domainMax.y, p.domainMax.z}},
         {"periodic", {p.periodic[0] != 0, p.periodic[1] != 0, p.periodic[2] != 0}},
-        {"file", files.front()}};
+        {"file", files.front()},
+        {"warnings", g.warnings}};
     if (g.subdomains.size() > 1) j["subdomains"] = subdomains;
     writeTextAtomically(outDir + "/gencase.json", j.dump(2) + "\n");
     std::cout << j.dump(2) << "\n";
     return 0;
   } catch (const CaseError& e) {
+    for (const std::string& w : e.warnings().empty() ? readerWarnings : e.warnings())
+      std::cerr << "warning: " << w << "\n";
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -367,6 +367,7 @@ int runCommand(const RunOptions& opt) {
     for (auto& s : rc.solver.subdomains) rc.sds.push_back(s.get());
     return loop(rc);
   } catch (const CaseError& e) {
+    for (const std::string& w : e.warnings()) rc.log.warn(w);  // the reader's, when it refused the case
     rc.log.error(e.what());
     return 2;
   } catch (const std::exception& e) {

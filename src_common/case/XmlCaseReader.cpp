@@ -690,7 +690,12 @@ CaseDef readCaseXml(const std::string& path) {
     throw CaseError(SourceLoc{path, doc.ErrorLineNum(), ""},
                     std::string("XML syntax error: ") + doc.ErrorStr());
   if (!doc.RootElement()) throw CaseError(SourceLoc{path, 0, ""}, "the file has no root element");
-  CaseReader(path, def).readCase(doc.RootElement());
+  try {
+    CaseReader(path, def).readCase(doc.RootElement());
+  } catch (CaseError& e) {
+    e.setWarnings(def.warnings);
+    throw;
+  }
   return def;
 }
 
