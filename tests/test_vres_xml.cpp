@@ -46,7 +46,10 @@ std::string caseXml(const std::string& vres, const std::string& params = "") {
   </casedef>
   <execution>
     <parameters>
+      <parameter key="StepAlgorithm" value="2" />
+      <parameter key="Visco" value="0.01" />
       <parameter key="TimeMax" value="1" />
+      <parameter key="TimeOut" value="0.1" />
 )XML" + params +
          R"XML(
     </parameters>

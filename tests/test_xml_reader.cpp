@@ -267,6 +267,22 @@ TEST_F(XmlReaderTest, DualSPHysicsKeysThatDoNotApplyWarn) {
 
 // A refused case still shows the warnings gathered before the error (vrsph gencase and run print
 // them first), so that a DualSPHysics case's problems do not come one per attempt.
+// DualSPHysics defaults StepAlgorithm to Verlet and requires Visco, TimeMax, TimeOut: an absent
+// one says what VRSPH uses instead.
+TEST_F(XmlReaderTest, AnAbsentKeyWithAnotherDefaultWarns) {
+  std::string text = caseXml();
+  const std::string step = R"(<parameter key="StepAlgorithm" value="2" comment="1:Verlet, 2:Symplectic" />)";
+  ASSERT_NE(text.find(step), std::string::npos);
+  text.erase(text.find(step), step.size());
+  const CaseDef def = readCaseXml(write(text));
+  EXPECT_EQ(def.params.stepAlgorithm, StepAlgorithm::Symplectic);
+  EXPECT_TRUE(std::any_of(def.warnings.begin(), def.warnings.end(), [](const std::string& w) {
+    return w.find(
+               "parameter StepAlgorithm not given: VRSPH uses 2 (symplectic); DualSPHysics's default is 1") !=
+           std::string::npos;
+  }));
+}
+
 TEST_F(XmlReaderTest, AnErrorCarriesTheWarningsBeforeIt) {
   path_ = write(caseXml("", R"(<parameter key="NoSuchKey" value="1" />)", "<floatings />"));
   try {

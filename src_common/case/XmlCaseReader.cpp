@@ -14,6 +14,7 @@
 #include <iterator>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -517,6 +518,7 @@ class CaseReader {
   XmlElementReader r_;
   CaseDef& def_;
   SourceLoc paramsLoc_;
+  std::set<std::string> keysSeen_;  // <parameter> keys given, for the defaults' warnings
 };
 
 void CaseReader::readParameters(const XMLElement* ps) {
@@ -535,11 +537,23 @@ void CaseReader::readParameters(const XMLElement* ps) {
               };
               r_.forChildren(e, {{"posmin", bounds(d.posMin, true)}, {"posmax", bounds(d.posMax, false)}});
             }}});
+  // Keys whose absence DualSPHysics treats otherwise (a default of its own, or an error): the
+  // value used here is said, so that a case written for it does not change silently.
+  const Parameters d;
+  const std::pair<const char*, std::string> defaults[] = {
+      {"StepAlgorithm", "2 (symplectic); DualSPHysics's default is 1 (Verlet)"},
+      {"Visco", std::to_string(d.visco) + "; DualSPHysics requires it"},
+      {"TimeMax", std::to_string(d.timeMax) + " s; DualSPHysics requires it"},
+      {"TimeOut", std::to_string(d.timeOut) + " s; DualSPHysics requires it"}};
+  for (const auto& [key, what] : defaults)
+    if (!keysSeen_.count(key))
+      r_.warn(ps, std::string("parameter ") + key + " not given: VRSPH uses " + what);
 }
 
 void CaseReader::readParameter(const XMLElement* e) {
   r_.checkAttributes(e, {"key", "value"});
   const std::string key = r_.text(e, "key");
+  keysSeen_.insert(key);
   if (!key.empty() && key[0] == '#') {  // DualSPHysics's way of commenting a key out: it never asks for it
     r_.ignore(e, "parameter " + key + " (commented out)");
     return;
