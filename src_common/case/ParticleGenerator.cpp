@@ -205,7 +205,8 @@ class Generator {
         drawSphere(c);
         break;
       case GeoCommandKind::ShapeOut:
-        warnings_.push_back("shapeout: not written (no shape export yet)");
+        warnings_.push_back("shapeout at " + c.loc.file + ":" + std::to_string(c.loc.line) +
+                            ": not written (no shape export yet)");
         break;
     }
   }
