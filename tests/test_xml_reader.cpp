@@ -283,6 +283,14 @@ TEST_F(XmlReaderTest, AnAbsentKeyWithAnotherDefaultWarns) {
   }));
 }
 
+TEST_F(XmlReaderTest, DualSPHysicsInoutFormSaysWhatVrsphReads) {
+  const std::string msg = errorOf(caseXml("", "", "", "", R"(<special><inout>
+      <memoryresize size0="2" size="4" />
+      <inoutzone><layers value="4" /></inoutzone></inout></special>)"));
+  EXPECT_NE(msg.find("<memoryresize>: this is DualSPHysics's <inout> form"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("<particles mkfluid= direction=>"), std::string::npos) << msg;
+}
+
 TEST_F(XmlReaderTest, AnErrorCarriesTheWarningsBeforeIt) {
   path_ = write(caseXml("", R"(<parameter key="NoSuchKey" value="1" />)", "<floatings />"));
   try {

@@ -23,8 +23,10 @@ int directionOf(const XmlElementReader& r, const XMLElement* e) {
   const std::string d = xmlread::lower(xmlread::trim(r.text(e, "direction")));
   for (int k = 0; k < 6; ++k)
     if (d == kNames[k]) return k;
-  r.fail(e, "direction must be one of right, left, back, front, top, bottom (the inflow direction, from "
-            "the buffer into the fluid), got '" + d + "'");
+  r.fail(e,
+         "direction must be one of right, left, back, front, top, bottom (the inflow direction, from "
+         "the buffer into the fluid), got '" +
+             d + "'");
 }
 
 void readImposeVelocity(XmlElementReader& r, const XMLElement* e, InoutZoneDef& z) {
@@ -53,30 +55,31 @@ void readImposeVelocity(XmlElementReader& r, const XMLElement* e, InoutZoneDef& 
 
 void readBodiesXml(XmlElementReader& r, const XMLElement* e, std::vector<BodyDef>& out) {
   r.checkAttributes(e, {});
-  r.forChildren(e, {{"body", [&](const XMLElement* b) {
-                       r.checkAttributes(b, {"mkbound", "refvelocity", "refdensity", "refarea", "dragaxis",
-                                             "liftaxis"});
-                       BodyDef d;
-                       d.mkBound = r.integer(b, "mkbound", 0, 1000000);
-                       for (const BodyDef& o : out)
-                         if (o.mkBound == d.mkBound)
-                           r.fail(b, "mkbound " + std::to_string(d.mkBound) + " already has a <body>");
-                       d.refVelocity = r.number(b, "refvelocity");
-                       d.refArea = r.number(b, "refarea");
-                       d.refDensity = r.number(b, "refdensity", real(0));
-                       r.require(b, d.refVelocity > 0 && d.refArea > 0 && d.refDensity >= 0,
-                                 "refvelocity and refarea must be > 0, refdensity >= 0");
-                       d.dragAxis = axisOf(r, b, "dragaxis", 0);
-                       d.liftAxis = axisOf(r, b, "liftaxis", 2);
-                       r.require(b, d.dragAxis != d.liftAxis, "dragaxis and liftaxis must differ");
-                       r.forChildren(b, {{"center", [&](const XMLElement* c) {
-                                            r.checkAttributes(c, {"x", "y", "z"});
-                                            d.center = r.xyz(c);
-                                            d.centerGiven = true;
-                                          }}});
-                       d.loc = r.loc(b);
-                       out.push_back(d);
-                     }}});
+  r.forChildren(
+      e,
+      {{"body", [&](const XMLElement* b) {
+          r.checkAttributes(b, {"mkbound", "refvelocity", "refdensity", "refarea", "dragaxis", "liftaxis"});
+          BodyDef d;
+          d.mkBound = r.integer(b, "mkbound", 0, 1000000);
+          for (const BodyDef& o : out)
+            if (o.mkBound == d.mkBound)
+              r.fail(b, "mkbound " + std::to_string(d.mkBound) + " already has a <body>");
+          d.refVelocity = r.number(b, "refvelocity");
+          d.refArea = r.number(b, "refarea");
+          d.refDensity = r.number(b, "refdensity", real(0));
+          r.require(b, d.refVelocity > 0 && d.refArea > 0 && d.refDensity >= 0,
+                    "refvelocity and refarea must be > 0, refdensity >= 0");
+          d.dragAxis = axisOf(r, b, "dragaxis", 0);
+          d.liftAxis = axisOf(r, b, "liftaxis", 2);
+          r.require(b, d.dragAxis != d.liftAxis, "dragaxis and liftaxis must differ");
+          r.forChildren(b, {{"center", [&](const XMLElement* c) {
+                               r.checkAttributes(c, {"x", "y", "z"});
+                               d.center = r.xyz(c);
+                               d.centerGiven = true;
+                             }}});
+          d.loc = r.loc(b);
+          out.push_back(d);
+        }}});
 }
 
 void readInoutXml(XmlElementReader& r, const XMLElement* e, std::vector<InoutZoneDef>& out) {
@@ -99,11 +102,11 @@ void readInoutXml(XmlElementReader& r, const XMLElement* e, std::vector<InoutZon
                           z.layers = r.integer(l, "value", 1, 1000);
                         }},
                        {"imposevelocity", [&](const XMLElement* v) { readImposeVelocity(r, v, z); }},
-                       {"imposerhop",
-                        [&](const XMLElement* d) {
+                       {"imposerhop", [&](const XMLElement* d) {
                           r.checkAttributes(d, {"mode", "pressure"});
                           z.rhoMode = r.integer(d, "mode", 0, 2);
-                          if (z.rhoMode == 1) r.fail(d, "imposerhop mode 1 (hydrostatic) is not supported yet");
+                          if (z.rhoMode == 1)
+                            r.fail(d, "imposerhop mode 1 (hydrostatic) is not supported yet");
                           z.pressure = r.number(d, "pressure", real(0));
                         }}});
     r.require(ze, haveParticles, "missing <particles mkfluid= direction=>");
@@ -116,6 +119,17 @@ void readInoutXml(XmlElementReader& r, const XMLElement* e, std::vector<InoutZon
               "a zone needs an imposed velocity or an imposed density (both are extrapolated)");
     out.push_back(z);
   };
+  // DualSPHysics's own form draws each zone (<inoutzone> with a <line>, <box> or <circle>) and has
+  // global options; VRSPH's marks fluid the case already drew. Say so rather than name one child.
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string n = c->Name();
+    if (n == "inoutzone" || n == "memoryresize" || n == "useboxlimit" || n == "determlimit" ||
+        n == "extrapolatemode" || n == "refillingrate")
+      r.fail(c,
+             "this is DualSPHysics's <inout> form (<inoutzone> drawing its own zone), which VRSPH does not "
+             "read; VRSPH's <inout> holds <zone2d> or <zone3d> with <particles mkfluid= direction=> naming "
+             "fluid the case draws, <layers>, <imposevelocity>, <imposerhop> (README, \"Open boundaries\")");
+  }
   r.checkAttributes(e, {});
   r.forChildren(e, {{"zone2d", zone}, {"zone3d", zone}});
   r.require(e, !out.empty(), "<inout> has no zone");
