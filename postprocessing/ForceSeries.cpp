@@ -158,18 +158,18 @@ double lobeHalfPeakToPeak(const std::vector<double>& time, const std::vector<dou
 CrossingFrequency upwardCrossingFrequency(const std::vector<double>& time, const std::vector<double>& v) {
   const double m = mean(v), threshold = 0.25 * rmsAboutMean(v);
   std::vector<double> at;
-  bool armed = false;   // been below the band since the last counted crossing
-  double lastUp = 0.0;  // time of the latest upward crossing of the mean
-  bool haveLastUp = false;
+  // Armed once below the band: the next entry into the band above counts, at the last upward
+  // mean crossing, which lies between the two (a signal below -threshold must cross the mean).
+  bool armed = false;
+  double lastUp = 0.0;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const double x = v[i] - m;
     if (i > 0 && v[i - 1] - m <= 0.0 && x > 0.0) {
       const double x0 = v[i - 1] - m;
       lastUp = time[i - 1] + (time[i] - time[i - 1]) * (-x0 / (x - x0));
-      haveLastUp = true;
     }
     if (x < -threshold) armed = true;
-    if (x > threshold && armed && haveLastUp) {
+    if (x > threshold && armed) {
       at.push_back(lastUp);
       armed = false;
     }
