@@ -56,29 +56,60 @@ __global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* _
 #endif
 constexpr int kCouplingMinBlocks = VRSPH_COUPLING_MIN_BLOCKS;
 
+/// Sums a group's lane shares (VresLaneSampler) in combineLanes's tree: at each offset o lane l
+/// adds lane l ^ o, which for l < o is l + o, the host's order. Every lane of the warp calls it.
+template <class S>
+__device__ void reduceLanes(S& s) {
+  for (int o = kVresLanes / 2; o > 0; o /= 2)
+    for (int i = 0; i < S::kCount; ++i) s.v[i] = s.v[i] + __shfl_xor_sync(0xffffffffu, s.v[i], o, kVresLanes);
+}
+
+/// The interface points' samples, kVresLanes threads per point.
 template <KernelType K>
 __global__ void __launch_bounds__(kBlock, kCouplingMinBlocks)
     sampleKernel(CouplingSource s, int n, const Real3* __restrict__ points,
                  InterfaceSample* __restrict__ out) {
-  const int k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k < n)
-    out[k] = interfaceSampleOf(samplePoint<K, true>(s.grid, s.rho, s.vel, s.params, points[k], s.role));
+  const int t = blockIdx.x * blockDim.x + threadIdx.x;
+  const int k = t / kVresLanes, lane = t % kVresLanes;
+  using L = VresLaneSampler<K, 1, true>;
+  typename L::Sums sums;
+  if (k < n) L::add(points[k], s.grid, s.rho, s.vel, s.params, s.role, lane, sums);
+  reduceLanes(sums);
+  if (k < n && lane == 0) out[k] = interfaceSampleOf(L::finish(sums, s.params));
 }
+
+/// Lanes per particle of a fill of order kOrder: the quadratic fit's 95 sums per lane would not
+/// fit a thread's registers, so it keeps one thread per particle.
+template <int kOrder>
+constexpr int kFillLanes = kOrder == 2 ? 1 : kVresLanes;
 
 /// Refills the buffer or margin particles list[0..n) (all of one role, sampled at order kOrder)
 /// from the partner; keep[i] = 0 for those to remove. velStart/rhoStart (the stored start of the
 /// step) are set only at a mid-step, where nothing is removed (vresRefillMidStep). A launch over
 /// the list rather than over the subdomain: buffer particles are a thin shell among the fluid, so
-/// a thread per particle would leave most lanes of a sampling warp idle.
+/// a thread per particle would leave most lanes of a sampling warp idle; kFillLanes threads split
+/// each particle's neighbours, for the same reason.
 template <KernelType K, int kOrder>
 __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
     fillKernel(CouplingSource s, const int* __restrict__ list, int n, const Real3* __restrict__ pos,
                Freal3* __restrict__ vel, freal* __restrict__ rho, Freal3* __restrict__ velStart,
                freal* __restrict__ rhoStart, int* __restrict__ keep, int* __restrict__ counts) {
-  const int k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k >= n) return;
-  const int i = list[k];
-  const PointSample p = vresSampleOfOrder<K, kOrder>(pos[i], s.grid, s.rho, s.vel, s.params, s.role);
+  constexpr int kL = kFillLanes<kOrder>;
+  const int t = blockIdx.x * blockDim.x + threadIdx.x;
+  const int k = t / kL, lane = t % kL;
+  const int i = k < n ? list[k] : 0;
+  PointSample p;
+  if constexpr (kOrder == 2) {
+    if (k >= n) return;
+    p = vresSampleOfOrder<K, 2>(pos[i], s.grid, s.rho, s.vel, s.params, s.role);
+  } else {
+    using L = VresLaneSampler<K, kOrder>;
+    typename L::Sums sums;
+    if (k < n) L::add(pos[i], s.grid, s.rho, s.vel, s.params, s.role, lane, sums);
+    reduceLanes(sums);
+    if (k >= n || lane != 0) return;
+    p = L::finish(sums, s.params);
+  }
   if (p.order < kOrder) atomicAdd(&counts[kLoweredAt], 1);
   if (velStart != nullptr) {
     vresRefillMidStep(p, vel[i], rho[i], velStart[i], rhoStart[i]);
@@ -147,7 +178,8 @@ const std::vector<InterfaceSample>& GpuSubdomain::sampleFluid(int set) {
   const CouplingSource s = couplingSource();
   samples_.resize(points.size());
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
-    sampleKernel<decltype(kernelTag)::value><<<blocksFor(n), kBlock>>>(s, n, points.data(), samples_.data());
+    sampleKernel<decltype(kernelTag)::value>
+        <<<blocksFor(n * kVresLanes), kBlock>>>(s, n, points.data(), samples_.data());
   });
   VRSPH_CUDA_LAUNCHED(sampleKernel);
   copyDeviceToHost(hostSamples_.data(), samples_.data(), hostSamples_.size() * sizeof(InterfaceSample));
@@ -207,17 +239,17 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
     if (n[l] == 0) continue;
     dispatchKernel(partner.kernel, [&](auto kernelTag) {
       constexpr KernelType K = decltype(kernelTag)::value;
-      auto launch = [&](auto kernel) {
-        kernel<<<blocksFor(n[l]), kBlock>>>(
+      auto launch = [&](auto kernel, int lanes) {
+        kernel<<<blocksFor(n[l] * lanes), kBlock>>>(
             partner, lists[l], n[l], pos_.data(), vel_.data(), rho_.data(), midStep ? vel0_.data() : nullptr,
             midStep ? rho0_.data() : nullptr, keep_.data(), vresCounts_.data());
       };
       if (order[l] == 0)
-        launch(fillKernel<K, 0>);
+        launch(fillKernel<K, 0>, kFillLanes<0>);
       else if (order[l] == 2)
-        launch(fillKernel<K, 2>);
+        launch(fillKernel<K, 2>, kFillLanes<2>);
       else
-        launch(fillKernel<K, 1>);
+        launch(fillKernel<K, 1>, kFillLanes<1>);
     });
     VRSPH_CUDA_LAUNCHED(fillKernel);
   }

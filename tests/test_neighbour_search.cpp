@@ -104,6 +104,25 @@ void checkAgainstBruteForce(const GridCase& s, int n, real spill = 0) {
     for (std::size_t k = 1; k < got.size(); ++k)
       ASSERT_NE(got[k].j, got[k - 1].j) << "particle " << i << " visits neighbour " << got[k].j << " twice";
 
+    // The eight lanes of forEachNeighbour<8> together visit the same neighbours, each once, with
+    // the same offsets (what the VRes sampling's lanes split, physics/VresZone.h).
+    std::vector<Found> dealt;
+    for (int l = 0; l < 8; ++l)
+      forEachNeighbour<8>(
+          grid, pos[i],
+          [&](int j, Freal3 rab, freal r2) {
+            dealt.push_back({j, rab, r2});
+          },
+          l);
+    std::sort(dealt.begin(), dealt.end(), [](const Found& a, const Found& b) { return a.j < b.j; });
+    ASSERT_EQ(dealt.size(), got.size()) << "particle " << i << ": the lanes' neighbours";
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      ASSERT_EQ(dealt[k].j, got[k].j) << "particle " << i;
+      EXPECT_EQ(dealt[k].r2, got[k].r2);
+      EXPECT_EQ(dealt[k].rab.x, got[k].rab.x);
+      EXPECT_EQ(dealt[k].rab.z, got[k].rab.z);
+    }
+
     std::vector<int> want;
     for (int j = 0; j < n; ++j)
       if (norm2(minimumImage(pos[i], pos[j], p)) < s2) want.push_back(j);

@@ -367,6 +367,60 @@ TEST(SamplePointZone, MarkedParticlesTakeNoPart) {
   }
 }
 
+// ---- the lanes of the VRes sampling ----------------------------------------------------------
+
+// Eight lanes, each summing a share of the neighbours, added in a tree (VresLaneSampler, what a
+// GPU group of eight threads computes): the one-thread sample to rounding, so a linear field is
+// still exact; at a free surface (the block's corner and edge) too, and Shepard's order likewise.
+TEST(SamplePointLanes, EightLanesGiveTheOneThreadSampleToRounding) {
+  for (int dim : {2, 3}) {
+    SCOPED_TRACE(::testing::Message() << "dim " << dim);
+    Block b;
+    const int n[3] = {dim == 2 ? 30 : 14, dim == 2 ? 1 : 13, dim == 2 ? 24 : 12};
+    b.build<KernelType::Wendland>(dim, n, 0.05, 1.5, linearField(dim));
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<real> u(-0.1, 1.1);  // inside, near and beyond the edges
+    int order1 = 0;
+    for (int k = 0; k < 300; ++k) {
+      Real3 x;
+      for (int a = 0; a < 3; ++a)
+        if (!(dim == 2 && a == 1)) setComponent(x, a, u(rng) * component(b.size, a));
+      const PointSample one = sampleAt<KernelType::Wendland>(b, x);
+      const PointSample lanes =
+          vresSampleOfOrder<KernelType::Wendland, 1>(x, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
+      ASSERT_EQ(lanes.order, one.order) << k;
+      EXPECT_NEAR(lanes.shepard, one.shepard, 1e-13);
+      order1 += one.order == 1;
+      for (int f = 0; f < 4; ++f) {
+        EXPECT_NEAR(lanes.value[f], one.value[f], 1e-11 * b.scale(f)) << k << " field " << f;
+        EXPECT_NEAR(lanes.grad[f].x, one.grad[f].x, 1e-10 * b.scale(f) / b.p.h) << k << " field " << f;
+      }
+      const PointSample shep1 =
+          sampleShepard<KernelType::Wendland>(b.g, b.rho.data(), b.vel.data(), b.p, x, nullptr);
+      const PointSample shep8 =
+          vresSampleOfOrder<KernelType::Wendland, 0>(x, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
+      ASSERT_EQ(shep8.order, shep1.order) << k;
+      for (int f = 0; f < 4; ++f) EXPECT_NEAR(shep8.value[f], shep1.value[f], 1e-12 * b.scale(f)) << k;
+    }
+    EXPECT_GT(order1, 100);  // most points see enough of the block for the corrected form
+    // The laned corrected sample is exact for the linear field inside, as the one-thread one.
+    const Real3 c = centre(b) + make3(0.3 * b.p.dp, 0, -0.2 * b.p.dp);
+    const PointSample s =
+        vresSampleOfOrder<KernelType::Wendland, 1>(c, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
+    for (int f = 0; f < 4; ++f) EXPECT_NEAR(s.value[f], b.f.at(f, c), kRelTol * b.scale(f));
+  }
+}
+
+// The host's tree is the xor butterfly's: lane 0 ends with ((s0 + s4) + (s2 + s6)) + ((s1 + s5) + (s3 + s7)).
+TEST(SamplePointLanes, CombineLanesAddsInTheShuffleTree) {
+  LaneSums<1> s[8];
+  const real v[8] = {1e16, 1, -1e16, 3, 0.5, 7, 2, -0.25};
+  for (int l = 0; l < 8; ++l) s[l].v[0] = v[l];
+  combineLanes<8>(s);
+  const real want = ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
+  EXPECT_EQ(s[0].v[0], want);
+}
+
 // ---- the Shepard sum across the edge ---------------------------------------------------------
 
 /// Along the outward normal of the x hi face from the block's centre: the sum is about 1 inside

@@ -73,7 +73,7 @@ const std::vector<InterfaceSample>& CpuSubdomain::sampleFluid(int set) {
 #pragma omp parallel for schedule(static) if (n >= kOmpMinLight)
     for (int k = 0; k < n; ++k)
       samples_[k] =
-          interfaceSampleOf(samplePoint<K, true>(s.grid, s.rho, s.vel, s.params, points[k], s.role));
+          interfaceSampleOf(vresInterfaceSample<K>(points[k], s.grid, s.rho, s.vel, s.params, s.role));
   });
   return samples_;
 }

@@ -47,23 +47,39 @@ VRSPH_HD float sq(float x) {
 /// the GPU its memory latency overlaps the pair's arithmetic instead of following it (a thread's
 /// loop is a chain of dependent loads: in a small subdomain, with few warps per SM, that chain is
 /// the kernel's time).
-template <class F>
-VRSPH_HD void scanRange(const GridView& g, int begin, int end, Real3 paShift, F& f) {
-  if (begin >= end) return;
-  Real3 pj = g.pos[begin];
-  for (int j = begin; j < end; ++j) {
-    const Real3 next = j + 1 < end ? g.pos[j + 1] : pj;
+/// With kLanes > 1 only the candidates begin + lane, begin + lane + kLanes, ... (one lane's share
+/// of a group of kLanes that splits a point's neighbours, forEachNeighbour); with kDealt, all of
+/// them, each with its lane: f(j, rab, r2, lane) (the host's way of summing the lanes' shares).
+template <int kLanes = 1, bool kDealt = false, class F>
+VRSPH_HD void scanRange(const GridView& g, int begin, int end, Real3 paShift, F& f, int lane = 0) {
+  constexpr int kStride = kDealt ? 1 : kLanes;
+  const int first = kStride == 1 ? begin : begin + lane;
+  if (first >= end) return;
+  Real3 pj = g.pos[first];
+  int dealt = 0;
+  for (int j = first; j < end; j += kStride) {
+    const Real3 next = j + kStride < end ? g.pos[j + kStride] : pj;
     const Freal3 rab = toFreal3(paShift - pj);
     const freal r2 = norm2(rab);
-    if (r2 < g.support2) f(j, rab, r2);
+    if constexpr (kDealt) {
+      if (r2 < g.support2) f(j, rab, r2, dealt);
+      if (++dealt == kLanes) dealt = 0;
+    } else {
+      if (r2 < g.support2) f(j, rab, r2);
+    }
     pj = next;
   }
 }
 
 /// Calls f(j, rab, r2) for every particle j of the grid within the support of point pa
 /// (j == self included when pa is one of the grid's particles; the pair terms vanish at r = 0).
-template <class F>
-VRSPH_HD void forEachNeighbour(const GridView& g, Real3 pa, F&& f) {
+/// With kLanes > 1, for lane's share of them only: each row's candidates are dealt out in turn to
+/// kLanes lanes, so that a group of GPU threads can split one point's neighbours and sum their
+/// shares in a fixed tree (combineLanes, physics/PointInterpolation.h); the lanes' calls together
+/// visit what one call with kLanes = 1 visits. With kDealt, one call visits them all and tells f
+/// each one's lane (f(j, rab, r2, lane); lane is not read).
+template <int kLanes = 1, bool kDealt = false, class F>
+VRSPH_HD void forEachNeighbour(const GridView& g, Real3 pa, F&& f, int lane = 0) {
   const int c[3] = {g.cellCoord(pa.x, 0), g.cellCoord(pa.y, 1), g.cellCoord(pa.z, 2)};
   int lo[3], hi[3];
   for (int d = 0; d < 3; ++d) {
@@ -106,7 +122,7 @@ VRSPH_HD void forEachNeighbour(const GridView& g, Real3 pa, F&& f) {
       // The x-neighbours of one row are contiguous in memory: one range, in the same order as cell
       // by cell, unless the row wraps around a periodic x boundary.
       if (x0 >= 0 && x1 < g.nc[0]) {
-        scanRange(g, g.cellStart[row + x0], g.cellStart[row + x1 + 1], paRow, f);
+        scanRange<kLanes, kDealt>(g, g.cellStart[row + x0], g.cellStart[row + x1 + 1], paRow, f, lane);
         continue;
       }
       for (int cx = x0; cx <= x1; ++cx) {
@@ -115,8 +131,8 @@ VRSPH_HD void forEachNeighbour(const GridView& g, Real3 pa, F&& f) {
         if (wx < 0) wx += g.nc[0], sx = -g.period[0];
         if (wx >= g.nc[0]) wx -= g.nc[0], sx = g.period[0];
         // b seen from a through the periodic image: rab = pa - (pb + shift)
-        scanRange(g, g.cellStart[row + wx], g.cellStart[row + wx + 1], make3(paRow.x - sx, paRow.y, paRow.z),
-                  f);
+        scanRange<kLanes, kDealt>(g, g.cellStart[row + wx], g.cellStart[row + wx + 1],
+                                  make3(paRow.x - sx, paRow.y, paRow.z), f, lane);
       }
     }
   }

@@ -88,48 +88,101 @@ VRSPH_HD real solve4(real A[4][4], real B[4][4]) {
 /// full support on a lattice; DualSPHysics uses the same order of magnitude for mDBC).
 constexpr real kCorrectionDetMin = real(1e-3);
 
-/// Samples the particles of grid g (fields f, mass massFluid) at point x. With zone set, only the
-/// particles whose zone is below donorBelow take part (by default 0: fluid, no buffer particle).
-/// With kWet, the sample's wet sum counts the non-donors too (an interface point's fluid
-/// indicator); without, a non-donor costs nothing beyond its distance.
-template <KernelType K, bool kWet = false>
-VRSPH_HD PointSample samplePoint(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
-                                 Real3 x, const std::uint8_t* zone, int donorBelow = 1) {
+/// Sums over a share of a point's neighbours that lanes splitting them add up (combineLanes):
+/// kCount reals in v, nothing else, so that a GPU group can exchange them by shuffles.
+template <int N>
+struct LaneSums {
+  static constexpr int kCount = N;
+  real v[N];
+  VRSPH_HD LaneSums() {
+    for (int i = 0; i < N; ++i) v[i] = 0;
+  }
+  VRSPH_HD void add(const LaneSums& o) {
+    for (int i = 0; i < N; ++i) v[i] = v[i] + o.v[i];
+  }
+};
+
+/// Sums the lanes' shares s[0..kLanes) into s[0] in the tree a GPU group's xor shuffles take
+/// (offsets kLanes / 2, ..., 1; lane l adds lane l + o), so that a host loop over the lanes gives
+/// the device's result to the bit (a + b == b + a in IEEE arithmetic).
+template <int kLanes, class S>
+VRSPH_HD void combineLanes(S* s) {
+  for (int o = kLanes / 2; o > 0; o /= 2)
+    for (int l = 0; l < o; ++l) s[l].add(s[l + o]);
+}
+
+/// The first-order corrected interpolation's sums: A (4 x 4) in v[0..16), B in v[16..32), the
+/// wet sum in v[32].
+using CorrectedSums = LaneSums<33>;
+
+/// Adds neighbour j (offset rxj = x - x_j, r2 = |rxj|^2) to the corrected interpolation's sums.
+template <KernelType K, bool kWet>
+VRSPH_HD void addCorrectedTerm(const freal* rho, const Freal3* vel, const SimParams& p,
+                               const std::uint8_t* zone, int donorBelow, int j, Freal3 rxj, freal r2,
+                               CorrectedSums& s) {
   // Rows: the Taylor expansion f_j = f + grad f . (x_j - x) weighted by V W and by V grad W.
-  real A[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
-  real B[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
-  real wet = 0;
-  forEachNeighbour(g, x, [&](int j, Freal3 rxj, freal r2) {
-    const bool donor = !(zone && zone[j] >= donorBelow);
-    if (!kWet && !donor) return;
-    const real q = std::sqrt(r2) / p.h;
-    const real V = p.massFluid / rho[j];
-    const real w = Kernel<K>::w(q, p.kernelNorm) * V;
-    if constexpr (kWet) {
-      wet += w;
-      if (!donor) return;
-    }
-    const real fac = Kernel<K>::gradFactor(q, p.h, p.kernelNorm) * V;
-    const real wv[4] = {w, fac * rxj.x, fac * rxj.y, fac * rxj.z};  // V W and V grad_x W
-    const real d[3] = {-rxj.x, -rxj.y, -rxj.z};                     // x_j - x
-    const real f[4] = {rho[j], vel[j].x, vel[j].y, vel[j].z};
-    for (int r = 0; r < 4; ++r) {
-      A[r][0] += wv[r];
-      for (int k = 0; k < 3; ++k) A[r][k + 1] += wv[r] * d[k];
-      for (int k = 0; k < 4; ++k) B[r][k] += wv[r] * f[k];
-    }
+  const bool donor = !(zone && zone[j] >= donorBelow);
+  if (!kWet && !donor) return;
+  const real q = std::sqrt(r2) / p.h;
+  const real V = p.massFluid / rho[j];
+  const real w = Kernel<K>::w(q, p.kernelNorm) * V;
+  if constexpr (kWet) {
+    s.v[32] += w;
+    if (!donor) return;
+  }
+  const real fac = Kernel<K>::gradFactor(q, p.h, p.kernelNorm) * V;
+  const real wv[4] = {w, fac * rxj.x, fac * rxj.y, fac * rxj.z};  // V W and V grad_x W
+  const real d[3] = {-rxj.x, -rxj.y, -rxj.z};                     // x_j - x
+  const real f[4] = {rho[j], vel[j].x, vel[j].y, vel[j].z};
+  real* A = s.v;
+  real* B = s.v + 16;
+  for (int r = 0; r < 4; ++r) {
+    A[4 * r] += wv[r];
+    for (int k = 0; k < 3; ++k) A[4 * r + k + 1] += wv[r] * d[k];
+    for (int k = 0; k < 4; ++k) B[4 * r + k] += wv[r] * f[k];
+  }
+}
+
+/// Adds to s the sums of samplePoint over lane's share of the neighbours of x (all of them with
+/// kLanes = 1, in the order of forEachNeighbour).
+template <KernelType K, bool kWet = false, int kLanes = 1>
+VRSPH_HD void addCorrectedSums(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
+                               Real3 x, const std::uint8_t* zone, int donorBelow, int lane,
+                               CorrectedSums& s) {
+  forEachNeighbour<kLanes>(
+      g, x,
+      [&](int j, Freal3 rxj, freal r2) {
+        addCorrectedTerm<K, kWet>(rho, vel, p, zone, donorBelow, j, rxj, r2, s);
+      },
+      lane);
+}
+
+/// Every lane's share at once, into s[0..kLanes): what kLanes calls of addCorrectedSums give, in one
+/// pass over the neighbours (the host's way).
+template <KernelType K, bool kWet, int kLanes>
+VRSPH_HD void addCorrectedSumsDealt(const GridView& g, const freal* rho, const Freal3* vel,
+                                    const SimParams& p, Real3 x, const std::uint8_t* zone, int donorBelow,
+                                    CorrectedSums* s) {
+  forEachNeighbour<kLanes, true>(g, x, [&](int j, Freal3 rxj, freal r2, int lane) {
+    addCorrectedTerm<K, kWet>(rho, vel, p, zone, donorBelow, j, rxj, r2, s[lane]);
   });
+}
+
+/// The corrected sample from the sums of every neighbour.
+VRSPH_HD PointSample correctedSample(const CorrectedSums& sums, const SimParams& p) {
+  const real* A = sums.v;
+  const real* B = sums.v + 16;
   PointSample s;
-  s.shepard = A[0][0];
-  s.wet = wet;
-  if (!(A[0][0] > real(1e-6))) return s;
-  const real shep[4] = {B[0][0] / A[0][0], B[0][1] / A[0][0], B[0][2] / A[0][0], B[0][3] / A[0][0]};
+  s.shepard = A[0];
+  s.wet = sums.v[32];
+  if (!(A[0] > real(1e-6))) return s;
+  const real shep[4] = {B[0] / A[0], B[1] / A[0], B[2] / A[0], B[3] / A[0]};
   // The solve pivots by a row index known only at run time, which puts its operands in local
   // memory on the GPU: it works on copies, so that the sums above (32 per neighbour) stay in
   // registers.
   real M[4][4], X[4][4];
   for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) M[r][k] = A[r][k], X[r][k] = B[r][k];
+    for (int k = 0; k < 4; ++k) M[r][k] = A[4 * r + k], X[r][k] = B[4 * r + k];
   if (p.dim == 2) {  // the flat axis (y) carries nothing: identity row and column
     for (int k = 0; k < 4; ++k) M[2][k] = M[k][2] = 0, X[2][k] = 0;
     M[2][2] = 1;
@@ -146,6 +199,18 @@ VRSPH_HD PointSample samplePoint(const GridView& g, const freal* rho, const Frea
     for (int k = 0; k < 4; ++k) s.value[k] = shep[k];
   }
   return s;
+}
+
+/// Samples the particles of grid g (fields f, mass massFluid) at point x. With zone set, only the
+/// particles whose zone is below donorBelow take part (by default 0: fluid, no buffer particle).
+/// With kWet, the sample's wet sum counts the non-donors too (an interface point's fluid
+/// indicator); without, a non-donor costs nothing beyond its distance.
+template <KernelType K, bool kWet = false>
+VRSPH_HD PointSample samplePoint(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
+                                 Real3 x, const std::uint8_t* zone, int donorBelow = 1) {
+  CorrectedSums s;
+  addCorrectedSums<K, kWet>(g, rho, vel, p, x, zone, donorBelow, 0, s);
+  return correctedSample(s, p);
 }
 
 /// Smallest pivot over the largest below which the quadratic fit is not trusted: a full support
@@ -206,24 +271,55 @@ VRSPH_HD PointSample samplePointQuadratic(const GridView& g, const freal* rho, c
   return s;
 }
 
+/// Shepard's sums: w0 in v[0], the weighted rho, vx, vy, vz in v[1..5).
+using ShepardSums = LaneSums<5>;
+
+/// Adds neighbour j (r2 = |x - x_j|^2) to Shepard's sums.
+template <KernelType K>
+VRSPH_HD void addShepardTerm(const freal* rho, const Freal3* vel, const SimParams& p,
+                             const std::uint8_t* zone, int j, freal r2, ShepardSums& s) {
+  if (zone && zone[j] != 0) return;
+  const real w = Kernel<K>::w(std::sqrt(r2) / p.h, p.kernelNorm) * (p.massFluid / rho[j]);
+  real* f = s.v;
+  f[0] += w;
+  f[1] += w * rho[j], f[2] += w * vel[j].x, f[3] += w * vel[j].y, f[4] += w * vel[j].z;
+}
+
+/// Adds to s the sums of sampleShepard over lane's share of the neighbours of x.
+template <KernelType K, int kLanes = 1>
+VRSPH_HD void addShepardSums(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
+                             Real3 x, const std::uint8_t* zone, int lane, ShepardSums& s) {
+  forEachNeighbour<kLanes>(
+      g, x, [&](int j, Freal3, freal r2) { addShepardTerm<K>(rho, vel, p, zone, j, r2, s); }, lane);
+}
+
+/// Every lane's share at once, into s[0..kLanes) (as addCorrectedSumsDealt).
+template <KernelType K, int kLanes>
+VRSPH_HD void addShepardSumsDealt(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
+                                  Real3 x, const std::uint8_t* zone, ShepardSums* s) {
+  forEachNeighbour<kLanes, true>(
+      g, x, [&](int j, Freal3, freal r2, int lane) { addShepardTerm<K>(rho, vel, p, zone, j, r2, s[lane]); });
+}
+
+/// Shepard's sample from the sums of every neighbour.
+VRSPH_HD PointSample shepardSample(const ShepardSums& sums) {
+  const real w0 = sums.v[0];
+  PointSample s;
+  s.shepard = w0;
+  if (!(w0 > real(1e-6))) return s;
+  s.order = 0;
+  for (int k = 0; k < 4; ++k) s.value[k] = sums.v[k + 1] / w0;
+  return s;
+}
+
 /// Shepard's zeroth order alone (order 0, no gradients), donors as samplePoint's default: one
 /// kernel value and five sums per neighbour instead of a kernel value, its gradient and 32 sums.
 template <KernelType K>
 VRSPH_HD PointSample sampleShepard(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
                                    Real3 x, const std::uint8_t* zone) {
-  real w0 = 0, f[4] = {0, 0, 0, 0};
-  forEachNeighbour(g, x, [&](int j, Freal3, freal r2) {
-    if (zone && zone[j] != 0) return;
-    const real w = Kernel<K>::w(std::sqrt(r2) / p.h, p.kernelNorm) * (p.massFluid / rho[j]);
-    w0 += w;
-    f[0] += w * rho[j], f[1] += w * vel[j].x, f[2] += w * vel[j].y, f[3] += w * vel[j].z;
-  });
-  PointSample s;
-  s.shepard = w0;
-  if (!(w0 > real(1e-6))) return s;
-  s.order = 0;
-  for (int k = 0; k < 4; ++k) s.value[k] = f[k] / w0;
-  return s;
+  ShepardSums s;
+  addShepardSums<K>(g, rho, vel, p, x, zone, 0, s);
+  return shepardSample(s);
 }
 
 }  // namespace vrsph
