@@ -8,6 +8,7 @@
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuExclusion.cuh"
 #include "gpu/GpuInteraction.h"
+#include "gpu/GpuLanes.cuh"
 #include "physics/BodyForce.h"
 #include "physics/BufferRole.h"
 #include "physics/Eos.h"
@@ -38,8 +39,21 @@ __device__ inline void atomicMaxNonNegative(float* a, float v) {
 /// Folds the block's maxima of the CPU's per-particle criteria into the running maximum *crit
 /// with one atomic per criterion and block, so no reduction pass follows the kernel. The criteria
 /// are >= 0, where the order of doubles is that of their bits as unsigned integers (+ 0 turns a
-/// -0 into +0). Every thread reaches the block reduction; those past n bring the identity (zeros).
-/// With kFused, the corrector (FusedCorrector) follows the sums instead of storing them.
+/// -0 into +0). Every thread of the block calls it; those without a particle bring the identity
+/// (zeros).
+__device__ inline void foldCriteria(const StabilityCriteria& c, StabilityCriteria* crit) {
+  using BlockMax = cub::BlockReduce<StabilityCriteria, kBlock>;
+  __shared__ typename BlockMax::TempStorage temp;
+  const StabilityCriteria m = BlockMax(temp).Reduce(c, MaxCriteria{});
+  if (threadIdx.x == 0) {
+    atomicMaxNonNegative(&crit->aceMax, m.aceMax);
+    atomicMaxNonNegative(&crit->viscDtMax, m.viscDtMax);
+    atomicMaxNonNegative(&crit->velMax, m.velMax);
+  }
+}
+
+/// The fluid pass, a thread per particle; its criteria folded in (foldCriteria). With kFused, the
+/// corrector (FusedCorrector) follows the sums instead of storing them.
 template <class F, bool kFused>
 __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
     fluidInteractionKernel(InteractionView v, FluidDerivatives out, const std::uint8_t* zone,
@@ -75,14 +89,31 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
       c.velMax = norm(v.fluid.vel[a]);
     }
   }
-  using BlockMax = cub::BlockReduce<StabilityCriteria, kBlock>;
-  __shared__ typename BlockMax::TempStorage temp;
-  const StabilityCriteria m = BlockMax(temp).Reduce(c, MaxCriteria{});
-  if (threadIdx.x == 0) {
-    atomicMaxNonNegative(&crit->aceMax, m.aceMax);
-    atomicMaxNonNegative(&crit->viscDtMax, m.viscDtMax);
-    atomicMaxNonNegative(&crit->velMax, m.velMax);
+  foldCriteria(c, crit);
+}
+
+/// The fluid pass of a variable-resolution subdomain (InteractionArgs::lanes): kLanes threads per
+/// particle, each summing a share of its neighbours (addParticleSumsOfLane), added by shuffles in
+/// the tree the CPU's interactParticleInLanes takes; the group's first lane writes the rates and
+/// brings the particle's criteria to the block's maximum, the others bring zeros.
+template <class F, int kLanes>
+__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
+    fluidInteractionLanesKernel(InteractionView v, FluidDerivatives out, const std::uint8_t* zone,
+                                StabilityCriteria* __restrict__ crit, int n) {
+  const int t = blockIdx.x * blockDim.x + threadIdx.x;
+  const int a = t / kLanes, lane = t % kLanes;
+  const int role = a < n && zone ? zone[a] : 0;
+  FluidSums s;
+  if (a < n) addParticleSumsOfLane<F, kLanes>(a, role, v, lane, s);
+  reduceLanes<kLanes, F::shifting>(s);
+  StabilityCriteria c;
+  if (a < n && lane == 0) {
+    writeParticle<F>(a, role, s, v, out);
+    c.aceMax = role != 0 ? 0 : norm(out.ace[a]);  // a buffer particle (either kind) brings 0
+    c.viscDtMax = out.viscDt[a];
+    c.velMax = norm(v.fluid.vel[a]);
   }
+  foldCriteria(c, crit);
 }
 
 /// mDBC wall pass, then the wall's pressure from its new density (per particle, as the CPU's two
@@ -143,6 +174,9 @@ void launchInteraction(const InteractionArgs& a) {
         fluidInteractionKernel<F, true>
             <<<blocksFor(a.nFluid), kBlock>>>(a.view, a.out, a.zone, a.crit, a.corrector, a.nFluid);
       }
+    } else if (a.lanes == kInteractionLanes) {
+      fluidInteractionLanesKernel<F, kInteractionLanes>
+          <<<blocksFor(a.nFluid * kInteractionLanes), kBlock>>>(a.view, a.out, a.zone, a.crit, a.nFluid);
     } else {
       fluidInteractionKernel<F, false>
           <<<blocksFor(a.nFluid), kBlock>>>(a.view, a.out, a.zone, a.crit, a.corrector, a.nFluid);

@@ -64,6 +64,7 @@ struct InteractionArgs {
   BodyTerm* bodyTerms = nullptr;
   int nBodyTerms = 0;
   FusedCorrector corrector;  // IC only, when set
+  int lanes = 1;             // threads per fluid particle: 1, or kInteractionLanes (SolverOptions)
 };
 
 using InteractionLauncher = void (*)(const InteractionArgs&);

@@ -14,6 +14,7 @@
 #include "core/FeatureDispatch.h"
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuKernels.cuh"
+#include "gpu/GpuLanes.cuh"
 #include "gpu/GpuSubdomain.h"
 #include "physics/BufferRole.h"
 #include "physics/PointInterpolation.h"
@@ -56,14 +57,6 @@ __global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* _
 #endif
 constexpr int kCouplingMinBlocks = VRSPH_COUPLING_MIN_BLOCKS;
 
-/// Sums a group's lane shares (VresLaneSampler) in combineLanes's tree: at each offset o lane l
-/// adds lane l ^ o, which for l < o is l + o, the host's order. Every lane of the warp calls it.
-template <class S>
-__device__ void reduceLanes(S& s) {
-  for (int o = kVresLanes / 2; o > 0; o /= 2)
-    for (int i = 0; i < S::kCount; ++i) s.v[i] = s.v[i] + __shfl_xor_sync(0xffffffffu, s.v[i], o, kVresLanes);
-}
-
 /// The interface points' samples, kVresLanes threads per point.
 template <KernelType K>
 __global__ void __launch_bounds__(kBlock, kCouplingMinBlocks)
@@ -74,7 +67,7 @@ __global__ void __launch_bounds__(kBlock, kCouplingMinBlocks)
   using L = VresLaneSampler<K, 1, true>;
   typename L::Sums sums;
   if (k < n) L::add(points[k], s.grid, s.rho, s.vel, s.params, s.role, lane, sums);
-  reduceLanes(sums);
+  reduceLanes<kVresLanes>(sums);
   if (k < n && lane == 0) out[k] = interfaceSampleOf(L::finish(sums, s.params));
 }
 
@@ -106,7 +99,7 @@ __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
     using L = VresLaneSampler<K, kOrder>;
     typename L::Sums sums;
     if (k < n) L::add(pos[i], s.grid, s.rho, s.vel, s.params, s.role, lane, sums);
-    reduceLanes(sums);
+    reduceLanes<kVresLanes>(sums);
     if (k >= n || lane != 0) return;
     p = L::finish(sums, s.params);
   }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cpu/CpuSubdomain.h"
+#include "physics/LaneSplit.h"
 #include "src_mr/VresCoupler.h"
 #ifdef VRSPH_HAVE_CUDA
 #include "gpu/GpuDevice.h"
@@ -27,6 +28,8 @@ SolverOptions solverOptionsFor(const CaseDef& c, const SubdomainDef& sd) {
   o.zones = sd.zones;
   o.interfaces = sd.interfaces;
   o.vresOrder = c.vres.order;
+  // Single-resolution cases keep one thread per particle (and their results to the bit).
+  o.interactionLanes = sd.interfaces.empty() ? 1 : kInteractionLanes;
   return o;
 }
 

@@ -23,6 +23,10 @@ struct SolverOptions {
   std::vector<OpenZoneSpec> zones;
   std::vector<VresBox> interfaces;  // variable resolution: the subdomain's region (empty: none)
   int vresOrder = 1;                // buffer interpolation (VResOrder): 2 quadratic, 1 first order, 0 Shepard
+  // Threads (lanes) that split a fluid particle's neighbours in the interaction: 1, or
+  // kInteractionLanes (physics/LaneSplit.h) in a variable-resolution subdomain. Both backends sum
+  // the lanes' shares in the same tree, so the choice changes the rounding, not the backends' agreement.
+  int interactionLanes = 1;
 };
 
 }  // namespace vrsph

@@ -37,8 +37,14 @@ void CpuSubdomain::interactWith() {
       for (int a = 0; a < nb; ++a) interactBoundParticle<F>(a, v, bDrho_.data(), bViscVel_.data());
     }
   }
+  if (opt_.interactionLanes == kInteractionLanes) {  // the GPU's lanes' sums, to its bits
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinHeavy)
-  for (int a = 0; a < nf; ++a) interactParticle<F>(a, zone_.empty() ? 0 : zone_[a], v, out);
+    for (int a = 0; a < nf; ++a)
+      interactParticleInLanes<F, kInteractionLanes>(a, zone_.empty() ? 0 : zone_[a], v, out);
+  } else {
+#pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinHeavy)
+    for (int a = 0; a < nf; ++a) interactParticle<F>(a, zone_.empty() ? 0 : zone_[a], v, out);
+  }
   if (!zone_.empty()) {  // buffer particles move with their imposed or extrapolated velocity only
 #pragma omp parallel for schedule(static) if (nf >= kOmpMinLight)
     for (int a = 0; a < nf; ++a) {

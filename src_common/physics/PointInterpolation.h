@@ -10,6 +10,7 @@
 
 #include "physics/GridView.h"
 #include "physics/Kernels.h"
+#include "physics/LaneSplit.h"
 #include "physics/SimParams.h"
 
 namespace vrsph {
@@ -87,29 +88,6 @@ VRSPH_HD real solve4(real A[4][4], real B[4][4]) {
 /// |det| of the correction matrix below which the first-order form is not trusted (it is 1 for a
 /// full support on a lattice; DualSPHysics uses the same order of magnitude for mDBC).
 constexpr real kCorrectionDetMin = real(1e-3);
-
-/// Sums over a share of a point's neighbours that lanes splitting them add up (combineLanes):
-/// kCount reals in v, nothing else, so that a GPU group can exchange them by shuffles.
-template <int N>
-struct LaneSums {
-  static constexpr int kCount = N;
-  real v[N];
-  VRSPH_HD LaneSums() {
-    for (int i = 0; i < N; ++i) v[i] = 0;
-  }
-  VRSPH_HD void add(const LaneSums& o) {
-    for (int i = 0; i < N; ++i) v[i] = v[i] + o.v[i];
-  }
-};
-
-/// Sums the lanes' shares s[0..kLanes) into s[0] in the tree a GPU group's xor shuffles take
-/// (offsets kLanes / 2, ..., 1; lane l adds lane l + o), so that a host loop over the lanes gives
-/// the device's result to the bit (a + b == b + a in IEEE arithmetic).
-template <int kLanes, class S>
-VRSPH_HD void combineLanes(S* s) {
-  for (int o = kLanes / 2; o > 0; o /= 2)
-    for (int l = 0; l < o; ++l) s[l].add(s[l + o]);
-}
 
 /// The first-order corrected interpolation's sums: A (4 x 4) in v[0..16), B in v[16..32), the
 /// wet sum in v[32].
