@@ -15,7 +15,7 @@ step in use / stable step of a local step, and when) with the times of the repea
 criteria within a global step closer to the margin), --margin M its <lts repeatmargin>.
 
 Usage: bench/lts-stability-sweep.py [CASE.xml] [--cfl 0.1,0.2,0.3,0.4] [--rules round,floor]
-       [--timemax 0.5] [--timeout 0.01] [--coefsound C] [--margin M] [--vrsph build/vrsph] [--threads N] [--out DIR] [--json FILE]
+       [--timemax 0.5] [--timeout 0.01] [--coefsound C] [--margin M] [--vrsph build/vrsph] [--threads N] [--gpu] [--out DIR] [--json FILE]
 """
 import argparse
 import csv
@@ -100,6 +100,8 @@ def run_one(a, case, out, lts):
     cmd = [a.vrsph, "run", case, "-o", out, "--lts", lts, "-q", "--timemax", str(a.timemax)]
     if a.threads:
         cmd += ["--threads", str(a.threads)]
+    if a.gpu:
+        cmd += ["--gpu"]
     rc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     with open(os.path.join(out, "run.json")) as f:
         j = json.load(f)
@@ -133,6 +135,7 @@ def main():
     ap.add_argument("--rules", default="round,floor")
     ap.add_argument("--timemax", type=float, default=0.5)
     ap.add_argument("--vrsph", default="build/vrsph")
+    ap.add_argument("--gpu", action="store_true", help="every run on the GPU backend (vrsph run --gpu)")
     ap.add_argument("--threads", type=int)
     ap.add_argument("--probe", default="0.99,0,0.03")
     ap.add_argument("--interval", type=float, default=0.001)
