@@ -121,29 +121,19 @@ VRSPH_HD void addCorrectedTerm(const freal* rho, const Freal3* vel, const SimPar
   }
 }
 
-/// Adds to s the sums of samplePoint over lane's share of the neighbours of x (all of them with
-/// kLanes = 1, in the order of forEachNeighbour).
-template <KernelType K, bool kWet = false, int kLanes = 1>
+/// Adds the sums of samplePoint over the neighbours of x to s, split as addFluidParticleSums
+/// (physics/ParticleInteraction.h): all into s[0] with kLanes = 1 (in forEachNeighbour's order),
+/// lane's share into s[0] with kLanes > 1, every lane's share into s[lane] with kDealt.
+template <KernelType K, bool kWet = false, int kLanes = 1, bool kDealt = false>
 VRSPH_HD void addCorrectedSums(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
                                Real3 x, const std::uint8_t* zone, int donorBelow, int lane,
-                               CorrectedSums& s) {
-  forEachNeighbour<kLanes>(
+                               CorrectedSums* s) {
+  forEachNeighbour<kLanes, kDealt>(
       g, x,
-      [&](int j, Freal3 rxj, freal r2) {
-        addCorrectedTerm<K, kWet>(rho, vel, p, zone, donorBelow, j, rxj, r2, s);
+      [&](int j, Freal3 rxj, freal r2, auto... l) {
+        addCorrectedTerm<K, kWet>(rho, vel, p, zone, donorBelow, j, rxj, r2, s[laneOf(l...)]);
       },
       lane);
-}
-
-/// Every lane's share at once, into s[0..kLanes): what kLanes calls of addCorrectedSums give, in one
-/// pass over the neighbours (the host's way).
-template <KernelType K, bool kWet, int kLanes>
-VRSPH_HD void addCorrectedSumsDealt(const GridView& g, const freal* rho, const Freal3* vel,
-                                    const SimParams& p, Real3 x, const std::uint8_t* zone, int donorBelow,
-                                    CorrectedSums* s) {
-  forEachNeighbour<kLanes, true>(g, x, [&](int j, Freal3 rxj, freal r2, int lane) {
-    addCorrectedTerm<K, kWet>(rho, vel, p, zone, donorBelow, j, rxj, r2, s[lane]);
-  });
 }
 
 /// The corrected sample from the sums of every neighbour.
@@ -187,7 +177,7 @@ template <KernelType K, bool kWet = false>
 VRSPH_HD PointSample samplePoint(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
                                  Real3 x, const std::uint8_t* zone, int donorBelow = 1) {
   CorrectedSums s;
-  addCorrectedSums<K, kWet>(g, rho, vel, p, x, zone, donorBelow, 0, s);
+  addCorrectedSums<K, kWet>(g, rho, vel, p, x, zone, donorBelow, 0, &s);
   return correctedSample(s, p);
 }
 
@@ -263,20 +253,16 @@ VRSPH_HD void addShepardTerm(const freal* rho, const Freal3* vel, const SimParam
   f[1] += w * rho[j], f[2] += w * vel[j].x, f[3] += w * vel[j].y, f[4] += w * vel[j].z;
 }
 
-/// Adds to s the sums of sampleShepard over lane's share of the neighbours of x.
-template <KernelType K, int kLanes = 1>
+/// Adds the sums of sampleShepard over the neighbours of x to s, split as addCorrectedSums.
+template <KernelType K, int kLanes = 1, bool kDealt = false>
 VRSPH_HD void addShepardSums(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
-                             Real3 x, const std::uint8_t* zone, int lane, ShepardSums& s) {
-  forEachNeighbour<kLanes>(
-      g, x, [&](int j, Freal3, freal r2) { addShepardTerm<K>(rho, vel, p, zone, j, r2, s); }, lane);
-}
-
-/// Every lane's share at once, into s[0..kLanes) (as addCorrectedSumsDealt).
-template <KernelType K, int kLanes>
-VRSPH_HD void addShepardSumsDealt(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
-                                  Real3 x, const std::uint8_t* zone, ShepardSums* s) {
-  forEachNeighbour<kLanes, true>(
-      g, x, [&](int j, Freal3, freal r2, int lane) { addShepardTerm<K>(rho, vel, p, zone, j, r2, s[lane]); });
+                             Real3 x, const std::uint8_t* zone, int lane, ShepardSums* s) {
+  forEachNeighbour<kLanes, kDealt>(
+      g, x,
+      [&](int j, Freal3, freal r2, auto... l) {
+        addShepardTerm<K>(rho, vel, p, zone, j, r2, s[laneOf(l...)]);
+      },
+      lane);
 }
 
 /// Shepard's sample from the sums of every neighbour.
@@ -296,7 +282,7 @@ template <KernelType K>
 VRSPH_HD PointSample sampleShepard(const GridView& g, const freal* rho, const Freal3* vel, const SimParams& p,
                                    Real3 x, const std::uint8_t* zone) {
   ShepardSums s;
-  addShepardSums<K>(g, rho, vel, p, x, zone, 0, s);
+  addShepardSums<K>(g, rho, vel, p, x, zone, 0, &s);
   return shepardSample(s);
 }
 

@@ -220,9 +220,9 @@ struct VresLaneSampler {
   VRSPH_HD static void add(Real3 x, const GridView& g, const freal* rho, const Freal3* vel,
                            const SimParams& partner, const std::uint8_t* donorRole, int lane, Sums& s) {
     if constexpr (kOrder == 0)
-      addShepardSums<K, kVresLanes>(g, rho, vel, partner, x, donorRole, lane, s);
+      addShepardSums<K, kVresLanes>(g, rho, vel, partner, x, donorRole, lane, &s);
     else
-      addCorrectedSums<K, kWet, kVresLanes>(g, rho, vel, partner, x, donorRole, 1, lane, s);
+      addCorrectedSums<K, kWet, kVresLanes>(g, rho, vel, partner, x, donorRole, 1, lane, &s);
   }
   VRSPH_HD static PointSample finish(const Sums& s, const SimParams& partner) {
     if constexpr (kOrder == 0)
@@ -235,9 +235,9 @@ struct VresLaneSampler {
                                      const SimParams& partner, const std::uint8_t* donorRole) {
     Sums s[kVresLanes];
     if constexpr (kOrder == 0)
-      addShepardSumsDealt<K, kVresLanes>(g, rho, vel, partner, x, donorRole, s);
+      addShepardSums<K, kVresLanes, true>(g, rho, vel, partner, x, donorRole, 0, s);
     else
-      addCorrectedSumsDealt<K, kWet, kVresLanes>(g, rho, vel, partner, x, donorRole, 1, s);
+      addCorrectedSums<K, kWet, kVresLanes, true>(g, rho, vel, partner, x, donorRole, 1, 0, s);
     combineLanes<kVresLanes>(s);
     return finish(s[0], partner);
   }
