@@ -114,7 +114,7 @@ void GpuSubdomain::interact(Phase phase) {
   a.boundRho = bRho_.data();
   a.boundPress = bPress_.data();
   if (!zone_.empty()) a.zone = zone_.data();
-  a.lanes = opt_.interactionLanes;
+  a.lanes = opt_.lanes;
   const bool forcePhase = phase_ == (opt_.integrator == Integrator::Symplectic ? Phase::IC : Phase::IP);
   if (forcePhase && !bodyTerms_.empty()) {
     a.bodyIdx = bodyIdx_.data();

@@ -57,24 +57,24 @@ __global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* _
 #endif
 constexpr int kCouplingMinBlocks = VRSPH_COUPLING_MIN_BLOCKS;
 
-/// The interface points' samples, kVresLanes threads per point.
-template <KernelType K>
+/// The interface points' samples, kLanes threads per point.
+template <KernelType K, int kLanes>
 __global__ void __launch_bounds__(kBlock, kCouplingMinBlocks)
     sampleKernel(CouplingSource s, int n, const Real3* __restrict__ points,
                  InterfaceSample* __restrict__ out) {
   const int t = blockIdx.x * blockDim.x + threadIdx.x;
-  const int k = t / kVresLanes, lane = t % kVresLanes;
-  using L = VresLaneSampler<K, 1, true>;
+  const int k = t / kLanes, lane = t % kLanes;
+  using L = VresLaneSampler<K, 1, kLanes, true>;
   typename L::Sums sums;
   if (k < n) L::add(points[k], s.grid, s.rho, s.vel, s.params, s.role, lane, sums);
-  reduceLanes<kVresLanes>(sums);
+  reduceLanes<kLanes>(sums);
   if (k < n && lane == 0) out[k] = interfaceSampleOf(L::finish(sums, s.params));
 }
 
-/// Lanes per particle of a fill of order kOrder: the quadratic fit's 95 sums per lane would not
-/// fit a thread's registers, so it keeps one thread per particle.
-template <int kOrder>
-constexpr int kFillLanes = kOrder == 2 ? 1 : kVresLanes;
+/// Lanes per particle of a fill of order kOrder in a subdomain of kLanes: the quadratic fit's 95
+/// sums per lane would not fit a thread's registers, so it keeps one thread per particle.
+template <int kOrder, int kLanes>
+constexpr int kFillLanes = kOrder == 2 ? 1 : kLanes;
 
 /// Refills the buffer or margin particles list[0..n) (all of one role, sampled at order kOrder)
 /// from the partner; keep[i] = 0 for those to remove. velStart/rhoStart (the stored start of the
@@ -82,24 +82,24 @@ constexpr int kFillLanes = kOrder == 2 ? 1 : kVresLanes;
 /// the list rather than over the subdomain: buffer particles are a thin shell among the fluid, so
 /// a thread per particle would leave most lanes of a sampling warp idle; kFillLanes threads split
 /// each particle's neighbours, for the same reason.
-template <KernelType K, int kOrder>
+template <KernelType K, int kOrder, int kLanes>
 __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
     fillKernel(CouplingSource s, const int* __restrict__ list, int n, const Real3* __restrict__ pos,
                Freal3* __restrict__ vel, freal* __restrict__ rho, Freal3* __restrict__ velStart,
                freal* __restrict__ rhoStart, int* __restrict__ keep, int* __restrict__ counts) {
-  constexpr int kL = kFillLanes<kOrder>;
+  constexpr int kL = kFillLanes<kOrder, kLanes>;
   const int t = blockIdx.x * blockDim.x + threadIdx.x;
   const int k = t / kL, lane = t % kL;
   const int i = k < n ? list[k] : 0;
   PointSample p;
   if constexpr (kOrder == 2) {
     if (k >= n) return;
-    p = vresSampleOfOrder<K, 2>(pos[i], s.grid, s.rho, s.vel, s.params, s.role);
+    p = vresSampleOfOrder<K, 2, 1>(pos[i], s.grid, s.rho, s.vel, s.params, s.role);
   } else {
-    using L = VresLaneSampler<K, kOrder>;
+    using L = VresLaneSampler<K, kOrder, kLanes>;
     typename L::Sums sums;
     if (k < n) L::add(pos[i], s.grid, s.rho, s.vel, s.params, s.role, lane, sums);
-    reduceLanes<kVresLanes>(sums);
+    reduceLanes<kLanes>(sums);
     if (k >= n || lane != 0) return;
     p = L::finish(sums, s.params);
   }
@@ -171,8 +171,11 @@ const std::vector<InterfaceSample>& GpuSubdomain::sampleFluid(int set) {
   const CouplingSource s = couplingSource();
   samples_.resize(points.size());
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
-    sampleKernel<decltype(kernelTag)::value>
-        <<<blocksFor(n * kVresLanes), kBlock>>>(s, n, points.data(), samples_.data());
+    withLanes(opt_.lanes, [&](auto lanes) {
+      constexpr int kL = decltype(lanes)::value;
+      sampleKernel<decltype(kernelTag)::value, kL>
+          <<<blocksFor(n * kL), kBlock>>>(s, n, points.data(), samples_.data());
+    });
   });
   VRSPH_CUDA_LAUNCHED(sampleKernel);
   copyDeviceToHost(hostSamples_.data(), samples_.data(), hostSamples_.size() * sizeof(InterfaceSample));
@@ -237,12 +240,14 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
             partner, lists[l], n[l], pos_.data(), vel_.data(), rho_.data(), midStep ? vel0_.data() : nullptr,
             midStep ? rho0_.data() : nullptr, keep_.data(), vresCounts_.data());
       };
-      if (order[l] == 0)
-        launch(fillKernel<K, 0>, kFillLanes<0>);
-      else if (order[l] == 2)
-        launch(fillKernel<K, 2>, kFillLanes<2>);
-      else
-        launch(fillKernel<K, 1>, kFillLanes<1>);
+      if (order[l] == 2) return launch(fillKernel<K, 2, 1>, 1);
+      withLanes(opt_.lanes, [&](auto lanes) {
+        constexpr int kL = decltype(lanes)::value;
+        if (order[l] == 0)
+          launch(fillKernel<K, 0, kL>, kL);
+        else
+          launch(fillKernel<K, 1, kL>, kL);
+      });
     });
     VRSPH_CUDA_LAUNCHED(fillKernel);
   }

@@ -11,6 +11,7 @@
 
 #include "FieldPrecision.h"
 #include "SimHarness.h"
+#include "app/SolverSetup.h"
 #include "core/GridGeometry.h"
 #include "cpu/CellSort.h"
 #include "physics/Eos.h"
@@ -120,6 +121,27 @@ TEST(InteractionLanes, EightLanesGiveTheOneThreadRatesToRounding) {
   compareLanes<F>(root);
   using G = Features<KernelType::Cubic, ViscoType::Laminar, DensityDiffusionType::Molteni, false>;
   compareLanes<G>(root);
+}
+
+// Which subdomains take lanes: those of a variable-resolution case up to kLanesMaxParticles fluid
+// particles as generated (the GPU's small ones), never a single-resolution case; the choice is the
+// generated case's, so a restart (which generates the case again) makes it again.
+TEST(InteractionLanes, SmallVariableResolutionSubdomainsTakeLanes) {
+  const CaseDef c = readCaseXml(test::sourcePath("examples/vres2d/vres_tank2d.xml"));
+  const GeneratedCase g = generateCase(c);
+  for (const SubdomainDef& sd : g.subdomains) {
+    ASSERT_LE(sd.particles.nFluid(), kLanesMaxParticles);
+    EXPECT_EQ(solverOptionsFor(c, sd).lanes, kInteractionLanes) << sd.index;
+  }
+  CaseDef single = c;
+  single.vres = VresDef{};
+  const GeneratedCase u = generateCase(single);
+  ASSERT_EQ(u.subdomains.size(), 1u);
+  EXPECT_EQ(solverOptionsFor(single, u.root()).lanes, 1);
+  // A large subdomain (the 3D periodic box's, 5.5e5 particles and up) keeps one thread per particle.
+  SubdomainDef big = g.subdomains[0];
+  big.particles.pos.resize(kLanesMaxParticles + big.particles.nBound + 1);
+  EXPECT_EQ(solverOptionsFor(c, big).lanes, 1);
 }
 
 }  // namespace

@@ -386,8 +386,8 @@ TEST(SamplePointLanes, EightLanesGiveTheOneThreadSampleToRounding) {
       for (int a = 0; a < 3; ++a)
         if (!(dim == 2 && a == 1)) setComponent(x, a, u(rng) * component(b.size, a));
       const PointSample one = sampleAt<KernelType::Wendland>(b, x);
-      const PointSample lanes =
-          vresSampleOfOrder<KernelType::Wendland, 1>(x, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
+      const PointSample lanes = vresSampleOfOrder<KernelType::Wendland, 1, kInteractionLanes>(
+          x, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
       ASSERT_EQ(lanes.order, one.order) << k;
       EXPECT_NEAR(lanes.shepard, one.shepard, 1e-13);
       order1 += one.order == 1;
@@ -397,16 +397,25 @@ TEST(SamplePointLanes, EightLanesGiveTheOneThreadSampleToRounding) {
       }
       const PointSample shep1 =
           sampleShepard<KernelType::Wendland>(b.g, b.rho.data(), b.vel.data(), b.p, x, nullptr);
-      const PointSample shep8 =
-          vresSampleOfOrder<KernelType::Wendland, 0>(x, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
+      const PointSample shep8 = vresSampleOfOrder<KernelType::Wendland, 0, kInteractionLanes>(
+          x, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
       ASSERT_EQ(shep8.order, shep1.order) << k;
       for (int f = 0; f < 4; ++f) EXPECT_NEAR(shep8.value[f], shep1.value[f], 1e-12 * b.scale(f)) << k;
+      // One lane (a large subdomain, lanesFor) is the one-thread sample to the bit.
+      const PointSample single =
+          vresSampleOfOrder<KernelType::Wendland, 1, 1>(x, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
+      const PointSample shepSingle =
+          vresSampleOfOrder<KernelType::Wendland, 0, 1>(x, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
+      for (int f = 0; f < 4; ++f) {
+        EXPECT_EQ(single.value[f], one.value[f]) << k << " field " << f;
+        EXPECT_EQ(shepSingle.value[f], shep1.value[f]) << k << " field " << f;
+      }
     }
     EXPECT_GT(order1, 100);  // most points see enough of the block for the corrected form
     // The laned corrected sample is exact for the linear field inside, as the one-thread one.
     const Real3 c = centre(b) + make3(0.3 * b.p.dp, 0, -0.2 * b.p.dp);
-    const PointSample s =
-        vresSampleOfOrder<KernelType::Wendland, 1>(c, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
+    const PointSample s = vresSampleOfOrder<KernelType::Wendland, 1, kInteractionLanes>(
+        c, b.g, b.rho.data(), b.vel.data(), b.p, nullptr);
     for (int f = 0; f < 4; ++f) EXPECT_NEAR(s.value[f], b.f.at(f, c), kRelTol * b.scale(f));
   }
 }

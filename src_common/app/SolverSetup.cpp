@@ -28,8 +28,8 @@ SolverOptions solverOptionsFor(const CaseDef& c, const SubdomainDef& sd) {
   o.zones = sd.zones;
   o.interfaces = sd.interfaces;
   o.vresOrder = c.vres.order;
-  // Single-resolution cases keep one thread per particle (and their results to the bit).
-  o.interactionLanes = sd.interfaces.empty() ? 1 : kInteractionLanes;
+  // From the generated case, which a restart makes again: the same lanes on every backend and run.
+  o.lanes = lanesFor(!sd.interfaces.empty(), sd.particles.nFluid());
   return o;
 }
 

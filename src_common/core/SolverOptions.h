@@ -23,10 +23,11 @@ struct SolverOptions {
   std::vector<OpenZoneSpec> zones;
   std::vector<VresBox> interfaces;  // variable resolution: the subdomain's region (empty: none)
   int vresOrder = 1;                // buffer interpolation (VResOrder): 2 quadratic, 1 first order, 0 Shepard
-  // Threads (lanes) that split a fluid particle's neighbours in the interaction: 1, or
-  // kInteractionLanes (physics/LaneSplit.h) in a variable-resolution subdomain. Both backends sum
-  // the lanes' shares in the same tree, so the choice changes the rounding, not the backends' agreement.
-  int interactionLanes = 1;
+  // Threads (lanes) that split a fluid particle's neighbours in the interaction, and a buffer
+  // particle's or interface point's in the coupling: 1, or kInteractionLanes in a small
+  // variable-resolution subdomain (lanesFor, physics/LaneSplit.h). Both backends sum the lanes'
+  // shares in the same tree, so the choice changes the rounding, not the backends' agreement.
+  int lanes = 1;
 };
 
 }  // namespace vrsph

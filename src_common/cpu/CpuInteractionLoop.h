@@ -37,7 +37,7 @@ void CpuSubdomain::interactWith() {
       for (int a = 0; a < nb; ++a) interactBoundParticle<F>(a, v, bDrho_.data(), bViscVel_.data());
     }
   }
-  if (opt_.interactionLanes == kInteractionLanes) {  // the GPU's lanes' sums, to its bits
+  if (opt_.lanes == kInteractionLanes) {  // the GPU's lanes' sums, to its bits
 #pragma omp parallel for schedule(dynamic, 256) if (nf >= kOmpMinHeavy)
     for (int a = 0; a < nf; ++a)
       interactParticleInLanes<F, kInteractionLanes>(a, zone_.empty() ? 0 : zone_[a], v, out);

@@ -69,11 +69,13 @@ const std::vector<InterfaceSample>& CpuSubdomain::sampleFluid(int set) {
   const CouplingSource s = couplingSource();
   const int n = static_cast<int>(points.size());
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
-    constexpr KernelType K = decltype(kernelTag)::value;
+    withLanes(opt_.lanes, [&](auto lanes) {
+      constexpr KernelType K = decltype(kernelTag)::value;
 #pragma omp parallel for schedule(static) if (n >= kOmpMinLight)
-    for (int k = 0; k < n; ++k)
-      samples_[k] =
-          interfaceSampleOf(vresInterfaceSample<K>(points[k], s.grid, s.rho, s.vel, s.params, s.role));
+      for (int k = 0; k < n; ++k)
+        samples_[k] = interfaceSampleOf(vresInterfaceSample<K, decltype(lanes)::value>(
+            points[k], s.grid, s.rho, s.vel, s.params, s.role));
+    });
   });
   return samples_;
 }
@@ -99,20 +101,22 @@ Subdomain::BufferFill CpuSubdomain::fillBuffer(const CouplingSource& partner, in
   std::vector<char> out(nf, 0);
   int nOut = 0, nSampled = 0, nLowered = 0;
   dispatchKernel(partner.kernel, [&](auto kernelTag) {
-    constexpr KernelType K = decltype(kernelTag)::value;
+    withLanes(opt_.lanes, [&](auto lanes) {
+      constexpr KernelType K = decltype(kernelTag)::value;
 #pragma omp parallel for reduction(+ : nOut, nSampled, nLowered) schedule(dynamic, 256) if (nf >= kOmpMinLight)
-    for (int i = 0; i < nf; ++i) {
-      if (!isVresRole(zone_[i]) || vresInterfaceOf(zone_[i]) != iface) continue;
-      const PointSample s =
-          vresBufferSample<K>(zone_[i], shepardMargin, opt_.vresOrder, pos_[i], partner.grid, partner.rho,
-                              partner.vel, partner.params, partner.role);
-      ++nSampled;
-      if (s.order < vresBufferOrder(zone_[i], shepardMargin, opt_.vresOrder)) ++nLowered;
-      if (midStep)
-        vresRefillMidStep(s, vel_[i], rho_[i], vel0_[i], rho0_[i]);
-      else if (!vresRefill(s, vel_[i], rho_[i]))
-        out[i] = 1, ++nOut;
-    }
+      for (int i = 0; i < nf; ++i) {
+        if (!isVresRole(zone_[i]) || vresInterfaceOf(zone_[i]) != iface) continue;
+        const PointSample s = vresBufferSample<K, decltype(lanes)::value>(
+            zone_[i], shepardMargin, opt_.vresOrder, pos_[i], partner.grid, partner.rho, partner.vel,
+            partner.params, partner.role);
+        ++nSampled;
+        if (s.order < vresBufferOrder(zone_[i], shepardMargin, opt_.vresOrder)) ++nLowered;
+        if (midStep)
+          vresRefillMidStep(s, vel_[i], rho_[i], vel0_[i], rho0_[i]);
+        else if (!vresRefill(s, vel_[i], rho_[i]))
+          out[i] = 1, ++nOut;
+      }
+    });
   });
   if (nOut > 0) {
     compactFluid(out);

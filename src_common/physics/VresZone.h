@@ -202,17 +202,15 @@ VRSPH_HD int vresBufferOrder(int role, bool shepardMargin, int order) {
   return order == 2 && !margin ? 2 : 1;
 }
 
-/// Lanes that split one buffer particle's or interface point's neighbours: a buffer is a thin
-/// shell, so its fill (and an interface's sampling) is a short list of points with some 40 (2D) to
-/// 200 (3D) neighbours each, and one GPU thread per point leaves the card waiting on one chain of
-/// loads per point (docs/results/vres.md, "Cost of the coupling (GPU)"). The host sums the same shares in the
-/// same tree, so both backends give the same bits.
-constexpr int kVresLanes = 8;
-
 /// The partner's sample of order kOrder (0 Shepard, 1 first-order corrected) at x as sums over a
 /// lane's share of the neighbours (add) and the sample from their total (finish); kWet as
-/// samplePoint's (the interface points' fluid indicator).
-template <KernelType K, int kOrder, bool kWet = false>
+/// samplePoint's (the interface points' fluid indicator). kLanes: the sampling subdomain's lanes
+/// (SolverOptions::lanes, physics/LaneSplit.h). A buffer is a thin shell, so its fill (and an
+/// interface's sampling) is a short list of points with some 40 (2D) to 200 (3D) neighbours each,
+/// and in a small subdomain one GPU thread per point leaves the card waiting on one chain of loads
+/// per point (docs/results/vres.md, "Cost of the coupling (GPU)"). The host sums the same shares in
+/// the same tree, so both backends give the same bits.
+template <KernelType K, int kOrder, int kLanes, bool kWet = false>
 struct VresLaneSampler {
   static_assert(kOrder == 0 || kOrder == 1, "the quadratic fit is sampled by one thread");
   static_assert(kOrder == 1 || !kWet, "the wet sum is the corrected form's");
@@ -220,9 +218,9 @@ struct VresLaneSampler {
   VRSPH_HD static void add(Real3 x, const GridView& g, const freal* rho, const Freal3* vel,
                            const SimParams& partner, const std::uint8_t* donorRole, int lane, Sums& s) {
     if constexpr (kOrder == 0)
-      addShepardSums<K, kVresLanes>(g, rho, vel, partner, x, donorRole, lane, &s);
+      addShepardSums<K, kLanes>(g, rho, vel, partner, x, donorRole, lane, &s);
     else
-      addCorrectedSums<K, kWet, kVresLanes>(g, rho, vel, partner, x, donorRole, 1, lane, &s);
+      addCorrectedSums<K, kWet, kLanes>(g, rho, vel, partner, x, donorRole, 1, lane, &s);
   }
   VRSPH_HD static PointSample finish(const Sums& s, const SimParams& partner) {
     if constexpr (kOrder == 0)
@@ -233,12 +231,12 @@ struct VresLaneSampler {
   /// Every lane's share in one pass, summed in the GPU group's tree (the host's way).
   VRSPH_HD static PointSample sample(Real3 x, const GridView& g, const freal* rho, const Freal3* vel,
                                      const SimParams& partner, const std::uint8_t* donorRole) {
-    Sums s[kVresLanes];
+    Sums s[kLanes];
     if constexpr (kOrder == 0)
-      addShepardSums<K, kVresLanes, true>(g, rho, vel, partner, x, donorRole, 0, s);
+      addShepardSums<K, kLanes, true>(g, rho, vel, partner, x, donorRole, 0, s);
     else
-      addCorrectedSums<K, kWet, kVresLanes, true>(g, rho, vel, partner, x, donorRole, 1, 0, s);
-    combineLanes<kVresLanes>(s);
+      addCorrectedSums<K, kWet, kLanes, true>(g, rho, vel, partner, x, donorRole, 1, 0, s);
+    combineLanes<kLanes>(s);
     return finish(s[0], partner);
   }
 };
@@ -246,35 +244,35 @@ struct VresLaneSampler {
 /// The partner's sample at x of order kOrder (VResOrder's values); a GPU kernel takes the order
 /// as a template argument so that it holds only that order's sums (the quadratic's 10x10 system
 /// would otherwise set every thread's register count and stack).
-template <KernelType K, int kOrder>
+template <KernelType K, int kOrder, int kLanes>
 VRSPH_HD PointSample vresSampleOfOrder(Real3 x, const GridView& g, const freal* rho, const Freal3* vel,
                                        const SimParams& partner, const std::uint8_t* donorRole) {
   static_assert(kOrder >= 0 && kOrder <= 2, "VResOrder is 0, 1 or 2");
   if constexpr (kOrder == 2)
     return samplePointQuadratic<K>(g, rho, vel, partner, x, donorRole);
   else
-    return VresLaneSampler<K, kOrder>::sample(x, g, rho, vel, partner, donorRole);
+    return VresLaneSampler<K, kOrder, kLanes>::sample(x, g, rho, vel, partner, donorRole);
 }
 
 /// An interface point's sample (its density, velocity and wetted share: interfaceSampleOf).
-template <KernelType K>
+template <KernelType K, int kLanes>
 VRSPH_HD PointSample vresInterfaceSample(Real3 x, const GridView& g, const freal* rho, const Freal3* vel,
                                          const SimParams& partner, const std::uint8_t* role) {
-  return VresLaneSampler<K, 1, true>::sample(x, g, rho, vel, partner, role);
+  return VresLaneSampler<K, 1, kLanes, true>::sample(x, g, rho, vel, partner, role);
 }
 
 /// The sample of a buffer or margin particle (the order vresBufferOrder gives).
-template <KernelType K>
+template <KernelType K, int kLanes>
 VRSPH_HD PointSample vresBufferSample(int role, bool shepardMargin, int order, Real3 x, const GridView& g,
                                       const freal* rho, const Freal3* vel, const SimParams& partner,
                                       const std::uint8_t* donorRole) {
   switch (vresBufferOrder(role, shepardMargin, order)) {
     case 0:
-      return vresSampleOfOrder<K, 0>(x, g, rho, vel, partner, donorRole);
+      return vresSampleOfOrder<K, 0, kLanes>(x, g, rho, vel, partner, donorRole);
     case 2:
-      return vresSampleOfOrder<K, 2>(x, g, rho, vel, partner, donorRole);
+      return vresSampleOfOrder<K, 2, kLanes>(x, g, rho, vel, partner, donorRole);
     default:
-      return vresSampleOfOrder<K, 1>(x, g, rho, vel, partner, donorRole);
+      return vresSampleOfOrder<K, 1, kLanes>(x, g, rho, vel, partner, donorRole);
   }
 }
 
