@@ -43,10 +43,12 @@ VRSPH_HD float sq(float x) {
 
 /// Calls f(j, rab, r2) for the particles j in [begin, end) within the support of paShift. The
 /// offset is taken between real positions and then rounded to freal (physics/Real3.h).
-/// The next candidate's position is loaded before the current one's pair is evaluated, so that on
-/// the GPU its memory latency overlaps the pair's arithmetic instead of following it (a thread's
+/// On the GPU the next candidate's position is loaded before the current one's pair is evaluated,
+/// so that its memory latency overlaps the pair's arithmetic instead of following it (a thread's
 /// loop is a chain of dependent loads: in a small subdomain, with few warps per SM, that chain is
-/// the kernel's time).
+/// the kernel's time). The host's out-of-order core does that by itself, and the explicit carry
+/// cost it 4% of the interaction (docs/results/cost-when-off.md): it loads each position where
+/// it is used. Either way the candidates and their order are the same.
 /// With kLanes > 1 only the candidates begin + lane, begin + lane + kLanes, ... (one lane's share
 /// of a group of kLanes that splits a point's neighbours, forEachNeighbour); with kDealt, all of
 /// them, each with its lane: f(j, rab, r2, lane) (the host's way of summing the lanes' shares).
@@ -55,10 +57,16 @@ VRSPH_HD void scanRange(const GridView& g, int begin, int end, Real3 paShift, F&
   constexpr int kStride = kDealt ? 1 : kLanes;
   const int first = kStride == 1 ? begin : begin + lane;
   if (first >= end) return;
+#ifdef __CUDA_ARCH__
   Real3 pj = g.pos[first];
+#endif
   int dealt = 0;
   for (int j = first; j < end; j += kStride) {
+#ifdef __CUDA_ARCH__
     const Real3 next = j + kStride < end ? g.pos[j + kStride] : pj;
+#else
+    const Real3 pj = g.pos[j];
+#endif
     const Freal3 rab = toFreal3(paShift - pj);
     const freal r2 = norm2(rab);
     if constexpr (kDealt) {
@@ -67,7 +75,9 @@ VRSPH_HD void scanRange(const GridView& g, int begin, int end, Real3 paShift, F&
     } else {
       if (r2 < g.support2) f(j, rab, r2);
     }
+#ifdef __CUDA_ARCH__
     pj = next;
+#endif
   }
 }
 
