@@ -119,7 +119,7 @@
       <parameter key="Boundary" value="2" comment="mDBC" />
       <parameter key="SlipMode" value="2" comment="no-slip" />
       <parameter key="ZPeriodicIncX" value="0" />
-      <parameter key="TimeMax" value="100" />
+      <parameter key="TimeMax" value="140" />
       <parameter key="TimeOut" value="1" />
       <parameter key="RhopOutMin" value="0.7" />
       <parameter key="RhopOutMax" value="1.3" />
