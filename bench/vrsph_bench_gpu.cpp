@@ -114,8 +114,8 @@ class TimedSubdomain : public Subdomain {
   void addBufferParticles(const std::vector<Real3>& x, int iface) override {
     s_.addBufferParticles(x, iface);
   }
-  BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) override {
-    return s_.fillBuffer(partner, iface, midStep);
+  BufferFill fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override {
+    return s_.fillBuffer(partner, iface, mode);
   }
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return s_.takeInterfaceEvents(); }
   void couplingWritten() override { s_.couplingWritten(); }

@@ -59,7 +59,7 @@ class GpuSubdomain : public Subdomain {
   int addSamplePoints(const std::vector<Real3>& points) override;
   const std::vector<InterfaceSample>& sampleFluid(int set) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
-  BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) override;
+  BufferFill fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
   void couplingWritten() override;
 

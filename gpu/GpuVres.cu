@@ -84,7 +84,7 @@ constexpr int kFillLanes = kOrder == 2 ? 1 : kLanes;
 /// each particle's neighbours, for the same reason.
 template <KernelType K, int kOrder, int kLanes>
 __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
-    fillKernel(CouplingSource s, const int* __restrict__ list, int n, const Real3* __restrict__ pos,
+    fillKernel(CouplingSource s, const int* __restrict__ list, int n, const Real3* __restrict__ pos, real w,
                Freal3* __restrict__ vel, freal* __restrict__ rho, Freal3* __restrict__ velStart,
                freal* __restrict__ rhoStart, int* __restrict__ keep, int* __restrict__ counts) {
   constexpr int kL = kFillLanes<kOrder, kLanes>;
@@ -105,8 +105,8 @@ __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
   }
   if (p.order < kOrder) atomicAdd(&counts[kLoweredAt], 1);
   if (velStart != nullptr) {
-    vresRefillMidStep(p, vel[i], rho[i], velStart[i], rhoStart[i]);
-  } else if (!vresRefill(p, vel[i], rho[i])) {
+    vresRefillMidStep(p, w, vel[i], rho[i], velStart[i], rhoStart[i]);
+  } else if (!vresRefill(p, w, vel[i], rho[i])) {
     keep[i] = 0;
     atomicAdd(&counts[kRemovedAt], 1);
   }
@@ -199,13 +199,13 @@ void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   keysReady_ = false;
 }
 
-Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, bool midStep) {
+Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, FillMode mode) {
   const int nf = static_cast<int>(pos_.size());
   if (nf == 0) return {};
   keep_.resize(nf);
   dst_.resize(nf);
   vresCounts_.zero();
-  if (!midStep) setAll(keep_, nf, 1);  // a mid-step removes nothing: keep_ is not read then
+  if (!mode.midStep) setAll(keep_, nf, 1);  // a mid-step removes nothing: keep_ is not read then
   // The particles to sample, in index order (cell order, as the sampling reads the partner's
   // cells): buffer and margin in one list into dst_ (free until compactFluid) when they take the
   // same order, else the buffer's there and the margin's into fillList_; the counts at kListsAt.
@@ -237,8 +237,9 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
       constexpr KernelType K = decltype(kernelTag)::value;
       auto launch = [&](auto kernel, int lanes) {
         kernel<<<blocksFor(n[l] * lanes), kBlock>>>(
-            partner, lists[l], n[l], pos_.data(), vel_.data(), rho_.data(), midStep ? vel0_.data() : nullptr,
-            midStep ? rho0_.data() : nullptr, keep_.data(), vresCounts_.data());
+            partner, lists[l], n[l], pos_.data(), mode.weight, vel_.data(), rho_.data(),
+            mode.midStep ? vel0_.data() : nullptr, mode.midStep ? rho0_.data() : nullptr, keep_.data(),
+            vresCounts_.data());
       };
       if (order[l] == 2) return launch(fillKernel<K, 2, 1>, 1);
       withLanes(opt_.lanes, [&](auto lanes) {

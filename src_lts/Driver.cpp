@@ -56,6 +56,10 @@ CouplingEvent Driver::couplingEvent(std::int64_t tick, double tickLen) const {
     const std::int64_t half = std::int64_t(1) << k;
     ev.atTick.push_back(tick % half == 0);
     ev.predicted.push_back(tick % (2 * half) != 0);
+    // Between its half-step ends a level has already stepped to the next one (the schedule steps
+    // the coarse level first).
+    ev.stateTick.push_back((tick + half - 1) / half * half);
+    ev.level.push_back(k);
   }
   return ev;
 }
@@ -159,7 +163,8 @@ double Driver::advance() {
       keepSeconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     for (std::size_t i = 0; i < sd_.size(); ++i) sd_[i]->setReferenceStep(static_cast<real>(dt[i]));
-    const std::vector<Event> events = buildSchedule(levels_, stages_, coupler_ != nullptr);
+    const std::vector<Event> events =
+        buildSchedule(levels_, stages_, coupler_ != nullptr, cfg_.midStepCoupling);
     for (Subdomain* s : sd_) s->resetCriteria();
     const auto t0 = Clock::now();
     const std::optional<StepRepeat> failed = runEvents(events, K, dtG, guard);

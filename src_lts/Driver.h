@@ -31,6 +31,7 @@ struct DriverConfig {
   // step stop the run.
   double repeatMargin = 1.25;
   int maxRepeats = 8;
+  bool midStepCoupling = false;  // a VR after each finest predictor too (VResMidStepRefill)
 };
 
 /// Why a global step was repeated: the first subdomain whose check failed.

@@ -54,7 +54,7 @@ namespace {
 struct Builder {
   const std::vector<int>& levels;
   int stages;
-  bool coupled;
+  bool coupled, midStep;
   std::vector<Event> events;
 
   void phaseAt(int level, Phase ph, std::int64_t tick) {
@@ -71,6 +71,7 @@ struct Builder {
         phaseAt(0, Phase::COR, t0 + 2);
       } else {
         phaseAt(0, Phase::PRE, t0 + 1);
+        if (coupled && midStep) events.push_back(Event{Phase::VR, -1, t0 + 1, 0});
         phaseAt(0, Phase::IC, t0 + 1);
         phaseAt(0, Phase::COR, t0 + 2);
       }
@@ -89,12 +90,12 @@ struct Builder {
 
 }  // namespace
 
-std::vector<Event> buildSchedule(const std::vector<int>& levels, int stages, bool coupled) {
+std::vector<Event> buildSchedule(const std::vector<int>& levels, int stages, bool coupled, bool midStep) {
   if (stages != 1 && stages != 2) throw std::invalid_argument("buildSchedule: stages must be 1 or 2");
   const int K = levels.empty() ? 0 : *std::max_element(levels.begin(), levels.end());
   if (stages == 1 && K > 0)
     throw std::invalid_argument("local time stepping needs the symplectic integrator");
-  Builder b{levels, stages, coupled, {}};
+  Builder b{levels, stages, coupled, midStep, {}};
   b.step(K, 0);
   return b.events;
 }

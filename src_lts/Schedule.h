@@ -31,8 +31,11 @@ double globalStepLength(const std::vector<double>& dt, const std::vector<int>& l
 
 /// Events of one global step of dt_min * 2^K, K = max level. stages: 2 symplectic, 1 Verlet.
 /// With one level this is exactly the uniform loop: IP, PRE, IC, COR (and VR when coupled);
-/// Verlet has IP, PRE (the update) and COR (the step end: exclusion, periodic wrap).
-std::vector<Event> buildSchedule(const std::vector<int>& levels, int stages, bool coupled);
+/// Verlet has IP, PRE (the update) and COR (the step end: exclusion, periodic wrap). midStep (when
+/// coupled, symplectic): a VR after each level-0 predictor as well, before its IC, so that every
+/// level meets a VR at each of its half steps (VResMidStepRefill).
+std::vector<Event> buildSchedule(const std::vector<int>& levels, int stages, bool coupled,
+                                 bool midStep = false);
 
 /// Ticks in one global step: 2^(K+1).
 std::int64_t ticksPerGlobalStep(const std::vector<int>& levels);

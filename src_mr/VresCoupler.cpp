@@ -29,8 +29,8 @@ constexpr std::size_t kCounters = 14;
 constexpr std::size_t kCountersEarlier[] = {6, 12};
 }  // namespace
 
-VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g)
-    : sd_(std::move(subdomains)), lastTime_(sd_.size(), 0.0) {
+VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g, bool midStepRefill)
+    : sd_(std::move(subdomains)), lastTime_(sd_.size(), 0.0), midStepRefill_(midStepRefill) {
   for (std::size_t s = 0; s < g.subdomains.size(); ++s) {
     const SubdomainDef& d = g.subdomains[s];
     for (std::size_t j = 0; j < d.interfaces.size(); ++j) {
@@ -60,24 +60,37 @@ VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase
 
 void VresCoupler::prime(double t0) {
   lastTime_.assign(sd_.size(), t0);
-  fill(std::vector<int>(sd_.size(), 1), std::vector<int>(sd_.size(), 0));
+  CouplingEvent all;
+  all.time = t0;
+  all.atTick.assign(sd_.size(), 1);
+  all.predicted.assign(sd_.size(), 0);
+  all.stateTick.assign(sd_.size(), 0);
+  all.level.assign(sd_.size(), 0);
+  fill(all);
 }
 
-void VresCoupler::fill(const std::vector<int>& atTick, const std::vector<int>& predicted) {
+void VresCoupler::fill(const CouplingEvent& e) {
   for (std::size_t k = 0; k < ifaces_.size(); ++k) {
     const Interface& f = ifaces_[k];
-    if (!atTick[f.sd] || !atTick[f.partner]) continue;
-    const Subdomain::BufferFill b =
-        sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j, predicted[f.sd] != 0);
+    if (!e.atTick[f.sd]) continue;
+    Subdomain::FillMode mode{e.predicted[f.sd] != 0, 1};
+    if (!e.atTick[f.partner]) {
+      // The partner is ahead, at stateTick; this buffer's last refill was half a step of its own
+      // level ago (every level meets a VR at each of its half steps): the share of the way there.
+      if (!midStepRefill_ || e.stateTick[f.partner] <= e.tick) continue;
+      const std::int64_t half = std::int64_t(1) << e.level[f.sd];
+      mode.weight = static_cast<real>(half) / static_cast<real>(e.stateTick[f.partner] - e.tick + half);
+    }
+    const Subdomain::BufferFill b = sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j, mode);
     stats_[k].removed += b.removed, stats_[k].sampled += b.sampled, stats_[k].lowered += b.lowered;
   }
   for (std::size_t s = 0; s < sd_.size(); ++s) {
-    if (!atTick[s]) continue;
+    if (!e.atTick[s]) continue;
     const std::vector<Subdomain::InterfaceEvents> ev = sd_[s]->takeInterfaceEvents();
     for (std::size_t k = 0; k < ifaces_.size(); ++k) {
       if (ifaces_[k].sd != static_cast<int>(s) || ifaces_[k].j >= static_cast<int>(ev.size())) continue;
-      const Subdomain::InterfaceEvents& e = ev[static_cast<std::size_t>(ifaces_[k].j)];
-      stats_[k].toBuffer += e.toBuffer, stats_[k].toFluid += e.toFluid, stats_[k].removed += e.removed;
+      const Subdomain::InterfaceEvents& c = ev[static_cast<std::size_t>(ifaces_[k].j)];
+      stats_[k].toBuffer += c.toBuffer, stats_[k].toFluid += c.toFluid, stats_[k].removed += c.removed;
     }
     sd_[s]->couplingWritten();
   }
@@ -126,7 +139,7 @@ void VresCoupler::couple(const CouplingEvent& e) {
   for (std::size_t s = 0; s < sd_.size(); ++s)
     if (e.atTick[s] && !e.predicted[s]) lastTime_[s] = e.time;
   const double t2 = wallSeconds();
-  fill(e.atTick, e.predicted);
+  fill(e);
   profile_.fill += wallSeconds() - t2;
 }
 

@@ -29,7 +29,10 @@ class VresCoupler : public Coupler {
     std::uint64_t sampled = 0, lowered = 0;  // buffer samples, and those below the order asked
   };
 
-  VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g);
+  /// midStepRefill (VResMidStepRefill): a buffer whose partner is ahead of it in time (a coarser
+  /// level between its half-step ends) moves toward the partner's state linearly in time; off, it
+  /// waits for an event where both sides are at the same tick.
+  VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g, bool midStepRefill = false);
 
   /// Fills every buffer from its partner at the present state, the run's start time t0.
   void prime(double t0);
@@ -57,12 +60,13 @@ class VresCoupler : public Coupler {
     int pointSet = -1;                   // their handle at the partner (Subdomain::addSamplePoints)
     std::vector<real> mass;              // accumulated inflow per point
   };
-  void fill(const std::vector<int>& atTick, const std::vector<int>& predicted);
+  void fill(const CouplingEvent& e);
 
   std::vector<Subdomain*> sd_;
   std::vector<Interface> ifaces_;
   std::vector<InterfaceStats> stats_;  // one per interface, in ifaces_ order
   std::vector<double> lastTime_;       // per subdomain: its last VR at a step end
+  bool midStepRefill_ = false;
   Profile profile_;
 };
 

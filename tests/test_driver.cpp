@@ -69,7 +69,7 @@ class RecordingSubdomain : public Subdomain {
   const std::vector<InterfaceSample>& sampleFluid(int) override { return noSamples; }
   std::vector<InterfaceSample> noSamples;
   void addBufferParticles(const std::vector<Real3>&, int) override {}
-  BufferFill fillBuffer(const CouplingSource&, int, bool) override { return {}; }
+  BufferFill fillBuffer(const CouplingSource&, int, FillMode) override { return {}; }
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return {}; }
   void couplingWritten() override {}
   SnapshotData snapshot(double, std::int64_t) const override { return {}; }
@@ -109,7 +109,9 @@ class RecordingCoupler : public Coupler {
     for (std::size_t s = 0; s < e.atTick.size(); ++s)
       l += " " + std::string(!e.atTick[s] ? "-" : e.predicted[s] ? "p" : "e");
     log_.lines.push_back(l);
+    events.push_back(e);
   }
+  std::vector<CouplingEvent> events;
   std::vector<double> saveState() const override { return {}; }
   void loadState(const std::vector<double>&) override {}
 
@@ -197,6 +199,30 @@ TEST(DriverLts, ThreeLevelsExchangeOnlyBetweenSidesAtTheSameTick) {
                                           "VR 8 t 0.004: e e e"}))
       << r.log.str();
   EXPECT_EQ(r.driver->state().localSteps, (std::vector<std::int64_t>{4, 2, 1}));
+}
+
+// VResMidStepRefill: a VR at every tick (each finest predictor too), and each event tells where a
+// side that is not at the tick already is (the coarser levels step first), which the coupler's
+// interpolation in time needs.
+TEST(DriverLts, MidStepCouplingMeetsEveryLevelAtEachHalfStepAndSaysWhereThePartnerIs) {
+  DriverConfig cfg = ltsConfig({{0, 1}, {1, 2}});
+  cfg.midStepCoupling = true;
+  Rig r({1e-3, 2e-3, 4e-3}, cfg);
+  std::vector<std::string> vr;
+  for (const std::string& l : r.step())
+    if (l.rfind("VR", 0) == 0) vr.push_back(l);
+  EXPECT_EQ(vr,
+            (std::vector<std::string>{"VR 1 t 0.0005: p - -", "VR 2 t 0.001: e p -", "VR 3 t 0.0015: p - -",
+                                      "VR 4 t 0.002: e e p", "VR 5 t 0.0025: p - -", "VR 6 t 0.003: e p -",
+                                      "VR 7 t 0.0035: p - -", "VR 8 t 0.004: e e e"}))
+      << r.log.str();
+  ASSERT_EQ(r.coupler.events.size(), 8u);
+  for (const CouplingEvent& e : r.coupler.events) {
+    EXPECT_EQ(e.level, (std::vector<int>{0, 1, 2}));
+    // Level k's state is at the next multiple of 2^k ticks: the end of its present half step.
+    const std::int64_t t = e.tick;
+    EXPECT_EQ(e.stateTick, (std::vector<std::int64_t>{t, (t + 1) / 2 * 2, (t + 3) / 4 * 4})) << "tick " << t;
+  }
 }
 
 TEST(DriverLts, MaxLevelDiffLowersTheCoarseSideAndDtGKeepsEveryLevelStable) {

@@ -59,6 +59,14 @@ std::vector<VresCase> cases() {
       // Local time stepping (the box at half the root's step): the coupling at the fine side's
       // step ends and the root's predictor, creation and removal at each side's own step ends.
       {"UniformFlowLts", "examples/vres2d/vres_periodic2d.xml", [](CaseDef& c) { c.lts.active = true; }, 75},
+      // The buffers refilled at every half step: the box's mid-step fill interpolated in time
+      // toward the root's predicted state (a weight of 1/2), the root's at its own mid-step.
+      {"UniformFlowLtsMidStepRefill", "examples/vres2d/vres_periodic2d.xml",
+       [](CaseDef& c) {
+         c.lts.active = true;
+         c.vres.midStepRefill = true;
+       },
+       75},
       // With no headroom (margin 1) the guard repeats global steps on the criteria's ordinary
       // drift: the GPU keeps and restores its state on the device, the CPU through a host copy.
       {"StillTankLtsRepeating", "examples/vres2d/vres_tank2d.xml",

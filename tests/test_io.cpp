@@ -279,6 +279,7 @@ CheckpointData sampleCheckpoint() {
   c.driver.repeats = 3;
   c.nextFrame = 17;
   c.excludedTotal = 5;
+  c.fluidMassStart = 784.25;
   for (int k = 0; k < 2; ++k) {
     ExcludedParticle e;
     e.id = 900 + k;
@@ -330,6 +331,7 @@ void expectSameCheckpoint(const CheckpointData& a, const CheckpointData& b) {
     EXPECT_EQ(a.subdomains[k].nextId, b.subdomains[k].nextId);
   }
   EXPECT_TRUE(sameBytes(a.coupler, b.coupler));
+  EXPECT_EQ(a.fluidMassStart, b.fluidMassStart);
 }
 
 // A checkpoint with 7 bytes overwritten inside a position array used to restart silently.
@@ -398,8 +400,15 @@ TEST_F(IoTest, EveryFlippedBitOfACheckpointIsRefused) {
 TEST_F(IoTest, FilesFromBeforeChecksumsStillLoad) {
   const CheckpointData c = sampleCheckpoint();
   writeCheckpoint(file("v7.vrc"), c, 7);
-  writeCheckpoint(file("v8.vrc"), c);
-  expectSameCheckpoint(readCheckpoint(file("v7.vrc")), c);
+  writeCheckpoint(file("v8.vrc"), c, 8);
+  writeCheckpoint(file("v9.vrc"), c);
+  CheckpointData withoutMass = c;  // versions 7 and 8 did not keep the start's fluid mass
+  withoutMass.fluidMassStart = 0;
+  expectSameCheckpoint(readCheckpoint(file("v7.vrc")), withoutMass);
+  expectSameCheckpoint(readCheckpoint(file("v8.vrc")), withoutMass);
+  expectSameCheckpoint(readCheckpoint(file("v9.vrc")), c);
+  EXPECT_EQ(fs::file_size(file("v9.vrc")) - fs::file_size(file("v8.vrc")),
+            sizeof(double) + 4 /* its checksum */);
   // Version 8 is version 7's layout plus one 4-byte checksum per section, vector and string.
   EXPECT_EQ(fs::file_size(file("v8.vrc")) - fs::file_size(file("v7.vrc")),
             4u * (3 /* sections: header, driver, excluded */ + 1 /* precision */ + 2 /* excluded reasons */ +

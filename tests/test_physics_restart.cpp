@@ -108,13 +108,14 @@ TEST(Restart, BitIdenticalToUninterruptedRun) {
 // Variable resolution (either backend): buffers, interface masses and the coupler's counters come back from
 // the checkpoint, so a restarted run with particles created and removed at the interfaces ends
 // where the uninterrupted one does.
-void variableResolutionRestart(const char* name, bool lts) {
+void variableResolutionRestart(const char* name, bool lts, bool midStepRefill = false) {
   const auto tmp = scratch(name);
   const std::string straight = (tmp / "straight").string(), split = (tmp / "split").string();
-  const auto vres = [lts](const std::string& out, double tmax) {
+  const auto vres = [lts, midStepRefill](const std::string& out, double tmax) {
     RunOptions o = options(out, tmax);
     o.caseFile = test::sourcePath("examples/vres2d/vres_periodic2d.xml");
     o.lts = lts;
+    if (midStepRefill) o.midStepRefill = true;
     return o;
   };
   ASSERT_EQ(runCommand(vres(straight, 0.1)), 0);
@@ -134,6 +135,10 @@ void variableResolutionRestart(const char* name, bool lts) {
   if (lts) {
     EXPECT_EQ(2 * a.driver.localSteps[0], a.driver.localSteps[1]);
   }
+  EXPECT_EQ(summaryOf(split)["vres"]["midstep_refill"], midStepRefill);
+  // The restarted run's mass drift is over the whole run: its start mass comes from the checkpoint.
+  EXPECT_EQ(summaryOf(split)["fluid_mass"]["start"], summaryOf(straight)["fluid_mass"]["start"]);
+  EXPECT_EQ(summaryOf(split)["fluid_mass"]["end"], summaryOf(straight)["fluid_mass"]["end"]);
   std::filesystem::remove_all(tmp);
 }
 
@@ -145,6 +150,12 @@ TEST(Restart, VariableResolutionBitIdentical) {
 // synchronised, and the levels come from the stability data the checkpoint keeps.
 TEST(Restart, VariableResolutionWithLocalTimeSteppingBitIdentical) {
   variableResolutionRestart("restart_vres_lts", true);
+}
+
+// And with the buffers refilled at every half step (VResMidStepRefill): every buffer is refilled
+// at a global step end, so the checkpoint needs nothing more.
+TEST(Restart, VariableResolutionWithMidStepRefillBitIdentical) {
+  variableResolutionRestart("restart_vres_midstep", true, true);
 }
 
 // --lts on with the Verlet integrator is a case error (exit code 2) that names the file, before

@@ -49,10 +49,11 @@ void channel(CaseDef& c, int refine, real length) {
 
 /// L2 error of u_x over the fluid particles inside the box's x range, all subdomains (uniform
 /// runs: over the whole, shorter channel).
-double boxError(int refine, bool vres, bool lts = false) {
+double boxError(int refine, bool vres, bool lts = false, bool midStepRefill = false) {
   test::Sim s = test::makeSim("examples/poiseuille2d/poiseuille2d.xml", [&](CaseDef& c) {
     channel(c, refine, vres ? kLength : kUniformLength);
     c.lts.active = lts;
+    c.vres.midStepRefill = midStepRefill;
     if (!vres) return;
     VresBoxDef b;
     b.dpRatio = 2;
@@ -67,7 +68,9 @@ double boxError(int refine, bool vres, bool lts = false) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::size_t particles = 0;
   for (const auto& sd : s.solver.subdomains) particles += sd->particleCount();
-  const char* label = vres ? (lts ? "VRes LTS" : "VRes") : "uniform";
+  const char* label = vres ? (lts ? (midStepRefill ? "VRes LTS, mid-step refill" : "VRes LTS")
+                                  : (midStepRefill ? "VRes, mid-step refill" : "VRes"))
+                           : "uniform";
   std::printf("poiseuille %s dp/%d cost: %zu particles, %lld global steps, local steps", label, refine,
               particles, static_cast<long long>(s.solver.driver->globalSteps()));
   for (std::int64_t k : s.solver.driver->state().localSteps) std::printf(" %lld", static_cast<long long>(k));
@@ -111,4 +114,15 @@ TEST(VresPoiseuille, ErrorInTheBoxAgainstTheUniformRunsAndWithLocalTimeStepping)
   std::printf("poiseuille in the box: LTS %.3f%%, uniform stepping %.3f%% (ratio %.4f)\n", 100 * lts,
               100 * vres, lts / vres);
   EXPECT_LT(lts, 1.05 * vres);
+}
+
+// With the buffers refilled at every half step (VResMidStepRefill: the finer level's mid-step
+// buffer interpolated in time toward the coarse side's next state), the two steppings give the
+// same error: measured 0.26536% (LTS) against 0.26534% (uniform stepping), docs/results/lts.md.
+// The tolerance, 1%, is a fifth of the LTS issue's 5%.
+TEST(VresPoiseuille, MidStepRefillGivesLocalAndUniformSteppingTheSameError) {
+  const double uniform = boxError(1, true, false, true), lts = boxError(1, true, true, true);
+  std::printf("poiseuille in the box, mid-step refill: LTS %.5f%%, uniform stepping %.5f%% (ratio %.5f)\n",
+              100 * lts, 100 * uniform, lts / uniform);
+  EXPECT_NEAR(lts / uniform, 1, 0.01);
 }

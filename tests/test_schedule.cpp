@@ -95,6 +95,41 @@ TEST(Schedule, TwoLevelsAsInDesign) {
   for (const auto& e : un) EXPECT_NE(e.phase, Phase::VR);
 }
 
+TEST(Schedule, MidStepCouplingAddsAVrAfterEachFinestPredictor) {
+  // VResMidStepRefill: a VR between level 0's PRE and IC as well, so that its IC sees buffers of
+  // its mid-step time; uniform stepping gets it at every step, and under LTS every level meets a
+  // VR at each of its half steps (ticks 1, 2, 3, 4 here).
+  expectEvents(buildSchedule({0, 0}, 2, true, true), {{Phase::IP, 0, 0},
+                                                      {Phase::IP, 1, 0},
+                                                      {Phase::PRE, 0, 1},
+                                                      {Phase::PRE, 1, 1},
+                                                      {Phase::VR, -1, 1},
+                                                      {Phase::IC, 0, 1},
+                                                      {Phase::IC, 1, 1},
+                                                      {Phase::COR, 0, 2},
+                                                      {Phase::COR, 1, 2},
+                                                      {Phase::VR, -1, 2}});
+  expectEvents(buildSchedule({1, 0}, 2, true, true), {{Phase::IP, 0, 0},
+                                                      {Phase::PRE, 0, 2},
+                                                      {Phase::IP, 1, 0},
+                                                      {Phase::PRE, 1, 1},
+                                                      {Phase::VR, -1, 1},
+                                                      {Phase::IC, 1, 1},
+                                                      {Phase::COR, 1, 2},
+                                                      {Phase::VR, -1, 2},
+                                                      {Phase::IC, 0, 2},
+                                                      {Phase::COR, 0, 4},
+                                                      {Phase::IP, 1, 2},
+                                                      {Phase::PRE, 1, 3},
+                                                      {Phase::VR, -1, 3},
+                                                      {Phase::IC, 1, 3},
+                                                      {Phase::COR, 1, 4},
+                                                      {Phase::VR, -1, 4}});
+  // Nothing to couple, or the Verlet step (no mid-step): no extra event.
+  EXPECT_EQ(buildSchedule({1, 0}, 2, false, true).size(), buildSchedule({1, 0}, 2, false).size());
+  EXPECT_EQ(buildSchedule({0, 0}, 1, true, true).size(), buildSchedule({0, 0}, 1, true).size());
+}
+
 /// Per subdomain, the tick of the latest PRE or COR before each event, and the one before that.
 struct StateTicks {
   std::int64_t latest = 0, previous = 0;

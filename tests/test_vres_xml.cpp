@@ -271,6 +271,10 @@ TEST_F(VresXmlTest, ReadsVresParameters) {
   expectError(third, "VResOrder", "must be an integer in [0, 2]");
   const std::string zero = caseXml("", R"(<parameter key="VResThreshold" value="0" />)");
   expectError(zero, "VResThreshold", "must be > 0");
+  EXPECT_FALSE(def.vres.midStepRefill);
+  EXPECT_TRUE(read(caseXml("", R"(<parameter key="VResMidStepRefill" value="1" />)")).vres.midStepRefill);
+  expectError(caseXml("", R"(<parameter key="VResMidStepRefill" value="2" />)"), "VResMidStepRefill",
+              "must be an integer in [0, 1]");
 }
 
 // A box holding `inner`, marked comment="bad" so that a test can find its line.

@@ -23,9 +23,14 @@ the fluid mass (VRes: buffers excluded, run.json fluid_mass) within
 --max-mass-drift. A run that stops unstable must exit 3 with run.json status "unstable" and a
 diagnosis; a run past --timeout wall seconds counts as a hang. Each run writes stress.json in its
 folder; the suite writes stress.json (all rows) and stress.md (the tables) under --out.
+A run longer than one sitting (the GPU machine's 10-minute commands): --wall-limit S stops each run
+with a checkpoint after S wall seconds (exit code 5, verdict "stopped at the wall limit"); the same
+command again, with the same --out, continues every run so stopped from its checkpoint (`vrsph run
+--restart`) to the end time it was given, adding up its wall time.
 
 Usage: bench/stress/run-stress.py [--set small|full] [--groups cfl,c0,jitter,long] [--only TEXT]
        [--jobs N] [--gpu] [--vrsph build/vrsph] [--out out/stress] [--timeout 3600] [--cyl-time 6] [--long-steps N]
+       [--wall-limit S]
 """
 import argparse
 import concurrent.futures
@@ -178,14 +183,21 @@ def plan(a):
     return runs
 
 
-def vrsph(a, case, out, timemax, lts=None, jitter=0.0, timeout=None):
+WALL_LIMIT = "stopped at the wall limit (the same command again continues it)"
+
+
+def vrsph(a, case, out, timemax, lts=None, jitter=0.0, timeout=None, restart=False):
     cmd = [a.vrsph, "run", case, "-o", out, "-q", "--threads", str(a.threads)]
+    if restart:
+        cmd += ["--restart", out]
+    elif jitter:
+        cmd += ["--jitter", str(jitter)]
+    if a.wall_limit:
+        cmd += ["--wall-limit", repr(a.wall_limit)]
     if timemax is not None:
         cmd += ["--timemax", repr(timemax)]
     if lts:
         cmd += ["--lts", lts]
-    if jitter:
-        cmd += ["--jitter", str(jitter)]
     if a.gpu:
         cmd += ["--gpu"]
     t0 = time.time()
@@ -221,12 +233,21 @@ def execute(a, r):
     case = os.path.join(a.out, r.name + ".xml")
     tree.write(case)
     timemax = r.timemax
-    if r.steps:  # a global-step target: the mean dt of a short run sets the end time
+    earlier = {}
+    if os.path.exists(os.path.join(out, "stress.json")):
+        with open(os.path.join(out, "stress.json")) as f:
+            earlier = json.load(f)
+    resume = earlier.get("verdict") == WALL_LIMIT and os.path.exists(os.path.join(out, "checkpoint.vrc"))
+    if resume:  # continue it to the end time it was given
+        timemax = earlier["timemax"]
+    elif r.steps:  # a global-step target: the mean dt of a short run sets the end time
         rc, err, _ = vrsph(a, case, out + "_dt", 0.02)
         with open(os.path.join(out + "_dt", "run.json")) as f:
             timemax = r.steps * json.load(f)["dt"]["mean"] * 1.005
-    rc, err, wall = vrsph(a, case, out, timemax, r.lts, r.jitter, a.timeout)
-    row = dict(r.params, group=r.group, name=r.name, exit=rc, wall=wall)
+    rc, err, wall = vrsph(a, case, out, timemax, r.lts, r.jitter, a.timeout, restart=resume)
+    wall += earlier.get("wall", 0.0) if resume else 0.0
+    row = dict(r.params, group=r.group, name=r.name, exit=rc, wall=wall, sittings=earlier.get("sittings", 1) + 1
+               if resume else 1)
     j = {}
     if os.path.exists(os.path.join(out, "run.json")):
         with open(os.path.join(out, "run.json")) as f:
@@ -251,6 +272,8 @@ def execute(a, r):
         if abs(drift) > a.max_mass_drift:
             bad.append(f"mass drift {100 * drift:+.2f}%")
         verdict = "survived" if not bad else "out of bounds: " + ", ".join(bad)
+    elif rc == 5:
+        verdict = WALL_LIMIT
     elif rc == 3:
         ok = j.get("status") == "unstable" and bool(j.get("diagnosis")) and finite
         verdict = "stopped unstable (exit 3)" if ok else "exit 3 without its diagnosis"
@@ -301,6 +324,8 @@ def main():
     ap.add_argument("--only", default="", help="run only the runs whose name contains this text")
     ap.add_argument("--max-excluded", type=float, default=0.01)
     ap.add_argument("--max-mass-drift", type=float, default=0.03)
+    ap.add_argument("--wall-limit", type=float, default=0,
+                    help="stop each run with a checkpoint after this many wall seconds; run again to continue")
     a = ap.parse_args()
     if not os.path.exists(a.vrsph):
         sys.exit(f"{a.vrsph}: no vrsph program (build it, or give --vrsph)")

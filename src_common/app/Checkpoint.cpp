@@ -14,9 +14,11 @@ namespace {
 constexpr const char* kMagic = "VRSPHCKP";
 // 2: open-boundary state; 3: 64-bit particle ids; 4: coupler; 5: level history (local time stepping);
 // 6: repeated global steps (local time stepping's guard); 7: the build's precision; 8: checksums
-// (io/BinaryStream.h: version 7 has the same layout without them and still loads, unchecked)
+// (io/BinaryStream.h: version 7 has the same layout without them and still loads, unchecked); 9:
+// the start's fluid mass
 constexpr std::uint32_t kOldestVersion = 7;
 constexpr std::uint32_t kFirstChecksummed = 8;
+constexpr std::uint32_t kFirstWithStartMass = 9;
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const CheckpointData& c, std::uint32_t version) {
@@ -73,13 +75,18 @@ void writeCheckpoint(const std::string& path, const CheckpointData& c, std::uint
       w.endSection();
     }
     w.vector(c.coupler);
+    if (version >= kFirstWithStartMass) {
+      w.pod(c.fluidMassStart);
+      w.endSection();
+    }
     w.close();
   });
 }
 
 CheckpointData readCheckpoint(const std::string& path) {
   BinaryReader r(path);
-  r.setChecksums(r.header(kMagic, kCheckpointVersion, kOldestVersion) >= kFirstChecksummed);
+  const std::uint32_t version = r.header(kMagic, kCheckpointVersion, kOldestVersion);
+  r.setChecksums(version >= kFirstChecksummed);
   CheckpointData c;
   c.caseHash = r.pod<std::uint64_t>("case hash");
   c.precision = r.string("precision");
@@ -137,6 +144,10 @@ CheckpointData readCheckpoint(const std::string& path) {
     c.subdomains.push_back(std::move(s));
   }
   c.coupler = r.vector<double>("coupler");
+  if (version >= kFirstWithStartMass) {
+    c.fluidMassStart = r.pod<double>("start fluid mass");
+    r.endSection("start fluid mass");
+  }
   r.expectEnd();
   return c;
 }

@@ -23,10 +23,14 @@ struct CheckpointData {
   std::vector<ExcludedParticle> excludedFirst;
   std::vector<SubdomainState> subdomains;
   std::vector<double> coupler;  // Coupler::saveState (empty for a single resolution)
+  // The fluid mass (buffers excluded) at the run's start, so that run.json's drift spans the whole
+  // run across restarts; 0 where unknown (a single resolution, or a checkpoint before version 9).
+  double fluidMassStart = 0;
 };
 
-/// 8: checksums (docs/design.md, "Output files and faults"); 7, the layout without them, still loads.
-inline constexpr std::uint32_t kCheckpointVersion = 8;
+/// 9: the start's fluid mass; 8: checksums (docs/design.md, "Output files and faults"); 7, the layout
+/// without them, still loads.
+inline constexpr std::uint32_t kCheckpointVersion = 9;
 
 /// Written atomically. A version other than the current one writes that version's layout (7: no
 /// checksums), for tests of reading old files.

@@ -93,6 +93,7 @@ struct RunContext {
     ck.excludedFirst = report.excludedFirst;
     for (Subdomain* s : sds) ck.subdomains.push_back(s->saveState());
     if (solver.coupler) ck.coupler = solver.coupler->saveState();
+    ck.fluidMassStart = report.fluidMassStart;
     writeCheckpoint(opt.outDir + "/checkpoint.vrc", ck);
   }
   void collectExcluded() {
@@ -131,6 +132,7 @@ void restore(RunContext& rc, FrameOutput& frames) {
   rc.report.excludedFirst = ck.excludedFirst;
   for (const ExcludedParticle& e : ck.excludedFirst) ++rc.report.excludedByReason[e.reason];
   rc.report.restartedFromStep = ck.driver.globalSteps;
+  rc.report.fluidMassStart = ck.fluidMassStart;
   rc.log.info("restarted from " + path + " at t=" + std::to_string(ck.driver.time) + " (global step " +
               std::to_string(ck.driver.globalSteps) + ")");
 }
@@ -216,7 +218,8 @@ int loop(RunContext& rc) {
     forces.resume(drv.time());
     ifaces.resume(drv.time());
   }
-  if (rc.interfaces) rc.report.fluidMassStart = rc.fluidMass();
+  // A restart keeps the run's start mass from its checkpoint (0 there: one written before it was kept).
+  if (rc.interfaces && rc.report.fluidMassStart <= 0) rc.report.fluidMassStart = rc.fluidMass();
   const auto flushSeries = [&] {
     probes.flush();
     forces.flush();
@@ -344,6 +347,7 @@ int runCommand(const RunOptions& opt) {
     rc.c = readCaseXml(opt.caseFile);
     if (opt.timeMax) rc.c.params.timeMax = *opt.timeMax;
     if (opt.lts) rc.c.lts.active = *opt.lts;
+    if (opt.midStepRefill) rc.c.vres.midStepRefill = *opt.midStepRefill;
     if (rc.c.lts.active && rc.c.params.stepAlgorithm == StepAlgorithm::Verlet)
       throw CaseError(rc.c.lts.loc.file.empty() ? SourceLoc{rc.c.file, 0, ""} : rc.c.lts.loc,
                       "local time stepping needs the symplectic integrator (StepAlgorithm 2); this case uses "

@@ -12,9 +12,10 @@ struct RunOptions {
   int threads = 0;                // 0: OpenMP default
   std::optional<double> timeMax;  // overrides the case's TimeMax
   std::optional<bool> lts;        // overrides <execution><lts active>: the run's uniform (off) or LTS twin
-  double checkpointEvery = 600;   // wall seconds between checkpoints (one is always written at the end)
-  double wallLimit = 0;           // > 0: stop with a checkpoint before this many wall seconds
-  double progressEvery = 5;       // wall seconds between progress lines
+  std::optional<bool> midStepRefill;  // overrides the parameter VResMidStepRefill
+  double checkpointEvery = 600;       // wall seconds between checkpoints (one is always written at the end)
+  double wallLimit = 0;               // > 0: stop with a checkpoint before this many wall seconds
+  double progressEvery = 5;           // wall seconds between progress lines
   bool quiet = false;
   bool gpu = false;         // the CUDA backend instead of the CPU one
   bool syncTiming = false;  // each phase's clock waits for the device (Driver::setSynchronousTiming)

@@ -116,6 +116,7 @@ nlohmann::json runSummaryJson(const CaseDef& c, const GeneratedCase& g, const Dr
   if (!c.inout.empty()) j["open_boundaries"] = {{"created", r.openCreated}, {"removed", r.openRemoved}};
   if (!r.interfaces.is_null()) {
     j["interfaces"] = r.interfaces;
+    j["vres"] = {{"order", c.vres.order}, {"midstep_refill", c.vres.midStepRefill}};
     j["fluid_mass"] = {{"start", r.fluidMassStart},
                        {"end", r.fluidMassEnd},
                        {"relative_drift",

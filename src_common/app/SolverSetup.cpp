@@ -41,6 +41,7 @@ DriverConfig driverConfigFor(const CaseDef& c, const GeneratedCase& g) {
   d.maxLevel = c.lts.maxLevel;
   d.maxLevelDiff = c.lts.maxLevelDiff;
   d.repeatMargin = c.lts.repeatMargin;
+  d.midStepCoupling = c.vres.midStepRefill;
   for (const SubdomainDef& sd : g.subdomains)
     for (const VresBox& b : sd.interfaces) {
       const std::pair<int, int> pair{std::min(sd.index, b.partner), std::max(sd.index, b.partner)};
@@ -71,7 +72,7 @@ Solver build(const CaseDef& c, const GeneratedCase& g) {
     raw.push_back(s.subdomains.back().get());
   }
   if (g.subdomains.size() > 1) {
-    auto coupler = std::make_unique<VresCoupler>(raw, g);
+    auto coupler = std::make_unique<VresCoupler>(raw, g, c.vres.midStepRefill);
     coupler->prime(0);
     s.coupler = std::move(coupler);
   }

@@ -48,6 +48,12 @@ int main(int argc, char** argv) {
       ->add_option("--lts", lts,
                    "Local time stepping on or off (overrides <execution><lts active>; nothing else changes)")
       ->check(CLI::IsMember({"on", "off"}));
+  std::string midStepRefill;
+  runCmd
+      ->add_option("--vres-midstep-refill", midStepRefill,
+                   "Refill the variable-resolution buffers at every half step, interpolated in time toward a "
+                   "partner ahead (overrides the parameter VResMidStepRefill)")
+      ->check(CLI::IsMember({"on", "off"}));
 
   std::string genCase, genOut;
   CLI::App* genCmd = app.add_subcommand("gencase", "Write a case's initial particles for inspection");
@@ -69,6 +75,7 @@ int main(int argc, char** argv) {
   if (runCmd->parsed()) {
     if (timeMax > 0) run.timeMax = timeMax;
     if (!lts.empty()) run.lts = lts == "on";
+    if (!midStepRefill.empty()) run.midStepRefill = midStepRefill == "on";
     if (run.gpu) {
       const std::string why = vrsph::gpuUnavailableReason();
       if (!why.empty()) {

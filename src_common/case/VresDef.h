@@ -31,6 +31,10 @@ struct VresDef {
   int order = 1;  // 0: Shepard; 1: first-order corrected; 2: quadratic (moving least squares)
   VresMethod method = VresMethod::Liu;
   real threshold = 100;  // condition number of the correction matrix above which order 0 is used
+  // VResMidStepRefill: buffers refilled at every half step of their own subdomain (a VR after each
+  // finest predictor too), toward the partner's next state, linearly in time, when it is ahead
+  // (docs/design.md, "Refill at every half step"). Off: at the finest level's step ends only.
+  bool midStepRefill = false;
   SourceLoc loc;
 };
 

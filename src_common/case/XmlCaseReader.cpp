@@ -635,6 +635,7 @@ void CaseReader::readParameter(const XMLElement* e) {
        }},
       // VRSPH spellings of DualSPHysics's -vres_order, -vres_method, -vres_threshold options.
       {"VResOrder", [&] { def_.vres.order = integer(0, 2); }},
+      {"VResMidStepRefill", [&] { def_.vres.midStepRefill = integer(0, 1) == 1; }},
       // Read and checked, not applied: the correction is Liu-Liu's, trusted where |det| >= 1e-3
       // (physics/PointInterpolation.h), so a case is told rather than silently run otherwise.
       {"VResMethod",

@@ -8,11 +8,13 @@ namespace vrsph {
 
 /// One VR event of the schedule.
 struct CouplingEvent {
-  std::int64_t tick = 0;       // within the global step, in ticks of dt_min / 2
-  double time = 0;             // absolute time at that tick
-  double tickLength = 0;       // dt_min / 2 of this global step
-  std::vector<int> atTick;     // per subdomain: 1 when its state is at this tick
-  std::vector<int> predicted;  // per subdomain: 1 when that state is a predictor's (mid-step)
+  std::int64_t tick = 0;                // within the global step, in ticks of dt_min / 2
+  double time = 0;                      // absolute time at that tick
+  double tickLength = 0;                // dt_min / 2 of this global step
+  std::vector<int> atTick;              // per subdomain: 1 when its state is at this tick
+  std::vector<int> predicted;           // per subdomain: 1 when that state is a predictor's (mid-step)
+  std::vector<std::int64_t> stateTick;  // per subdomain: the tick its state is at (>= tick)
+  std::vector<int> level;               // per subdomain: its level k (half a step is 2^k ticks)
 };
 
 class Coupler {

@@ -75,16 +75,21 @@ class Subdomain {
   virtual void addBufferParticles(const std::vector<Real3>& points, int iface) = 0;
   /// Sets velocity and density of the buffer particles of interface iface by corrected
   /// interpolation of partner's fluid at their positions; removes those whose Shepard sum is
-  /// below 0.05. midStep: this subdomain is between its predictor and corrector (local time
-  /// stepping); the stored start of the step takes the values too and nothing is removed
-  /// (physics/VresZone.h, vresRefillMidStep).
+  /// below 0.05. mode.midStep: this subdomain is between its predictor and corrector; the stored
+  /// start of the step takes the values too and nothing is removed (physics/VresZone.h,
+  /// vresRefillMidStep). mode.weight < 1: the values move that share of the way to the sample's
+  /// (the partner is ahead in time: VResMidStepRefill).
+  struct FillMode {
+    bool midStep = false;
+    real weight = 1;
+  };
   /// What one fill did: buffer and margin particles sampled, of which removed, and those whose
   /// sample came out below the order asked (vresBufferOrder: an ill-conditioned correction matrix
   /// falls back to Shepard's zeroth order, an empty support to none).
   struct BufferFill {
     std::uint64_t sampled = 0, removed = 0, lowered = 0;
   };
-  virtual BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) = 0;
+  virtual BufferFill fillBuffer(const CouplingSource& partner, int iface, FillMode mode) = 0;
   /// What the last step ends did at each interface: conversions and removals (then reset).
   struct InterfaceEvents {
     std::uint64_t toBuffer = 0, toFluid = 0, removed = 0;

@@ -42,7 +42,7 @@ class CpuSubdomain : public Subdomain {
   int addSamplePoints(const std::vector<Real3>& points) override;
   const std::vector<InterfaceSample>& sampleFluid(int set) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
-  BufferFill fillBuffer(const CouplingSource& partner, int iface, bool midStep) override;
+  BufferFill fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
   /// Nothing to invalidate: the pressure is computed at every interaction and sortStale_ follows
   /// the positions and the particle set, which the coupling's writes mark themselves.

@@ -95,7 +95,7 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   sortStale_ = true;
 }
 
-Subdomain::BufferFill CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, bool midStep) {
+Subdomain::BufferFill CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, FillMode mode) {
   const int nf = static_cast<int>(pos_.size());
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
   std::vector<char> out(nf, 0);
@@ -111,9 +111,9 @@ Subdomain::BufferFill CpuSubdomain::fillBuffer(const CouplingSource& partner, in
             partner.params, partner.role);
         ++nSampled;
         if (s.order < vresBufferOrder(zone_[i], shepardMargin, opt_.vresOrder)) ++nLowered;
-        if (midStep)
-          vresRefillMidStep(s, vel_[i], rho_[i], vel0_[i], rho0_[i]);
-        else if (!vresRefill(s, vel_[i], rho_[i]))
+        if (mode.midStep)
+          vresRefillMidStep(s, mode.weight, vel_[i], rho_[i], vel0_[i], rho0_[i]);
+        else if (!vresRefill(s, mode.weight, vel_[i], rho_[i]))
           out[i] = 1, ++nOut;
       }
     });

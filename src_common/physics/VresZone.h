@@ -166,21 +166,29 @@ VRSPH_HD InterfaceSample interfaceSampleOf(const PointSample& s) {
 /// predicted values alone the refill would be lost at COR. Nothing is removed at a mid-step (the
 /// stored start arrays are not compacted there): a particle whose sample fails keeps its values
 /// until the fill at its step end decides.
-VRSPH_HD void vresRefillMidStep(const PointSample& s, Freal3& vel, freal& rho, Freal3& velStart,
+VRSPH_HD void vresRefillMidStep(const PointSample& s, real w, Freal3& vel, freal& rho, Freal3& velStart,
                                 freal& rhoStart);
 
-/// A buffer particle's refill from its partner's sample: its velocity and density, or false when
-/// it is to be removed (then nothing is written).
-VRSPH_HD bool vresRefill(const PointSample& s, Freal3& vel, freal& rho) {
+/// A buffer particle's refill from its partner's sample, a share w of the way from its present
+/// values to the sample's: w = 1 takes the sample; w < 1 is the linear interpolation in time
+/// toward a partner ahead of the buffer (VResMidStepRefill, docs/design.md "Refill at every half
+/// step"). False when the particle is to be removed (then nothing is written).
+VRSPH_HD bool vresRefill(const PointSample& s, real w, Freal3& vel, freal& rho) {
   if (!vresSampleUsable(s)) return false;
-  vel = toFreal3(s.vel());
-  rho = freal(s.value[0]);
+  if (w == 1) {
+    vel = toFreal3(s.vel());
+    rho = freal(s.value[0]);
+  } else {
+    const Real3 v = toReal3(vel);
+    vel = toFreal3(v + w * (s.vel() - v));
+    rho = freal(real(rho) + w * (s.value[0] - real(rho)));
+  }
   return true;
 }
 
-VRSPH_HD void vresRefillMidStep(const PointSample& s, Freal3& vel, freal& rho, Freal3& velStart,
+VRSPH_HD void vresRefillMidStep(const PointSample& s, real w, Freal3& vel, freal& rho, Freal3& velStart,
                                 freal& rhoStart) {
-  if (vresRefill(s, vel, rho)) velStart = vel, rhoStart = rho;
+  if (vresRefill(s, w, vel, rho)) velStart = vel, rhoStart = rho;
 }
 
 /// Whether the margin of interface b may take Shepard's values: no fluid particle's support (radius
