@@ -72,3 +72,12 @@ if(VRSPH_PYTHON3)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/stress_smoke)
   set_tests_properties(stress_suite_smoke PROPERTIES LABELS physics)
 endif()
+
+# The accuracy-against-cost suite's script end to end on its smoke set (one resolution of each
+# case and configuration, about 30 s): the case edits, the runs, the errors, the tables and plots.
+if(VRSPH_PYTHON3)
+  add_test(NAME accuracy_suite_smoke
+           COMMAND ${VRSPH_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/accuracy/run-accuracy.py --set smoke
+                   --vrsph $<TARGET_FILE:vrsph> --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_smoke)
+  set_tests_properties(accuracy_suite_smoke PROPERTIES LABELS physics)
+endif()
