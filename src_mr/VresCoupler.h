@@ -2,9 +2,11 @@
 // whose two subdomains are at the event's tick, (1) at the subdomain's own step end, the mass
 // that flowed into its buffer since its last VR accumulates on the interface points and makes new
 // buffer particles, then (2) the buffers take velocity and density from the partner's fluid by
-// corrected interpolation. Conversions and removals at the interfaces happen in each subdomain's
-// own corrector (physics/VresZone.h). The coupler only orders calls to the Subdomain coupling
-// surface, so it runs unchanged on any backend that implements it.
+// corrected interpolation. With VResMidStepRefill a buffer whose partner is ahead in time moves
+// toward the partner's state linearly in time (docs/design.md, "Refill at every half step").
+// Conversions and removals at the interfaces happen in each subdomain's own corrector
+// (physics/VresZone.h). The coupler only orders calls to the Subdomain coupling surface, so it runs
+// unchanged on any backend that implements it.
 #pragma once
 #include <cstdint>
 #include <vector>
