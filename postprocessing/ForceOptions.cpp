@@ -11,6 +11,9 @@ void addForceOptions(CLI::App& cmd, ForceOptions& opt) {
   velocity->needs(length);
   cmd.add_option("--nseg", opt.nseg,
                  "Welch segment length (default: the whole window as one zero-padded Hann segment)");
+  cmd.add_flag("--transverse-lift", opt.transverseLift,
+               "Cl is the magnitude of the force across x, |(fy, fz)| / q (a sphere, whose wake plane has no "
+               "fixed orientation); q from the fx and cd columns");
 }
 
 ForceAnalysis analyseForcesFile(const std::string& file, const ForceOptions& opt) {
@@ -18,6 +21,7 @@ ForceAnalysis analyseForcesFile(const std::string& file, const ForceOptions& opt
   a.file = file;
   a.kept = trimBefore(readForcesFile(file, opt.body), opt.from);
   try {
+    if (opt.transverseLift) a.kept = withTransverseLift(a.kept);
     a.stats = computeStats(a.kept, opt.length, opt.velocity, opt.nseg);
   } catch (const InputError& e) {
     throw InputError(file + ": " + e.what());

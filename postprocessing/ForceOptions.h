@@ -16,9 +16,11 @@ struct ForceOptions {
   std::optional<std::string> body;
   std::optional<double> length, velocity;
   std::size_t nseg = 0;
+  bool transverseLift = false;  // Cl = |(fy, fz)| / q (withTransverseLift)
 };
 
-// Adds --from (required), --body, --length / --velocity (each needs the other) and --nseg to cmd.
+// Adds --from (required), --body, --length / --velocity (each needs the other), --nseg and
+// --transverse-lift to cmd.
 void addForceOptions(CLI::App& cmd, ForceOptions& opt);
 
 struct ForceAnalysis {

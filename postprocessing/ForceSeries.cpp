@@ -60,6 +60,20 @@ ForceSeries readForcesCsv(std::istream& in, const std::string& name, const std::
   return s;
 }
 
+ForceSeries withTransverseLift(const ForceSeries& series) {
+  double cdMax = 0;
+  for (double c : series.cd) cdMax = std::max(cdMax, std::abs(c));
+  std::vector<double> q;
+  for (std::size_t i = 0; i < series.size(); ++i)
+    if (std::abs(series.cd[i]) > 1e-6 * cdMax && cdMax > 0) q.push_back(series.fx[i] / series.cd[i]);
+  if (q.empty()) throw InputError("no row with a drag coefficient to take the dynamic pressure from");
+  std::nth_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(q.size() / 2), q.end());
+  const double qRef = q[q.size() / 2];
+  ForceSeries out = series;
+  for (std::size_t i = 0; i < out.size(); ++i) out.cl[i] = std::hypot(out.fy[i], out.fz[i]) / qRef;
+  return out;
+}
+
 ForceSeries readForcesFile(const std::string& path, const std::optional<std::string>& body) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");

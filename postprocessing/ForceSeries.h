@@ -28,6 +28,12 @@ ForceSeries readForcesFile(const std::string& path, const std::optional<std::str
 // The rows with time >= t0.
 ForceSeries trimBefore(const ForceSeries& series, double t0);
 
+// The series with cl replaced by the transverse force's magnitude |(fy, fz)| / q, for a body whose
+// drag is along x and whose wake plane has no fixed orientation (a sphere: its lift coefficient is
+// that magnitude). q = fx / cd, the median over the rows with |cd| above 1e-6 of the largest (the
+// solver writes cd = fx / q). Throws InputError when no row has a drag to take q from.
+ForceSeries withTransverseLift(const ForceSeries& series);
+
 double mean(const std::vector<double>& v);
 // Root mean square of v - mean(v).
 double rmsAboutMean(const std::vector<double>& v);

@@ -263,5 +263,30 @@ TEST(PostForces, ReadsFileAndReportsMissingFile) {
   EXPECT_THROW(readForcesFile(path.string()), InputError);
 }
 
+// A sphere's lift: the transverse force |(fy, fz)| / q, whose direction drifts (the wake plane has
+// no fixed orientation) while its magnitude 0.069 + 0.01 sin(2 pi f t) carries the shedding; q
+// from fx / cd, with the start-up's rows of zero drag left out of it.
+TEST(PostForces, TransverseLiftIsTheMagnitudeAcrossTheDrag) {
+  const double q = 0.5 * 3.14159265358979 / 4, f = 0.137;
+  ForceSeries s;
+  for (double t = 0; t < 200; t += 0.01) {
+    const double cd = t < 1 ? 0.0 : 0.656, mag = 0.069 + 0.01 * std::sin(2 * kPi * f * t), phi = 0.003 * t;
+    s.time.push_back(t);
+    s.cd.push_back(cd), s.fx.push_back(q * cd);
+    s.fy.push_back(q * mag * std::cos(phi)), s.fz.push_back(q * mag * std::sin(phi));
+    s.cl.push_back(q * mag * std::sin(phi) / q);  // the solver's cl: along z only
+  }
+  const ForceSeries t = withTransverseLift(s);
+  for (std::size_t i = 0; i < t.size(); i += 997)
+    EXPECT_NEAR(t.cl[i], 0.069 + 0.01 * std::sin(2 * kPi * f * t.time[i]), 1e-12);
+  const ForceStats st = computeStats(trimBefore(t, 50), 1.0, 1.0);
+  EXPECT_NEAR(st.clMean, 0.069, 2e-4);  // 20.55 periods: a part period biases the mean by up to 1.6e-4
+  ASSERT_TRUE(st.st.has_value());
+  EXPECT_NEAR(*st.st, f, 0.01 * f);
+  ForceSeries still = s;
+  for (double& c : still.cd) c = 0;
+  EXPECT_THROW(withTransverseLift(still), InputError);
+}
+
 }  // namespace
 }  // namespace vrsph::post

@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""Writes the seed's sphere at Re = U D / nu = 300 in 3D (D = 1, U = 1, rho0 = 1, nu = 1/300):
+10 D upstream, 20 D downstream, a 15 D x 15 D cross-section, the sphere's centre at the origin
+(a little off the lattice's symmetry, so that the wake chooses its plane by itself).
+
+    make_case.py --ddx 6.25 --levels 4 > sphere.xml      (the seed: finest D/dx 100, ~1e7 particles)
+    make_case.py --ddx 3 --levels 2 --tmax 5 > ci.xml    (a pipeline check on a CPU)
+
+- Inlet: U imposed through the incoming characteristic, ramped from rest over --ramp; outlet:
+  the far field u = U, p = 0 (the reduced cylinder's non-reflecting zones, docs/design.md).
+- Lateral boundaries: periodic in y and z. The seed uses free-slip walls; a 15 D period leaves a
+  blockage of pi / 4 / 225 = 0.35% and no wall boundary layer, and a periodic side costs nothing
+  per particle, where a free-slip mDBC wall would need its own layers at every level it crosses.
+- No-slip mDBC on the sphere (`drawsphere`), forces on it (refarea pi D^2 / 4), and a wake
+  centreline probe from x = 0.6 D to 10 D.
+- Refinement: --levels nested boxes at dpratio 2 around the sphere and its wake (finest D/dx =
+  ddx 2^levels), from the outermost: x in [-3, 12], [-2, 8], [-1.5, 5], [-1, 3] D, |y|, |z| <= 3,
+  2, 1.25, 0.9 D; with fewer levels the innermost ones are left out.
+- The cost before running it: bench/estimate-cost.py CASE.xml --tmax T --nu 0.00333 (particles per
+  level from `vrsph gencase`, buffers included, and the steps of each level; examples/sphere3d/README.md).
+"""
+import argparse
+import math
+import sys
+
+BOXES = [(-3.0, 12.0, 3.0), (-2.0, 8.0, 2.0), (-1.5, 5.0, 1.25), (-1.0, 3.0, 0.9)]
+
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("--ddx", type=float, required=True, help="root particles per diameter D/dx")
+ap.add_argument("--levels", type=int, default=4, choices=range(0, len(BOXES) + 1))
+ap.add_argument("--upstream", type=float, default=10.0)
+ap.add_argument("--downstream", type=float, default=20.0)
+ap.add_argument("--lateral", type=float, default=15.0, help="the cross-section's side (the lateral period)")
+ap.add_argument("--tmax", type=float, default=200.0)
+ap.add_argument("--timeout", type=float, default=5.0)
+ap.add_argument("--ramp", type=float, default=3.0, help="inlet ramp from rest (s)")
+ap.add_argument("--c0", type=float, default=15.0, help="speed of sound (about 10x the largest velocity)")
+ap.add_argument("--lts", choices=["on", "off"], default="on")
+a = ap.parse_args()
+
+dp = 1.0 / a.ddx
+coefh = 1.2
+layers = max(4, math.ceil(2 * coefh * math.sqrt(3) - 1e-9))  # the 3D kernel support 2 h, h = coefh sqrt(3) dp
+up, down, half = a.upstream, a.downstream, a.lateral / 2
+f = lambda v: f"{v:.10g}"
+
+
+x0, x1 = -up - layers * dp, down + layers * dp
+size = lambda v: f(v - dp / 2)
+vres = ""
+if a.levels:
+    vres = "    <vres>\n"
+    indent = "      "
+    for k, (bx0, bx1, bh) in enumerate(BOXES[: a.levels]):
+        vres += f"""{indent}<bufferbox>
+{indent}  <dpratio v="2" />
+{indent}  <point x="{f(bx0)}" y="{f(-bh)}" z="{f(-bh)}" />
+{indent}  <endpoint x="{f(bx1)}" y="{f(bh)}" z="{f(bh)}" />
+"""
+        indent += "  "
+    for k in reversed(range(a.levels)):
+        indent = indent[:-2]
+        vres += f"{indent}</bufferbox>\n"
+    vres += "    </vres>\n"
+
+print(f"""<?xml version="1.0" encoding="UTF-8" ?>
+<!-- Flow past a sphere in 3D at Re = U D / nu = 300: root D/dx = {a.ddx:g}, {a.levels} nested boxes at dpratio 2
+     (finest D/dx {a.ddx * 2 ** a.levels:g}), {up:g} D upstream, {down:g} D downstream, a {a.lateral:g} D x {a.lateral:g} D
+     cross-section periodic in y and z. Written by examples/sphere3d/make_case.py. D = 1, U = 1, rho0 = 1. -->
+<case>
+  <casedef>
+    <constantsdef>
+      <lattice bound="1" fluid="1" />
+      <gravity x="0" y="0" z="0" />
+      <rhop0 value="1" />
+      <rhopgradient value="1" />
+      <hswl value="0" auto="true" />
+      <gamma value="7" />
+      <speedsystem value="0" auto="true" />
+      <coefsound value="20" />
+      <speedsound value="{f(a.c0)}" auto="false" />
+      <coefh value="{coefh}" />
+      <cflnumber value="0.2" />
+      <h value="0" auto="true" />
+      <b value="0" auto="true" />
+      <massbound value="0" auto="true" />
+      <massfluid value="0" auto="true" />
+    </constantsdef>
+    <mkconfig boundcount="240" fluidcount="9" />
+    <geometry>
+      <definition dp="{f(dp)}">
+        <pointmin x="{f(x0)}" y="{f(-half)}" z="{f(-half)}" />
+        <pointmax x="{f(x1)}" y="{f(half)}" z="{f(half)}" comment="y, z: the period is pointmax - pointmin" />
+      </definition>
+      <commands>
+        <mainlist>
+          <setdrawmode mode="full" />
+          <setmkfluid mk="0" />
+          <drawbox>
+            <boxfill>solid</boxfill>
+            <point x="{f(-up)}" y="{f(-half)}" z="{f(-half)}" />
+            <size x="{size(up + down)}" y="{size(2 * half)}" z="{size(2 * half)}" />
+          </drawbox>
+          <setmkfluid mk="1" comment="inlet buffer: {layers} layers before x = {f(-up)}" />
+          <drawbox>
+            <boxfill>solid</boxfill>
+            <point x="{f(x0)}" y="{f(-half)}" z="{f(-half)}" />
+            <size x="{f((layers - 0.5) * dp)}" y="{size(2 * half)}" z="{size(2 * half)}" />
+          </drawbox>
+          <setmkfluid mk="2" comment="outlet buffer: {layers} layers after x = {f(down)}" />
+          <drawbox>
+            <boxfill>solid</boxfill>
+            <point x="{f(down)}" y="{f(-half)}" z="{f(-half)}" />
+            <size x="{f((layers - 0.5) * dp)}" y="{size(2 * half)}" z="{size(2 * half)}" />
+          </drawbox>
+          <setmkbound mk="10" comment="the sphere, D = 1, a little off the lattice's symmetry" />
+          <drawsphere radius="0.5">
+            <point x="0" y="0.011" z="0.023" />
+          </drawsphere>
+        </mainlist>
+      </commands>
+    </geometry>
+{vres}  </casedef>
+  <execution>
+    <special>
+      <inout>
+        <zone3d nonreflecting="true" comment="inlet: U imposed through the incoming characteristic">
+          <particles mkfluid="1" direction="right" />
+          <layers value="{layers}" />
+          <imposevelocity mode="1">
+            <velocitytimes>
+              <timevalue time="0" v="0" />
+              <timevalue time="{f(a.ramp)}" v="1" />
+            </velocitytimes>
+          </imposevelocity>
+          <imposerhop mode="0" pressure="0" />
+        </zone3d>
+        <zone3d nonreflecting="true" comment="outlet: far field u = U, p = 0 through the incoming characteristic">
+          <particles mkfluid="2" direction="left" />
+          <layers value="{layers}" />
+          <imposevelocity mode="1">
+            <velocitytimes>
+              <timevalue time="0" v="0" />
+              <timevalue time="{f(a.ramp)}" v="-1" />
+            </velocitytimes>
+          </imposevelocity>
+          <imposerhop mode="0" pressure="0" />
+        </zone3d>
+      </inout>
+      <forces>
+        <body mkbound="10" refvelocity="1" refarea="{f(math.pi / 4)}" dragaxis="x" liftaxis="z">
+          <center x="0" y="0.011" z="0.023" />
+        </body>
+      </forces>
+      <probes interval="0.5">
+        <line name="wake" x1="0.6" y1="0.011" z1="0.023" x2="10" y2="0.011" z2="0.023" points="95" />
+      </probes>
+    </special>
+    <lts active="{'true' if a.lts == 'on' else 'false'}" />
+    <parameters>
+      <parameter key="StepAlgorithm" value="2" />
+      <parameter key="Kernel" value="2" />
+      <parameter key="ViscoTreatment" value="3" comment="laminar" />
+      <parameter key="Visco" value="{f(1 / 300)}" comment="nu = U D / Re" />
+      <parameter key="ViscoBoundFactor" value="1" />
+      <parameter key="DensityDT" value="1" />
+      <parameter key="DensityDTvalue" value="0.1" />
+      <parameter key="Shifting" value="3" />
+      <parameter key="ShiftCoef" value="-2" />
+      <parameter key="ShiftingModel" value="1" />
+      <parameter key="Boundary" value="2" comment="mDBC" />
+      <parameter key="SlipMode" value="2" comment="no-slip" />
+      <parameter key="YPeriodicIncZ" value="0" />
+      <parameter key="ZPeriodicIncY" value="0" />
+      <parameter key="TimeMax" value="{f(a.tmax)}" />
+      <parameter key="TimeOut" value="{f(a.timeout)}" />
+      <parameter key="RhopOutMin" value="0.7" />
+      <parameter key="RhopOutMax" value="1.3" />
+    </parameters>
+  </execution>
+</case>""")
