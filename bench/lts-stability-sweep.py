@@ -18,12 +18,14 @@ Usage: bench/lts-stability-sweep.py [CASE.xml] [--cfl 0.1,0.2,0.3,0.4] [--rules 
        [--timemax 0.5] [--timeout 0.01] [--coefsound C] [--margin M] [--vrsph build/vrsph] [--threads N] [--gpu] [--out DIR] [--json FILE]
 """
 import argparse
-import csv
 import json
 import os
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caseedit import front_series, read_rows  # noqa: E402
 
 
 def write_case(src, dst, cfl, rule, timeout, probe, interval, coefsound=None, margin=None):
@@ -60,24 +62,6 @@ def write_case(src, dst, cfl, rule, timeout, probe, interval, coefsound=None, ma
     pr = ET.SubElement(special, "probes", {"interval": str(interval)})
     ET.SubElement(pr, "point", {"name": "wall", "x": str(probe[0]), "y": str(probe[1]), "z": str(probe[2])})
     tree.write(dst)
-
-
-def read_rows(path):
-    if not os.path.exists(path):
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def front_series(out):
-    """time -> largest xmax over subdomains (diagnostics.csv has one row per subdomain and time)."""
-    fronts = {}
-    for r in read_rows(os.path.join(out, "diagnostics.csv")):
-        if r["xmax"] == "":  # a subdomain without fluid
-            continue
-        t = float(r["time"])
-        fronts[t] = max(fronts.get(t, -1e30), float(r["xmax"]))
-    return sorted(fronts.items())
 
 
 def interp(series, t):

@@ -43,7 +43,6 @@ Writes OUT/CASE/CONFIG_RES/accuracy.json per run, OUT/accuracy.json (all), OUT/a
 (tables and orders) and OUT/CASE_error_vs_wall.png.
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -53,6 +52,8 @@ import time
 import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+from caseedit import front_series, read_rows, set_param  # noqa: E402
 CONFIGS = ["uniform", "vres-lts-off", "vres-lts-on"]
 
 # Resolutions per case and configuration: Taylor-Green nx, Poiseuille L/dp, dam break 1/dp (root),
@@ -73,15 +74,6 @@ SETS = {
         "cylinder": {"uniform": [10, 20, 40], "vres": [4, 6, 10]},
     },
 }
-
-
-def set_param(root, key, value):
-    params = root.find("execution/parameters")
-    for p in params.findall("parameter"):
-        if p.get("key") == key:
-            p.set("value", str(value))
-            return
-    ET.SubElement(params, "parameter", {"key": key, "value": str(value)})
 
 
 def set_probes(root, interval, items):
@@ -115,13 +107,6 @@ def drawboxes(root):
 def set_xz(el, x, z):
     el.set("x", repr(x))
     el.set("z", repr(z))
-
-
-def read_rows(path):
-    if not os.path.exists(path):
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 def probe_samples(out):
@@ -282,12 +267,7 @@ class DamBreak:
         tree.write(path)
 
     def errors(self, out):
-        fronts = {}
-        for r in read_rows(os.path.join(out, "diagnostics.csv")):
-            if r["xmax"]:
-                t = float(r["time"])
-                fronts[t] = max(fronts.get(t, -1e30), float(r["xmax"]))
-        series = sorted(fronts.items())
+        series = front_series(out)
 
         def front(t):
             for (t0, x0), (t1, x1) in zip(series, series[1:]):

@@ -43,20 +43,13 @@ import time
 import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+from caseedit import set_param  # noqa: E402
 DAMBREAK = "examples/vres2d/vres_dambreak2d.xml"
 CYLINDER = "examples/cylinder2d/cylinder2d_ci.xml"
 TAYLOR_GREEN = "examples/taylorgreen2d/taylorgreen2d.xml"
 HYDROSTATIC = "examples/hydrostatic2d/hydrostatic2d.xml"
 VRES_TANK = "examples/vres2d/vres_tank2d.xml"
-
-
-def set_param(root, key, value):
-    params = root.find("execution/parameters")
-    for p in params.findall("parameter"):
-        if p.get("key") == key:
-            p.set("value", str(value))
-            return
-    ET.SubElement(params, "parameter", {"key": key, "value": str(value)})
 
 
 def set_constant(root, name, value, only_if_present=False, **extra):
