@@ -15,6 +15,21 @@ def set_param(root, key, value):
     ET.SubElement(params, "parameter", {"key": key, "value": str(value)})
 
 
+def set_probes(root, interval, items):
+    """Replaces <execution><special><probes> by one of the interval with items [(tag, attrs)], e.g.
+    ("point", {"name": "wall", "x": 0.99, "y": 0.0, "z": 0.03}) or a "line"; numbers as repr."""
+    ex = root.find("execution")
+    special = ex.find("special")
+    if special is None:
+        special = ET.Element("special")
+        ex.insert(0, special)
+    for old in special.findall("probes"):
+        special.remove(old)
+    pr = ET.SubElement(special, "probes", {"interval": repr(interval)})
+    for tag, attrs in items:
+        ET.SubElement(pr, tag, {k: (v if isinstance(v, str) else repr(v)) for k, v in attrs.items()})
+
+
 def read_rows(path):
     """A CSV's rows as dicts; none when the file does not exist."""
     if not os.path.exists(path):

@@ -25,7 +25,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from caseedit import front_series, read_rows  # noqa: E402
+from caseedit import front_series, read_rows, set_probes  # noqa: E402
 
 
 def write_case(src, dst, cfl, rule, timeout, probe, interval, coefsound=None, margin=None):
@@ -53,14 +53,7 @@ def write_case(src, dst, cfl, rule, timeout, probe, interval, coefsound=None, ma
         if cs is None:
             sys.exit(f"{src}: no casedef/constantsdef/coefsound to set")
         cs.set("value", str(coefsound))
-    special = ex.find("special")
-    if special is None:
-        special = ET.Element("special")
-        ex.insert(0, special)
-    for old in special.findall("probes"):
-        special.remove(old)
-    pr = ET.SubElement(special, "probes", {"interval": str(interval)})
-    ET.SubElement(pr, "point", {"name": "wall", "x": str(probe[0]), "y": str(probe[1]), "z": str(probe[2])})
+    set_probes(root, interval, [("point", {"name": "wall", "x": probe[0], "y": probe[1], "z": probe[2]})])
     tree.write(dst)
 
 

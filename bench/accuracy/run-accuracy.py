@@ -53,7 +53,7 @@ import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "bench"))
-from caseedit import front_series, read_rows, set_param  # noqa: E402
+from caseedit import front_series, read_rows, set_param, set_probes  # noqa: E402
 CONFIGS = ["uniform", "vres-lts-off", "vres-lts-on"]
 
 # Resolutions per case and configuration: Taylor-Green nx, Poiseuille L/dp, dam break 1/dp (root),
@@ -74,19 +74,6 @@ SETS = {
         "cylinder": {"uniform": [10, 20, 40], "vres": [4, 6, 10]},
     },
 }
-
-
-def set_probes(root, interval, items):
-    ex = root.find("execution")
-    special = ex.find("special")
-    if special is None:
-        special = ET.Element("special")
-        ex.insert(0, special)
-    for old in special.findall("probes"):
-        special.remove(old)
-    pr = ET.SubElement(special, "probes", {"interval": repr(interval)})
-    for tag, attrs in items:
-        ET.SubElement(pr, tag, {k: (v if isinstance(v, str) else repr(v)) for k, v in attrs.items()})
 
 
 def add_box(root, dpratio, point, end):
