@@ -14,8 +14,9 @@
 - No-slip mDBC on the sphere (`drawsphere`), forces on it (refarea pi D^2 / 4), and a wake
   centreline probe from x = 0.6 D to 10 D.
 - Refinement: --levels nested boxes at dpratio 2 around the sphere and its wake (finest D/dx =
-  ddx 2^levels), from the outermost: x in [-3, 12], [-2, 8], [-1.5, 5], [-1, 3] D, |y|, |z| <= 3,
-  2, 1.25, 0.9 D; with fewer levels the innermost ones are left out.
+  ddx 2^levels), from the outermost (--boxes wide): x in [-3, 12], [-2, 8], [-1.5, 5], [-1, 3] D,
+  |y|, |z| <= 3, 2, 1.25, 0.9 D; --boxes tight: [-3, 10], [-1.6, 6], [-1, 3.5], [-0.75, 1.75] D,
+  3, 1.6, 1, 0.75 D; with fewer levels the innermost ones are left out.
 - The cost before running it: bench/estimate-cost.py CASE.xml --tmax T --nu 0.00333 (particles per
   level from `vrsph gencase`, buffers included, and the steps of each level; examples/sphere3d/README.md).
 """
@@ -23,11 +24,18 @@ import argparse
 import math
 import sys
 
-BOXES = [(-3.0, 12.0, 3.0), (-2.0, 8.0, 2.0), (-1.5, 5.0, 1.25), (-1.0, 3.0, 0.9)]
+# Refinement boxes, outermost first: (x0, x1, half width in y and z), in D. "wide" keeps more of the
+# wake at each level; "tight" keeps the finest levels to the sphere and the near wake (a fifth fewer
+# particles at finest D/dx 50, examples/sphere3d/README.md).
+BOX_SETS = {
+    "wide": [(-3.0, 12.0, 3.0), (-2.0, 8.0, 2.0), (-1.5, 5.0, 1.25), (-1.0, 3.0, 0.9)],
+    "tight": [(-3.0, 10.0, 3.0), (-1.6, 6.0, 1.6), (-1.0, 3.5, 1.0), (-0.75, 1.75, 0.75)],
+}
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("--ddx", type=float, required=True, help="root particles per diameter D/dx")
-ap.add_argument("--levels", type=int, default=4, choices=range(0, len(BOXES) + 1))
+ap.add_argument("--levels", type=int, default=4, choices=range(0, 5))
+ap.add_argument("--boxes", choices=sorted(BOX_SETS), default="wide")
 ap.add_argument("--upstream", type=float, default=10.0)
 ap.add_argument("--downstream", type=float, default=20.0)
 ap.add_argument("--lateral", type=float, default=15.0, help="the cross-section's side (the lateral period)")
@@ -37,6 +45,7 @@ ap.add_argument("--ramp", type=float, default=3.0, help="inlet ramp from rest (s
 ap.add_argument("--c0", type=float, default=15.0, help="speed of sound (about 10x the largest velocity)")
 ap.add_argument("--lts", choices=["on", "off"], default="on")
 a = ap.parse_args()
+BOXES = BOX_SETS[a.boxes]
 
 dp = 1.0 / a.ddx
 coefh = 1.2
