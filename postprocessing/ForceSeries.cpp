@@ -65,7 +65,7 @@ ForceSeries withTransverseLift(const ForceSeries& series) {
   for (double c : series.cd) cdMax = std::max(cdMax, std::abs(c));
   std::vector<double> q;
   for (std::size_t i = 0; i < series.size(); ++i)
-    if (std::abs(series.cd[i]) > 1e-6 * cdMax && cdMax > 0) q.push_back(series.fx[i] / series.cd[i]);
+    if (std::abs(series.cd[i]) > 1e-6 * cdMax) q.push_back(series.fx[i] / series.cd[i]);
   if (q.empty()) throw InputError("no row with a drag coefficient to take the dynamic pressure from");
   std::nth_element(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(q.size() / 2), q.end());
   const double qRef = q[q.size() / 2];

@@ -52,6 +52,7 @@ CouplingEvent Driver::couplingEvent(std::int64_t tick, double tickLen) const {
   ev.tick = tick;
   ev.time = st_.time + tickLen * static_cast<double>(tick);
   ev.tickLength = tickLen;
+  ev.everyHalfStep = cfg_.midStepCoupling;
   for (int k : levels_) {
     const std::int64_t half = std::int64_t(1) << k;
     ev.atTick.push_back(tick % half == 0);

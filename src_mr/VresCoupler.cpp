@@ -29,8 +29,8 @@ constexpr std::size_t kCounters = 14;
 constexpr std::size_t kCountersEarlier[] = {6, 12};
 }  // namespace
 
-VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g, bool midStepRefill)
-    : sd_(std::move(subdomains)), lastTime_(sd_.size(), 0.0), midStepRefill_(midStepRefill) {
+VresCoupler::VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g)
+    : sd_(std::move(subdomains)), lastTime_(sd_.size(), 0.0) {
   for (std::size_t s = 0; s < g.subdomains.size(); ++s) {
     const SubdomainDef& d = g.subdomains[s];
     for (std::size_t j = 0; j < d.interfaces.size(); ++j) {
@@ -77,7 +77,7 @@ void VresCoupler::fill(const CouplingEvent& e) {
     if (!e.atTick[f.partner]) {
       // The partner is ahead, at stateTick; this buffer's last refill was half a step of its own
       // level ago (every level meets a VR at each of its half steps): the share of the way there.
-      if (!midStepRefill_ || e.stateTick[f.partner] <= e.tick) continue;
+      if (!e.everyHalfStep || e.stateTick[f.partner] <= e.tick) continue;
       const std::int64_t half = std::int64_t(1) << e.level[f.sd];
       mode.weight = static_cast<real>(half) / static_cast<real>(e.stateTick[f.partner] - e.tick + half);
     }

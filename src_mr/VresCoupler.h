@@ -31,10 +31,11 @@ class VresCoupler : public Coupler {
     std::uint64_t sampled = 0, lowered = 0;  // buffer samples, and those below the order asked
   };
 
-  /// midStepRefill (VResMidStepRefill): a buffer whose partner is ahead of it in time (a coarser
-  /// level between its half-step ends) moves toward the partner's state linearly in time; off, it
-  /// waits for an event where both sides are at the same tick.
-  VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g, bool midStepRefill = false);
+  /// At events of a schedule with a VR at every half step (CouplingEvent::everyHalfStep,
+  /// VResMidStepRefill) a buffer whose partner is ahead of it in time (a coarser level between its
+  /// half-step ends) moves toward the partner's state linearly in time; otherwise it waits for an
+  /// event where both sides are at the same tick.
+  VresCoupler(std::vector<Subdomain*> subdomains, const GeneratedCase& g);
 
   /// Fills every buffer from its partner at the present state, the run's start time t0.
   void prime(double t0);
@@ -68,7 +69,6 @@ class VresCoupler : public Coupler {
   std::vector<Interface> ifaces_;
   std::vector<InterfaceStats> stats_;  // one per interface, in ifaces_ order
   std::vector<double> lastTime_;       // per subdomain: its last VR at a step end
-  bool midStepRefill_ = false;
   Profile profile_;
 };
 

@@ -199,6 +199,7 @@ TEST(DriverLts, ThreeLevelsExchangeOnlyBetweenSidesAtTheSameTick) {
                                           "VR 8 t 0.004: e e e"}))
       << r.log.str();
   EXPECT_EQ(r.driver->state().localSteps, (std::vector<std::int64_t>{4, 2, 1}));
+  for (const CouplingEvent& e : r.coupler.events) EXPECT_FALSE(e.everyHalfStep);
 }
 
 // VResMidStepRefill: a VR at every tick (each finest predictor too), and each event tells where a
@@ -218,6 +219,7 @@ TEST(DriverLts, MidStepCouplingMeetsEveryLevelAtEachHalfStepAndSaysWhereThePartn
       << r.log.str();
   ASSERT_EQ(r.coupler.events.size(), 8u);
   for (const CouplingEvent& e : r.coupler.events) {
+    EXPECT_TRUE(e.everyHalfStep);
     EXPECT_EQ(e.level, (std::vector<int>{0, 1, 2}));
     // Level k's state is at the next multiple of 2^k ticks: the end of its present half step.
     const std::int64_t t = e.tick;

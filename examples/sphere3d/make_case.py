@@ -56,6 +56,34 @@ f = lambda v: f"{v:.10g}"
 
 x0, x1 = -up - layers * dp, down + layers * dp
 size = lambda v: f(v - dp / 2)
+
+
+def fluid_box(mk, comment, x, length):
+    """A fluid block over the whole cross-section from x, length long (lattice nodes inside)."""
+    note = f' comment="{comment}"' if comment else ""
+    return f"""          <setmkfluid mk="{mk}"{note} />
+          <drawbox>
+            <boxfill>solid</boxfill>
+            <point x="{f(x)}" y="{f(-half)}" z="{f(-half)}" />
+            <size x="{length}" y="{size(2 * half)}" z="{size(2 * half)}" />
+          </drawbox>"""
+
+
+def zone(mk, direction, sign, comment):
+    """A non-reflecting open-boundary zone of the buffer mkfluid: velocity ramped to sign U."""
+    return f"""        <zone3d nonreflecting="true" comment="{comment}">
+          <particles mkfluid="{mk}" direction="{direction}" />
+          <layers value="{layers}" />
+          <imposevelocity mode="1">
+            <velocitytimes>
+              <timevalue time="0" v="0" />
+              <timevalue time="{f(a.ramp)}" v="{sign}1" />
+            </velocitytimes>
+          </imposevelocity>
+          <imposerhop mode="0" pressure="0" />
+        </zone3d>"""
+
+
 vres = ""
 if a.levels:
     vres = "    <vres>\n"
@@ -104,24 +132,9 @@ print(f"""<?xml version="1.0" encoding="UTF-8" ?>
       <commands>
         <mainlist>
           <setdrawmode mode="full" />
-          <setmkfluid mk="0" />
-          <drawbox>
-            <boxfill>solid</boxfill>
-            <point x="{f(-up)}" y="{f(-half)}" z="{f(-half)}" />
-            <size x="{size(up + down)}" y="{size(2 * half)}" z="{size(2 * half)}" />
-          </drawbox>
-          <setmkfluid mk="1" comment="inlet buffer: {layers} layers before x = {f(-up)}" />
-          <drawbox>
-            <boxfill>solid</boxfill>
-            <point x="{f(x0)}" y="{f(-half)}" z="{f(-half)}" />
-            <size x="{f((layers - 0.5) * dp)}" y="{size(2 * half)}" z="{size(2 * half)}" />
-          </drawbox>
-          <setmkfluid mk="2" comment="outlet buffer: {layers} layers after x = {f(down)}" />
-          <drawbox>
-            <boxfill>solid</boxfill>
-            <point x="{f(down)}" y="{f(-half)}" z="{f(-half)}" />
-            <size x="{f((layers - 0.5) * dp)}" y="{size(2 * half)}" z="{size(2 * half)}" />
-          </drawbox>
+{fluid_box(0, "", -up, size(up + down))}
+{fluid_box(1, f"inlet buffer: {layers} layers before x = {f(-up)}", x0, f((layers - 0.5) * dp))}
+{fluid_box(2, f"outlet buffer: {layers} layers after x = {f(down)}", down, f((layers - 0.5) * dp))}
           <setmkbound mk="10" comment="the sphere, D = 1, a little off the lattice's symmetry" />
           <drawsphere radius="0.5">
             <point x="0" y="0.011" z="0.023" />
@@ -133,28 +146,8 @@ print(f"""<?xml version="1.0" encoding="UTF-8" ?>
   <execution>
     <special>
       <inout>
-        <zone3d nonreflecting="true" comment="inlet: U imposed through the incoming characteristic">
-          <particles mkfluid="1" direction="right" />
-          <layers value="{layers}" />
-          <imposevelocity mode="1">
-            <velocitytimes>
-              <timevalue time="0" v="0" />
-              <timevalue time="{f(a.ramp)}" v="1" />
-            </velocitytimes>
-          </imposevelocity>
-          <imposerhop mode="0" pressure="0" />
-        </zone3d>
-        <zone3d nonreflecting="true" comment="outlet: far field u = U, p = 0 through the incoming characteristic">
-          <particles mkfluid="2" direction="left" />
-          <layers value="{layers}" />
-          <imposevelocity mode="1">
-            <velocitytimes>
-              <timevalue time="0" v="0" />
-              <timevalue time="{f(a.ramp)}" v="-1" />
-            </velocitytimes>
-          </imposevelocity>
-          <imposerhop mode="0" pressure="0" />
-        </zone3d>
+{zone(1, "right", "", "inlet: U imposed through the incoming characteristic")}
+{zone(2, "left", "-", "outlet: far field u = U, p = 0 through the incoming characteristic")}
       </inout>
       <forces>
         <body mkbound="10" refvelocity="1" refarea="{f(math.pi / 4)}" dragaxis="x" liftaxis="z">

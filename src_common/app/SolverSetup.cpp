@@ -72,7 +72,7 @@ Solver build(const CaseDef& c, const GeneratedCase& g) {
     raw.push_back(s.subdomains.back().get());
   }
   if (g.subdomains.size() > 1) {
-    auto coupler = std::make_unique<VresCoupler>(raw, g, c.vres.midStepRefill);
+    auto coupler = std::make_unique<VresCoupler>(raw, g);
     coupler->prime(0);
     s.coupler = std::move(coupler);
   }

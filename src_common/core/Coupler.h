@@ -15,6 +15,9 @@ struct CouplingEvent {
   std::vector<int> predicted;           // per subdomain: 1 when that state is a predictor's (mid-step)
   std::vector<std::int64_t> stateTick;  // per subdomain: the tick its state is at (>= tick)
   std::vector<int> level;               // per subdomain: its level k (half a step is 2^k ticks)
+  // The schedule has a VR at every tick (VResMidStepRefill): every level meets one at each of its
+  // half steps, so a buffer's last refill was 2^k ticks ago and a partner ahead can be interpolated.
+  bool everyHalfStep = false;
 };
 
 class Coupler {
