@@ -511,10 +511,15 @@ def main():
     a = ap.parse_args()
     a.vrsph_post = a.vrsph_post or os.path.join(os.path.dirname(a.vrsph), "postprocessing", "vrsph-post")
     plan = SETS[a.set]
-    names = [c for c in (a.cases.split(",") if a.cases else plan) if c in plan]
+    names = a.cases.split(",") if a.cases else list(plan)
+    unknown = [c for c in names if c not in plan]
+    if unknown:
+        sys.exit(f"--cases: {', '.join(unknown)} not in the {a.set} set (it has {', '.join(plan)})")
     cases = {"taylorgreen": TaylorGreen(), "poiseuille": Poiseuille(), "dambreak": DamBreak(),
              "cylinder": Cylinder(a.cyl_time, a.cyl_from)}
-    configs = [c for c in a.configs.split(",") if c in CONFIGS]
+    configs = a.configs.split(",")
+    if any(c not in CONFIGS for c in configs):
+        sys.exit(f"--configs: each of {', '.join(configs)} must be one of {', '.join(CONFIGS)}")
     os.makedirs(a.out, exist_ok=True)
     if not a.plot_only and not os.path.exists(a.vrsph):
         sys.exit(f"{a.vrsph}: no vrsph program (build it, or give --vrsph)")
