@@ -177,7 +177,7 @@ TEST(VresGeometry, InterfacesOfChildAndHole) {
 
 // Root with A (holding A1) and B: numbered 0, A 1, A1 2, B 3.
 TEST(VresGeometry, TwoLevelsDepthFirst) {
-  VresBoxDef a = box({0.3, 0, 0.2}, {1.0, 0, 0.6}, 2, 10);
+  VresBoxDef a = box({0.3, 0, 0.15}, {1.0, 0, 0.7}, 2, 10);
   a.children.push_back(box({0.5, 0, 0.35}, {0.3, 0, 0.3}, 2, 11));
   const auto g = decomposeDomain(with(case2D(), {a, box({1.6, 0, 0.3}, {0.4, 0, 0.4}, 2, 14)}), kH2D);
   ASSERT_EQ(g.size(), 4u);
@@ -206,6 +206,21 @@ TEST(VresGeometry, TwoLevelsDepthFirst) {
   EXPECT_EQ(g[2].interfaces[0].partner, 1);
   EXPECT_NEAR(g[2].interfaces[0].width, 0.02, kEps);
   EXPECT_EQ(g[3].interfaces.size(), 1u);
+}
+
+// The root's buffer and margin inside A (0.08 + 0.08 = 0.16 deep) interpolate A's fluid, which A1's
+// box lacks: A1 must keep 0.16 from A's faces. The flow through such boxes lost 38% of its mass in
+// 2 s (docs/design.md, "Nested boxes").
+TEST(VresGeometry, NestedBoxMustClearTheGrandparentsBuffer) {
+  VresBoxDef a = box({0.3, 0, 0.15}, {1.0, 0, 0.7}, 2, 10);
+  a.children.push_back(box({0.5, 0, 0.27}, {0.3, 0, 0.3}, 2, 11));  // 0.12 above A's bottom face
+  const std::string msg = errorOf(with(case2D(), {a}), kH2D, 11);
+  EXPECT_NE(msg.find("the box lies 0.12 inside its parent <bufferbox> (line 10) on z"), std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("reach 0.16 into it"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("grow its parent by 0.04"), std::string::npos) << msg;
+  a.children[0].point.z = 0.31;  // 0.16: the far edge of the root's buffer touches A1's box
+  EXPECT_NO_THROW(decomposeDomain(with(case2D(), {a}), kH2D));
 }
 
 TEST(VresGeometry, DpratioMustExceedOne) {

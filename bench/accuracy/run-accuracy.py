@@ -71,7 +71,7 @@ SETS = {
         "taylorgreen": {"uniform": [25, 50, 100, 200, 400], "vres": [40, 80, 160]},
         "poiseuille": {"uniform": [20, 40, 80, 160, 320], "vres": [40, 80, 160]},
         "dambreak": {"uniform": [50, 100, 200, 400], "vres": [50, 100, 200]},
-        "cylinder": {"uniform": [10, 20, 40], "vres": [4, 6, 10]},
+        "cylinder": {"uniform": [10, 20, 40], "vres": [5, 7, 10]},
     },
 }
 

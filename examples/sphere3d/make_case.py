@@ -13,10 +13,13 @@
   per particle, where a free-slip mDBC wall would need its own layers at every level it crosses.
 - No-slip mDBC on the sphere (`drawsphere`), forces on it (refarea pi D^2 / 4), and a wake
   centreline probe from x = 0.6 D to 10 D.
-- Refinement: --levels nested boxes at dpratio 2 around the sphere and its wake (finest D/dx =
-  ddx 2^levels), from the outermost (--boxes wide): x in [-3, 12], [-2, 8], [-1.5, 5], [-1, 3] D,
-  |y|, |z| <= 3, 2, 1.25, 0.9 D; --boxes tight: [-3, 10], [-1.6, 6], [-1, 3.5], [-0.75, 1.75] D,
-  3, 1.6, 1, 0.75 D; with fewer levels the innermost ones are left out.
+- Refinement: --levels nested boxes at dpratio 2 (finest D/dx = ddx 2^levels). The finest holds
+  the sphere and its near wake, x in [-0.75, 1.75] D, |y|, |z| <= 0.75 D (--inner X0:X1:HALF;
+  widened where its parent's buffer and margin, 9 of the parent's dp from each face, need more);
+  each box around it lies the depth of its parent's parent's buffer and margin (9 dp of that
+  level in 3D at coefh 1.2) plus one dp of slack beyond the box it holds, the least the nesting
+  rule allows (docs/design.md, "Nested boxes"), and --wake adds length downstream to every box
+  but the finest. A set that does not fit the cross-section is refused here with the reason.
 - The cost before running it: bench/estimate-cost.py CASE.xml --tmax T --nu 0.00333 (particles per
   level from `vrsph gencase`, buffers included, and the steps of each level; examples/sphere3d/README.md).
 """
@@ -24,18 +27,12 @@ import argparse
 import math
 import sys
 
-# Refinement boxes, outermost first: (x0, x1, half width in y and z), in D. "wide" keeps more of the
-# wake at each level; "tight" keeps the finest levels to the sphere and the near wake (a fifth fewer
-# particles at finest D/dx 50, examples/sphere3d/README.md).
-BOX_SETS = {
-    "wide": [(-3.0, 12.0, 3.0), (-2.0, 8.0, 2.0), (-1.5, 5.0, 1.25), (-1.0, 3.0, 0.9)],
-    "tight": [(-3.0, 10.0, 3.0), (-1.6, 6.0, 1.6), (-1.0, 3.5, 1.0), (-0.75, 1.75, 0.75)],
-}
-
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("--ddx", type=float, required=True, help="root particles per diameter D/dx")
 ap.add_argument("--levels", type=int, default=4, choices=range(0, 5))
-ap.add_argument("--boxes", choices=sorted(BOX_SETS), default="wide")
+ap.add_argument("--inner", default="-0.75:1.75:0.75", metavar="X0:X1:HALF",
+                help="the finest box: x from X0 to X1, |y|, |z| <= HALF (D)")
+ap.add_argument("--wake", type=float, default=0.0, help="length added downstream to every box but the finest (D)")
 ap.add_argument("--upstream", type=float, default=10.0)
 ap.add_argument("--downstream", type=float, default=20.0)
 ap.add_argument("--lateral", type=float, default=15.0, help="the cross-section's side (the lateral period)")
@@ -45,12 +42,41 @@ ap.add_argument("--ramp", type=float, default=3.0, help="inlet ramp from rest (s
 ap.add_argument("--c0", type=float, default=15.0, help="speed of sound (about 10x the largest velocity)")
 ap.add_argument("--lts", choices=["on", "off"], default="on")
 a = ap.parse_args()
-BOXES = BOX_SETS[a.boxes]
 
 dp = 1.0 / a.ddx
 coefh = 1.2
 layers = max(4, math.ceil(2 * coefh * math.sqrt(3) - 1e-9))  # the 3D kernel support 2 h, h = coefh sqrt(3) dp
 up, down, half = a.upstream, a.downstream, a.lateral / 2
+
+
+def nested_boxes():
+    """The refinement boxes, outermost first, as (x0, x1, half width in y and z): each the one it
+    holds grown by its own parent's buffer rows (buffsizeh 2, to the nearest dp), margin rows (2 h,
+    up) and one dp for snapping, all in that parent's dp."""
+    support = 2 * coefh * math.sqrt(3)  # 2 h in dp
+    rows = max(1, math.floor(support + 0.5)) + math.ceil(support - 1e-9) + 1
+    x0, x1, hw = (float(v) for v in a.inner.split(":"))
+    # The finest box's hole holds its parent's buffer and margin from both sides: widened to fit.
+    least = (rows - 0.5) * dp / 2 ** (a.levels - 1)
+    hw = max(hw, least)
+    x1 = max(x1, x0 + 2 * least)
+    boxes = [(x0, x1, hw)]
+    for k in range(a.levels - 1, 0, -1):  # box k holds box k + 1; its parent has dp / 2^(k - 1)
+        g = rows * dp / 2 ** (k - 1)
+        x0, x1, hw = x0 - g, x1 + g + a.wake, hw + g
+        boxes.insert(0, (x0, x1, hw))
+    if boxes:
+        # The outermost grown by its own buffer and margin must stay inside the case domain.
+        grow = (rows - 1) * dp / 2
+        bx0, bx1, bh = boxes[0]
+        if bx0 - grow < -up or bx1 + grow > down or bh + grow > half:
+            sys.exit(f"make_case.py: {a.levels} boxes from --inner {a.inner} at root D/dx {a.ddx:g} need the outermost "
+                     f"[{bx0:g}, {bx1:g}] x +-{bh:g} D, grown by {grow:g}, inside the domain [{-up:g}, {down:g}] x "
+                     f"+-{half:g}: fewer levels, a finer root, or a smaller --inner")
+    return boxes
+
+
+BOXES = nested_boxes() if a.levels else []
 f = lambda v: f"{v:.10g}"
 
 
@@ -88,7 +114,7 @@ vres = ""
 if a.levels:
     vres = "    <vres>\n"
     indent = "      "
-    for k, (bx0, bx1, bh) in enumerate(BOXES[: a.levels]):
+    for k, (bx0, bx1, bh) in enumerate(BOXES):
         vres += f"""{indent}<bufferbox>
 {indent}  <dpratio v="2" />
 {indent}  <point x="{f(bx0)}" y="{f(-bh)}" z="{f(-bh)}" />

@@ -163,6 +163,7 @@ class Decomposer {
              ") do not fit in the hole on " + axis + ": the hole is " + num(holeSize) + " wide, needs " +
              num(need) + " (short by " + num(need - holeSize) + ")");
     }
+    if (!p.root) checkClearOfGrandparentBuffer(p, hole, b);
     p.interfaces.push_back(VresBox{hole[0], hole[1], -1, pWidth, pMargin, g.index});
     if (p.interfaces.size() > static_cast<std::size_t>(kMaxVresInterfaces))
       fail("subdomain " + std::to_string(parent) + " would have " + std::to_string(p.interfaces.size()) +
@@ -171,6 +172,35 @@ class Decomposer {
     g.interfaces.push_back(VresBox{g.boxLo, g.boxHi, 1, width, margin, parent});
     out_.push_back(std::move(g));
     return static_cast<int>(out_.size()) - 1;
+  }
+
+  // The grandparent's buffer and margin inside the parent's box take their values, and its far
+  // edge the inflow that creates its particles, from the parent's fluid, which the hole of box b
+  // lacks (the parent has only its own buffer there): reaching into that hole, the grandparent's
+  // buffer particles find no donors and are removed while its far-edge points count no inflow, a
+  // sink of mass downstream of the boxes (docs/design.md, "Nested boxes").
+  void checkClearOfGrandparentBuffer(const SubdomainGeometry& p, const Real3 hole[2],
+                                     const VresBoxDef& b) const {
+    const SubdomainGeometry& gp = out_[static_cast<std::size_t>(p.parent)];
+    const VresBox* around = nullptr;
+    for (const VresBox& f : gp.interfaces)
+      if (f.partner == p.index) around = &f;
+    if (!around) return;
+    const real depth = around->width + around->margin;
+    const real tol = static_cast<real>(1e-6) * p.dp;
+    for (int a = 0; a < 3; ++a) {
+      if (flat(a)) continue;
+      const real gap = std::min(component(hole[0], a) - component(around->lo, a),
+                                component(around->hi, a) - component(hole[1], a));
+      if (gap - depth < -tol)
+        throw CaseError(b.loc, std::string("the box lies ") + num(gap) +
+                                   " inside its parent <bufferbox> (line " + std::to_string(p.loc.line) +
+                                   ") on " + "xyz"[a] + ", whose own parent's buffer and margin reach " +
+                                   num(depth) +
+                                   " into it and need the parent's fluid there, not this box: move this "
+                                   "box's faces in or grow its parent by " +
+                                   num(depth - gap));
+    }
   }
 
   // Sibling subdomains must not share particles: their grown extents may touch, not overlap.
