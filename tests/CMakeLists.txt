@@ -80,4 +80,10 @@ if(VRSPH_PYTHON3)
            COMMAND ${VRSPH_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/accuracy/run-accuracy.py --set smoke
                    --vrsph $<TARGET_FILE:vrsph> --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_smoke)
   set_tests_properties(accuracy_suite_smoke PROPERTIES LABELS physics)
+  # The sphere's CI-sized version (examples/sphere3d/ci_check.py, about 15 s): the 3D inlet and
+  # outlet, the mDBC sphere, its forces and the post-processor together.
+  add_test(NAME sphere3d_ci
+           COMMAND ${VRSPH_PYTHON3} ${PROJECT_SOURCE_DIR}/examples/sphere3d/ci_check.py --vrsph $<TARGET_FILE:vrsph>
+                   --post $<TARGET_FILE:vrsph-post> --out ${CMAKE_CURRENT_BINARY_DIR}/sphere3d_ci)
+  set_tests_properties(sphere3d_ci PROPERTIES LABELS physics)
 endif()
