@@ -56,14 +56,16 @@ def main():
     finest_steps = a.tmax / dt_min
     n = [s["particles"]["total"] for s in sds]
     print(f"{a.case}: {sum(n):,} particles in {len(sds)} subdomains, c0 {c0:g}, CFL {a.cfl:g}")
-    print("| subdomain | dp | particles | stable step | level | local steps to t |")
-    print("|---|---|---|---|---|---|")
+    print("| subdomain | dp | particles | in buffers and margins | stable step | level | local steps to t |")
+    print("|---|---|---|---|---|---|---|")
     off = on = 0.0
     for i, s in enumerate(sds):
         steps = finest_steps / 2 ** levels[i]
         off += n[i] * finest_steps
         on += n[i] * steps
-        print(f"| {i} | {s['dp']:.4g} | {n[i]:,} | {dts[i]:.3g} | {levels[i]} | {steps:.3g} |")
+        r = s.get("vres_roles")
+        shell = f"{(r['buffer'] + r['margin']) / n[i]:.0%}" if r else "-"
+        print(f"| {i} | {s['dp']:.4g} | {n[i]:,} | {shell} | {dts[i]:.3g} | {levels[i]} | {steps:.3g} |")
     print(f"particle-steps: {off:.3g} with LTS off, {on:.3g} on; N_step {finest_steps:.3g} / {on / sum(n):.3g}, "
           f"theoretical speed-up {off / on:.2f}")
     print(f"at {a.rate:.3g} particle-steps/s: {off / a.rate / 3600:.2f} h off, {on / a.rate / 3600:.2f} h on")

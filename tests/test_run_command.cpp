@@ -134,6 +134,32 @@ void fillDisk(const std::filesystem::path& dir, std::uint64_t bytes) {
 
 }  // namespace
 
+// gencase.json counts each subdomain's particles by role, what the interfaces cost. The periodic
+// square at dp 0.02 with its box snapped to 0.29 .. 0.71 (21 x 21 root cells): the root keeps
+// 50^2 - 21^2 = 2059 in its region, 3 buffer rows and 4 margin rows in the hole (21^2 - 15^2 = 216,
+// 15^2 - 7^2 = 176); the box at dp 0.01, 42 x 42 inside, 3 buffer and 4 margin rows outside
+// (48^2 - 42^2 = 540, 56^2 - 48^2 = 832).
+TEST(RunCommand, GencaseCountsTheBufferAndMarginParticles) {
+  const auto dir = scratch("gencase_roles");
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(
+      gencaseCommand(std::string(VRSPH_SOURCE_DIR) + "/examples/vres2d/vres_periodic2d.xml", dir.string()),
+      0);
+  testing::internal::GetCapturedStdout();
+  std::ifstream f(dir / "gencase.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  ASSERT_EQ(j["subdomains"].size(), 2u);
+  const nlohmann::json& root = j["subdomains"][0]["vres_roles"];
+  const nlohmann::json& box = j["subdomains"][1]["vres_roles"];
+  EXPECT_EQ(root["fluid"], 2059);
+  EXPECT_EQ(root["buffer"], 216);
+  EXPECT_EQ(root["margin"], 176);
+  EXPECT_EQ(box["fluid"], 1764);
+  EXPECT_EQ(box["buffer"], 540);
+  EXPECT_EQ(box["margin"], 832);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RunCommand, BadCaseExitsWithTwoAndWritesNoFrames) {
   const auto dir = scratch("bad");
   RunOptions o;

@@ -15,6 +15,7 @@
 #include "io/SnapshotIO.h"
 #include "io/VtkParticleWriter.h"
 #include "physics/Eos.h"
+#include "physics/VresZone.h"
 
 namespace vrsph {
 
@@ -51,15 +52,27 @@ int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
       else
         writeSnapshot(file, s);
       files.push_back(file);
-      subdomains.push_back(
-          {{"index", sd.index},
-           {"parent", sd.parent},
-           {"dp", p.dp},
-           {"h", p.h},
-           {"particles", {{"bound", ps.nBound}, {"fluid", ps.nFluid()}, {"total", ps.size()}}},
-           {"grid_min", {p.gridMin.x, p.gridMin.y, p.gridMin.z}},
-           {"grid_max", {p.gridMax.x, p.gridMax.y, p.gridMax.z}},
-           {"file", file}});
+      nlohmann::json entry = {
+          {"index", sd.index},
+          {"parent", sd.parent},
+          {"dp", p.dp},
+          {"h", p.h},
+          {"particles", {{"bound", ps.nBound}, {"fluid", ps.nFluid()}, {"total", ps.size()}}},
+          {"grid_min", {p.gridMin.x, p.gridMin.y, p.gridMin.z}},
+          {"grid_max", {p.gridMax.x, p.gridMax.y, p.gridMax.z}},
+          {"file", file}};
+      if (!sd.interfaces.empty()) {
+        // What the interfaces cost: the fluid-array particles in the subdomain's own region, in its
+        // buffers (interpolated, not integrated) and in their fixed margins.
+        std::size_t role[3] = {0, 0, 0};
+        const int n = static_cast<int>(sd.interfaces.size());
+        for (std::size_t i = ps.nBound; i < ps.size(); ++i) {
+          const int kind = vresClassify(sd.interfaces.data(), n, ps.pos[i], c.dim).kind;
+          ++role[kind == kVresFluid ? 0 : kind == kVresBuffer ? 1 : 2];
+        }
+        entry["vres_roles"] = {{"fluid", role[0]}, {"buffer", role[1]}, {"margin", role[2]}};
+      }
+      subdomains.push_back(entry);
     }
     const SimParams& p = g.root().params;
     nlohmann::json j = {
