@@ -8,7 +8,9 @@
 # DEST=.device-bin-s tools/pack-device-binaries.sh, then carry .gpu-deps and .device-bin-s.tar.xz):
 #   B=.device-bin-s NAME=s25_on LTS=on WALL=520 CASE_ARGS="--ddx 3.125 --levels 3 --c0 10 \
 #     --tmax 140 --timeout 20" bash gpu/run-device-sphere.sh
-# TIMEMAX=T stops this sitting at simulated time T (the same run continues later to the case's end).
+# TIMEMAX=T stops this sitting at simulated time T (the same run continues later to the case's end);
+# SYNC=1 adds --sync-timing (per-subdomain times that hold, for bench/lts-speedup.py's achievable
+# speed-up; it removes the overlap of host and device work, so time such a run on its own).
 mkdir -p /tmp/deps; for f in .gpu-deps/*.deb; do dpkg -x "$f" /tmp/deps; done
 export LD_LIBRARY_PATH=/tmp/deps/usr/lib/x86_64-linux-gnu
 set -u
@@ -28,6 +30,7 @@ sitting=$(($(ls "$run".sitting* 2>/dev/null | wc -l) + 1))
 args=(run "$xml" -o "$run" --gpu --lts "$LTS" --wall-limit "$WALL" --progress-every 30)
 [ -f "$run/checkpoint.vrc" ] && args+=(--restart "$run")
 [ -n "${TIMEMAX:-}" ] && args+=(--timemax "$TIMEMAX")
+[ "${SYNC:-0}" = 1 ] && args+=(--sync-timing)
 echo "card: $card, build $(cat "$B/SOURCE"), $NAME sitting $sitting: vrsph ${args[*]}"
 start=$(date +%s)
 "$B/vrsph" "${args[@]}" >"$run.sitting$sitting.log" 2>&1
