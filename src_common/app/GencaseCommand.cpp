@@ -63,14 +63,13 @@ int gencaseCommand(const std::string& caseFile, const std::string& outDir) {
           {"file", file}};
       if (!sd.interfaces.empty()) {
         // What the interfaces cost: the fluid-array particles in the subdomain's own region, in its
-        // buffers (interpolated, not integrated) and in their fixed margins.
-        std::size_t role[3] = {0, 0, 0};
-        const int n = static_cast<int>(sd.interfaces.size());
-        for (std::size_t i = ps.nBound; i < ps.size(); ++i) {
-          const int kind = vresClassify(sd.interfaces.data(), n, ps.pos[i], c.dim).kind;
-          ++role[kind == kVresFluid ? 0 : kind == kVresBuffer ? 1 : 2];
-        }
-        entry["vres_roles"] = {{"fluid", role[0]}, {"buffer", role[1]}, {"margin", role[2]}};
+        // buffers (interpolated, not integrated) and in their fixed margins, by the run's own rule.
+        std::vector<std::uint8_t> roles(ps.nFluid(), 0);
+        vresAssignRoles(sd.interfaces.data(), static_cast<int>(sd.interfaces.size()), c.dim,
+                        ps.pos.data() + ps.nBound, roles.data(), roles.size());
+        std::size_t count[3] = {0, 0, 0};
+        for (std::uint8_t r : roles) ++count[r == 0 ? 0 : isVresMarginRole(r) ? 2 : 1];
+        entry["vres_roles"] = {{"fluid", count[0]}, {"buffer", count[1]}, {"margin", count[2]}};
       }
       subdomains.push_back(entry);
     }
