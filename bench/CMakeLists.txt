@@ -16,3 +16,11 @@ if(VRSPH_HAVE_CUDA)
   set_target_properties(vrsph-bench-gpu PROPERTIES CUDA_STANDARD 17 CUDA_STANDARD_REQUIRED ON)
   target_link_libraries(vrsph-bench-gpu PRIVATE vrsph_app CUDA::cudart CLI11::CLI11)
 endif()
+
+# The GPU's timeline of any program (bench/gpu-timeline/GpuTimeline.cpp): a CUPTI injection
+# library, loaded through CUDA_INJECTION64_PATH. Plain C++ on CUPTI's C API.
+if(VRSPH_HAVE_CUDA AND TARGET CUDA::cupti)
+  add_library(vrsph-gpu-timeline SHARED gpu-timeline/GpuTimeline.cpp)
+  target_compile_options(vrsph-gpu-timeline PRIVATE ${VRSPH_WARNINGS})
+  target_link_libraries(vrsph-gpu-timeline PRIVATE CUDA::cupti nlohmann_json::nlohmann_json)
+endif()

@@ -17,8 +17,14 @@ waits on the device: give --sync-timing (each phase's clock then waits for the d
 --sync-timing`) for per-subdomain times, and so an achievable figure, that hold. It removes the
 overlap of host and device work, so its measured ratio is that of two synchronised runs.
 
+With --uniform UNIFORM.xml (the same case without <vres>, at the finest subdomain's resolution) it
+runs that case too, third, and prints the headline of the LTS issue: the uniform run's wall time over
+each VRes run's, beside the ideal figure sum Np Nstep (uniform) / sum_i Np_i Nstep_i (VRes), which a
+backend whose cost per particle-step did not depend on the subdomain's size and had no VR phase
+would reach.
+
 Usage: bench/lts-speedup.py CASE.xml [--vrsph build/vrsph] [--timemax T] [--threads N] [--gpu]
-       [--sync-timing] [--out DIR] [--json FILE]
+       [--sync-timing] [--uniform UNIFORM.xml] [--out DIR] [--json FILE]
 """
 import argparse
 import json
@@ -65,7 +71,8 @@ def main():
     ap.add_argument("--gpu", action="store_true", help="both runs on the GPU backend (vrsph run --gpu)")
     ap.add_argument("--sync-timing", action="store_true",
                     help="each phase's clock waits for the device (vrsph run --sync-timing): GPU per-subdomain times")
-    ap.add_argument("--out", help="folder for the two runs (default: a temporary one)")
+    ap.add_argument("--uniform", help="the same case at the finest resolution, no <vres>: also run, third")
+    ap.add_argument("--out", help="folder for the runs (default: a temporary one)")
     ap.add_argument("--json", help="write the table as JSON here too")
     a = ap.parse_args()
     root = a.out or tempfile.mkdtemp(prefix="vrsph_lts_")
@@ -103,6 +110,20 @@ def main():
     print(f"speed-up measured {res['measured']:.3f}, theoretical {res['theoretical']:.3f}, achievable "
           f"{achievable:.3f}; measured / achievable {res['measured'] / achievable:.3f}, measured / theoretical "
           f"{res['measured'] / res['theoretical']:.3f}")
+    if a.uniform:
+        uni = run(a.vrsph, a.uniform, os.path.join(root, "uniform"), "off", a.timemax, a.threads, a.gpu,
+                  a.sync_timing)
+        w_uni = solver_seconds(uni)
+        su = subdomains(uni)[0]
+        work = {k: sum(s["particles"] * s["local_steps"] for s in v) for k, v in (("off", so), ("on", sn))}
+        uni_work = su["particles"] * su["local_steps"]
+        res["uniform"] = {"case": a.uniform, "particles": su["particles"], "steps": su["local_steps"], "wall": w_uni,
+                          "against_off": w_uni / w_off, "against_on": w_uni / w_on,
+                          "ideal_off": uni_work / work["off"], "ideal_on": uni_work / work["on"]}
+        u = res["uniform"]
+        print(f"uniform {a.uniform}: {su['particles']} particles, {su['local_steps']} steps, solver wall {w_uni:.2f} s; "
+              f"VRes against it: LTS off {u['against_off']:.2f}x (ideal {u['ideal_off']:.2f}x), LTS on "
+              f"{u['against_on']:.2f}x (ideal {u['ideal_on']:.2f}x)")
     if a.json:
         with open(a.json, "w") as f:
             json.dump(res, f, indent=1)

@@ -129,6 +129,24 @@ __global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
   press[a] = momentumPressure(rho[a], p.rho0, p.B, p.gamma, p.pBackground);
 }
 
+/// The same with kLanes threads per wall particle splitting its ghost node's neighbours (the
+/// subdomain's lanes, as the fluid pass's): every thread of a warp reaches the shuffles.
+template <KernelType K, int kLanes>
+__global__ void __launch_bounds__(kBlock, VRSPH_CUDA_MIN_BLOCKS)
+    mdbcBoundLanesKernel(InteractionView v, const Real3* __restrict__ ghost, int slip,
+                         freal* __restrict__ rho, freal* __restrict__ press, Freal3* __restrict__ viscVel,
+                         int n) {
+  const int t = blockIdx.x * blockDim.x + threadIdx.x;
+  const int a = t / kLanes, lane = t % kLanes;
+  CorrectedSums s;
+  if (a < n) addMdbcSums<K, kLanes>(a, v, ghost, lane, &s);
+  reduceLanes<kLanes>(s);
+  if (a >= n || lane != 0) return;
+  mdbcFromSums(a, v, ghost, slip, s, rho, viscVel);
+  const SimParams& p = v.params;
+  press[a] = momentumPressure(rho[a], p.rho0, p.B, p.gamma, p.pBackground);
+}
+
 /// Buffer particles move with their imposed or extrapolated velocity only (the fluid pass already
 /// took their zero acceleration into the stability maximum, as on the CPU).
 template <bool kShift>
@@ -154,7 +172,11 @@ __global__ void bodyTermKernel(InteractionView v, const int* __restrict__ idx,
 template <class F>
 void launchInteraction(const InteractionArgs& a) {
   if (a.nBound > 0) {  // first: the fluid pass reads the walls' density (mDBC) and viscous velocity
-    if (a.mdbcSlip > 0) {
+    if (a.mdbcSlip > 0 && a.lanes == kInteractionLanes) {
+      mdbcBoundLanesKernel<F::kernel, kInteractionLanes><<<blocksFor(a.nBound * kInteractionLanes), kBlock>>>(
+          a.view, a.ghost, a.mdbcSlip, a.boundRho, a.boundPress, a.boundViscVel, a.nBound);
+      VRSPH_CUDA_LAUNCHED(mdbcBoundLanesKernel);
+    } else if (a.mdbcSlip > 0) {
       mdbcBoundKernel<F::kernel><<<blocksFor(a.nBound), kBlock>>>(a.view, a.ghost, a.mdbcSlip, a.boundRho,
                                                                   a.boundPress, a.boundViscVel, a.nBound);
       VRSPH_CUDA_LAUNCHED(mdbcBoundKernel);

@@ -349,8 +349,10 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   for (BodyLoad& l : loads_) l.time = opt_.integrator == Integrator::Verlet ? tEnd - dt : tEnd - dt / 2;
   if (opt_.integrator == Integrator::Verlet) {  // one-stage integrator: the step ended in PRE
     if (!zones_.empty()) applyZoneTransitions(tEnd);
-    if (!opt_.interfaces.empty()) applyVresTransitions();
-    excludeAndWrap(tEnd, "Verlet update");
+    if (opt_.interfaces.empty())
+      excludeAndWrap(tEnd, "Verlet update");
+    else
+      applyVresTransitionsAndExclude(tEnd, "Verlet update");
     return;
   }
   const int nf = static_cast<int>(pos_.size());
@@ -398,9 +400,11 @@ void GpuSubdomain::correct(real dt, double tEnd) {
   }
   ++stepCount_;
   if (!zones_.empty()) applyZoneTransitions(tEnd);
-  if (!opt_.interfaces.empty()) applyVresTransitions();
   keysReady_ = flagHere;  // excludeAndWrap clears it when it removes particles
-  excludeAndWrap(tEnd, "symplectic corrector", flagHere);
+  if (opt_.interfaces.empty())
+    excludeAndWrap(tEnd, "symplectic corrector", flagHere);
+  else
+    applyVresTransitionsAndExclude(tEnd, "symplectic corrector");
 }
 
 void GpuSubdomain::finish() {

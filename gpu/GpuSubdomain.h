@@ -98,7 +98,10 @@ class GpuSubdomain : public Subdomain {
   void updateBuffers();
   void applyZoneTransitions(double tEnd);
   void assignVresRoles(const std::vector<Real3>& pos, std::vector<std::uint8_t>& zone);
-  void applyVresTransitions();
+  // The interfaces' step-end rule and the exclusion flags in one pass with one read-back: the
+  // CPU's two (transitions, then excludeAndWrap), whose compactions one compaction replaces.
+  void applyVresTransitionsAndExclude(double tEnd, const char* finiteCheck);
+  void reportExcluded(int nf, double tEnd);  // the flagged particles (why_) into excluded_
   void sortIfStale();
   void compactFluid(int nf, int kept);  // keeps the fluid particles with keep_[i] != 0, in order
   void appendBorn();                    // appends the particles staged in born*_ to the fluid arrays

@@ -57,8 +57,13 @@ void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck, bool fla
   if (counts[0] > 0) reportNonFinite(finiteCheck);
   const int nOut = counts[1];
   if (nOut == 0) return;
+  reportExcluded(nf, tEnd);
+  excludedCount_ += nOut;
+  compactFluid(nf, nf - nOut);
+}
 
-  // Report the excluded particles in array order, as the CPU does.
+void GpuSubdomain::reportExcluded(int nf, double tEnd) {
+  // In array order, as the CPU does.
   static const char* kReason[] = {"", "position", "rhopmin", "rhopmax"};
   const std::vector<int> why = why_.download();
   const std::vector<Real3> pos = pos_.download();
@@ -71,8 +76,6 @@ void GpuSubdomain::excludeAndWrap(double tEnd, const char* finiteCheck, bool fla
     excluded_.push_back(
         ExcludedParticle{id[i], mk[i], index_, tEnd, kReason[why[i]], pos[i], toReal3(vel[i]), rho[i]});
   }
-  excludedCount_ += nOut;
-  compactFluid(nf, nf - nOut);
 }
 
 void GpuSubdomain::compactFluid(int nf, int kept) {

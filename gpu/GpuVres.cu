@@ -13,6 +13,7 @@
 
 #include "core/FeatureDispatch.h"
 #include "gpu/GpuCheck.cuh"
+#include "gpu/GpuExclusion.cuh"
 #include "gpu/GpuKernels.cuh"
 #include "gpu/GpuLanes.cuh"
 #include "gpu/GpuSubdomain.h"
@@ -30,23 +31,31 @@ using VresTable = KernelTable<VresBox, kMaxVresInterfaces>;  // the interfaces b
 constexpr int kRemovedAt = 3 * kMaxVresInterfaces;
 constexpr int kLoweredAt = kRemovedAt + 1;  // fillKernel's count of samples below their order
 constexpr int kListsAt = kRemovedAt + 2;    // the counts of a fill's two lists (buffer, margin)
+constexpr int kFlagsAt = kListsAt + 2;      // the exclusion flags' {non-finite, excluded} at COR
+constexpr int kCounts = kFlagsAt + 2;
 
-__global__ void vresTransitionKernel(VresTable t, int n, int dim, const Real3* __restrict__ pos,
-                                     std::uint8_t* __restrict__ zone, int* __restrict__ keep,
-                                     int* __restrict__ counts) {
+/// The interfaces' step-end rule of fluid-array particle i, then, for a particle that stays, the
+/// exclusion flags and the periodic wrap (GpuExclusion.cuh): the CPU's transitions and its
+/// excludeAndWrap of what they keep, in one pass. A removed particle is no excluded one (why 0).
+__global__ void vresTransitionFlagKernel(VresTable t, int n, SimParams p, bool checkFinite,
+                                         Real3* __restrict__ pos, const Freal3* __restrict__ vel,
+                                         const freal* __restrict__ rho, std::uint8_t* __restrict__ zone,
+                                         FlagOut f, int* __restrict__ counts) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  keep[i] = 1;
   const int role = zone[i];
-  if (isOpenRole(role)) return;
-  const VresTransition tr = vresTransition(t.item, t.n, role, pos[i], dim);
-  zone[i] = static_cast<std::uint8_t>(tr.role);
-  if (tr.event == kVresStay) return;
-  atomicAdd(&counts[3 * tr.iface + tr.event - 1], 1);
-  if (tr.event == kVresRemove) {
-    keep[i] = 0;
-    atomicAdd(&counts[kRemovedAt], 1);
+  if (!isOpenRole(role)) {
+    const VresTransition tr = vresTransition(t.item, t.n, role, pos[i], p.dim);
+    zone[i] = static_cast<std::uint8_t>(tr.role);
+    if (tr.event != kVresStay) atomicAdd(&counts[3 * tr.iface + tr.event - 1], 1);
+    if (tr.event == kVresRemove) {
+      f.why[i] = 0, f.keep[i] = 0;
+      atomicAdd(&counts[kRemovedAt], 1);
+      return;
+    }
   }
+  Real3 x = pos[i];
+  if (flagParticle(i, p, checkFinite, x, vel[i], rho[i], f)) pos[i] = x;
 }
 
 /// Resident blocks per SM asked of the sampling kernels: the first-order sums (32 doubles) need
@@ -76,19 +85,26 @@ __global__ void __launch_bounds__(kBlock, kCouplingMinBlocks)
 template <int kOrder, int kLanes>
 constexpr int kFillLanes = kOrder == 2 ? 1 : kLanes;
 
-/// Refills the buffer or margin particles list[0..n) (all of one role, sampled at order kOrder)
-/// from the partner; keep[i] = 0 for those to remove. velStart/rhoStart (the stored start of the
+/// Refills the buffer or margin particles list[0..*count) (all of one role, sampled at order kOrder)
+/// from the partner; keep[i] = 0 for those to remove. The list's length stays on the device (the
+/// selection wrote it): the launch covers the whole subdomain, and warps past the list leave at
+/// once, which costs less than the round trip that would size the launch (docs/results/lts.md,
+/// "Launch overhead"). velStart/rhoStart (the stored start of the
 /// step) are set only at a mid-step, where nothing is removed (vresRefillMidStep). A launch over
 /// the list rather than over the subdomain: buffer particles are a thin shell among the fluid, so
 /// a thread per particle would leave most lanes of a sampling warp idle; kFillLanes threads split
 /// each particle's neighbours, for the same reason.
 template <KernelType K, int kOrder, int kLanes>
 __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
-    fillKernel(CouplingSource s, const int* __restrict__ list, int n, const Real3* __restrict__ pos, real w,
-               Freal3* __restrict__ vel, freal* __restrict__ rho, Freal3* __restrict__ velStart,
-               freal* __restrict__ rhoStart, int* __restrict__ keep, int* __restrict__ counts) {
+    fillKernel(CouplingSource s, const int* __restrict__ list, const int* __restrict__ count,
+               const Real3* __restrict__ pos, real w, Freal3* __restrict__ vel, freal* __restrict__ rho,
+               Freal3* __restrict__ velStart, freal* __restrict__ rhoStart, int* __restrict__ keep,
+               int* __restrict__ counts) {
   constexpr int kL = kFillLanes<kOrder, kLanes>;
   const int t = blockIdx.x * blockDim.x + threadIdx.x;
+  const int n = *count;
+  // Whole warps only: a lane group's shuffles below name every lane of the warp.
+  if ((t & ~31) / kL >= n) return;
   const int k = t / kL, lane = t % kL;
   const int i = k < n ? list[k] : 0;
   PointSample p;
@@ -112,6 +128,32 @@ __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
   }
 }
 
+/// Writes the n new margin particles at points[0..n) into the fluid arrays from index n0: all but
+/// the position are the same for every new particle (and the ids consecutive), so only the
+/// positions cross from the host.
+struct BornVres {
+  Real3* pos;
+  Freal3 *vel, *velM1;  // velM1/rhoM1: Verlet only, else null
+  freal *rho, *rhoM1;
+  std::int32_t* mk;
+  ParticleId* id;
+  std::uint8_t* zone;
+};
+
+__global__ void appendVresBornKernel(int n0, int n, const Real3* __restrict__ points, ParticleId first,
+                                     freal rho0, std::int32_t mk, std::uint8_t role, BornVres out) {
+  const int k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k >= n) return;
+  const int i = n0 + k;
+  out.pos[i] = points[k];
+  out.vel[i] = Freal3{};
+  out.rho[i] = rho0;
+  out.mk[i] = mk;
+  out.id[i] = first + static_cast<ParticleId>(k);
+  out.zone[i] = role;
+  if (out.velM1) out.velM1[i] = Freal3{}, out.rhoM1[i] = rho0;  // the previous state is the state
+}
+
 /// Whether particle i has role a or role b (CUB's selection of a fill list).
 struct HasRole {
   const std::uint8_t* zone;
@@ -125,27 +167,36 @@ void GpuSubdomain::assignVresRoles(const std::vector<Real3>& pos, std::vector<st
   ifaceEvents_.assign(opt_.interfaces.size(), InterfaceEvents{});
   vresAssignRoles(opt_.interfaces.data(), static_cast<int>(opt_.interfaces.size()), p_.dim, pos.data(),
                   zone.data(), zone.size());
-  vresCounts_.resize(kListsAt + 2);
+  vresCounts_.resize(kCounts);
 }
 
-void GpuSubdomain::applyVresTransitions() {
+void GpuSubdomain::applyVresTransitionsAndExclude(double tEnd, const char* finiteCheck) {
   const int nf = static_cast<int>(pos_.size());
   if (nf == 0) return;
+  why_.resize(nf);
   keep_.resize(nf);
   dst_.resize(nf);
   vresCounts_.zero();
-  vresTransitionKernel<<<blocksFor(nf), kBlock>>>(kernelTable<kMaxVresInterfaces>(opt_.interfaces), nf,
-                                                  p_.dim, pos_.data(), zone_.data(), keep_.data(),
-                                                  vresCounts_.data());
-  VRSPH_CUDA_LAUNCHED(vresTransitionKernel);
-  const std::vector<int> c = vresCounts_.download();
+  vresTransitionFlagKernel<<<blocksFor(nf), kBlock>>>(
+      kernelTable<kMaxVresInterfaces>(opt_.interfaces), nf, p_, finiteCheck != nullptr, pos_.data(),
+      vel_.data(), rho_.data(), zone_.data(),
+      FlagOut{why_.data(), keep_.data(), vresCounts_.data() + kFlagsAt}, vresCounts_.data());
+  VRSPH_CUDA_LAUNCHED(vresTransitionFlagKernel);
+  const std::vector<int> c = vresCounts_.download();  // the one round trip of this corrector
   for (std::size_t j = 0; j < ifaceEvents_.size(); ++j) {
     InterfaceEvents& e = ifaceEvents_[j];
     e.toBuffer += static_cast<std::uint64_t>(c[3 * j + kVresToBuffer - 1]);
     e.toFluid += static_cast<std::uint64_t>(c[3 * j + kVresToFluid - 1]);
     e.removed += static_cast<std::uint64_t>(c[3 * j + kVresRemove - 1]);
   }
-  if (c[kRemovedAt] > 0) compactFluid(nf, nf - c[kRemovedAt]);
+  if (c[kFlagsAt] > 0) reportNonFinite(finiteCheck);
+  const int excluded = c[kFlagsAt + 1];
+  if (excluded > 0) {
+    reportExcluded(nf, tEnd);
+    excludedCount_ += static_cast<std::uint64_t>(excluded);
+  }
+  const int out = c[kRemovedAt] + excluded;
+  if (out > 0) compactFluid(nf, nf - out);
 }
 
 void GpuSubdomain::sortIfStale() {
@@ -184,17 +235,29 @@ const std::vector<InterfaceSample>& GpuSubdomain::sampleFluid(int set) {
 
 void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int iface) {
   if (points.empty()) return;
-  const std::size_t n = points.size();
-  const ParticleId first = ids().take(n);
-  std::vector<ParticleId> id(n);
-  for (std::size_t k = 0; k < n; ++k) id[k] = first + k;
-  bornPos_.upload(points);
-  bornVel_.upload(std::vector<Freal3>(n, Freal3{}));
-  bornRho_.upload(std::vector<freal>(n, p_.rho0));
-  bornMk_.upload(std::vector<std::int32_t>(n, vresMk_));
-  bornId_.upload(id);
-  bornZone_.upload(std::vector<std::uint8_t>(n, static_cast<std::uint8_t>(kVresMarginRole + iface)));
-  appendBorn();
+  const int n = static_cast<int>(points.size());
+  const int n0 = static_cast<int>(pos_.size());
+  const ParticleId first = ids().take(points.size());
+  bornPos_.upload(points);  // one copy: a round trip per field was most of a VR event's host waits
+  pos_.resize(n0 + n);
+  vel_.resize(n0 + n);
+  rho_.resize(n0 + n);
+  mk_.resize(n0 + n);
+  id_.resize(n0 + n);
+  zone_.resize(n0 + n);
+  const bool verlet = opt_.integrator == Integrator::Verlet;
+  if (verlet) velM1_.resize(n0 + n), rhoM1_.resize(n0 + n);
+  const BornVres out{pos_.data(),
+                     vel_.data(),
+                     verlet ? velM1_.data() : nullptr,
+                     rho_.data(),
+                     verlet ? rhoM1_.data() : nullptr,
+                     mk_.data(),
+                     id_.data(),
+                     zone_.data()};
+  appendVresBornKernel<<<blocksFor(n), kBlock>>>(n0, n, bornPos_.data(), first, p_.rho0, vresMk_,
+                                                 static_cast<std::uint8_t>(kVresMarginRole + iface), out);
+  VRSPH_CUDA_LAUNCHED(appendVresBornKernel);
   sortStale_ = true;
   keysReady_ = false;
 }
@@ -229,15 +292,12 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
   VRSPH_CUDA_CHECK(select(nullptr));
   if (bytes > temp_.size()) temp_.resize(bytes);
   VRSPH_CUDA_CHECK(select(temp_.data()));
-  int n[2] = {0, 0};
-  copyDeviceToHost(n, counts, sizeof n);
-  for (int l = 0; l < 2; ++l) {
-    if (n[l] == 0) continue;
+  for (int l = 0; l < (order[0] == order[1] ? 1 : 2); ++l) {
     dispatchKernel(partner.kernel, [&](auto kernelTag) {
       constexpr KernelType K = decltype(kernelTag)::value;
       auto launch = [&](auto kernel, int lanes) {
-        kernel<<<blocksFor(n[l] * lanes), kBlock>>>(
-            partner, lists[l], n[l], pos_.data(), mode.weight, vel_.data(), rho_.data(),
+        kernel<<<blocksFor(nf * lanes), kBlock>>>(
+            partner, lists[l], counts + l, pos_.data(), mode.weight, vel_.data(), rho_.data(),
             mode.midStep ? vel0_.data() : nullptr, mode.midStep ? rho0_.data() : nullptr, keep_.data(),
             vresCounts_.data());
       };
@@ -252,13 +312,13 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
     });
     VRSPH_CUDA_LAUNCHED(fillKernel);
   }
-  int c[2] = {0, 0};  // removed, lowered: adjacent
+  int c[4] = {0, 0, 0, 0};  // removed, lowered, the two lists' lengths: adjacent, one round trip
   copyDeviceToHost(c, vresCounts_.data() + kRemovedAt, sizeof c);
   if (c[0] > 0) {
     compactFluid(nf, nf - c[0]);
     sortStale_ = true;
   }
-  return {static_cast<std::uint64_t>(n[0] + n[1]), static_cast<std::uint64_t>(c[0]),
+  return {static_cast<std::uint64_t>(c[2] + c[3]), static_cast<std::uint64_t>(c[0]),
           static_cast<std::uint64_t>(c[1])};
 }
 

@@ -38,8 +38,13 @@ if [ "${PHYSICS_TESTS:-0}" = 1 ]; then
 fi
 read -r -a extra <<<"${TESTS:-}"
 physics+=("${extra[@]}")
+# The timeline library (bench/gpu-timeline) where CMake found CUPTI. (The target list is read whole:
+# grep -q on the pipe would end it early, and pipefail would take cmake's broken pipe for a no.)
+timeline=()
+targets=$(cmake --build "$build" --target help)
+grep -qw vrsph-gpu-timeline <<<"$targets" && timeline=(vrsph-gpu-timeline)
 cmake --build "$build" -j"$(nproc)" --target vrsph vrsph-post vrsph-bench-gpu test_gpu_backend test_gpu_vres \
-  "${physics[@]}"
+  "${timeline[@]}" "${physics[@]}"
 rm -rf "$dest" "$dest.tar.xz"
 mkdir -p "$dest/bench" "$dest/tests" "$dest/postprocessing" "$dest/lib"
 cp "$build/vrsph" "$dest/"
@@ -49,6 +54,12 @@ for t in test_gpu_backend test_gpu_vres "${physics[@]}"; do cp "$build/tests/$t"
 strip "$dest/vrsph" "$dest/postprocessing/vrsph-post" "$dest/bench/vrsph-bench-gpu" "$dest"/tests/*
 cudart=$(ldd "$build/vrsph" | awk '/libcudart/ { print $3 }')
 [ -n "$cudart" ] && cp -L "$cudart" "$dest/lib/"
+# The timeline library and the CUPTI it was linked with.
+if [ ${#timeline[@]} -gt 0 ]; then
+  cp "$build/bench/libvrsph-gpu-timeline.so" "$dest/lib/"
+  cupti=$(ldd "$build/bench/libvrsph-gpu-timeline.so" | awk '/libcupti/ { print $3 }')
+  [ -n "$cupti" ] && cp -L "$cupti" "$dest/lib/"
+fi
 if [ "$src" = "$root" ]; then git -C "$root" describe --always --dirty; else echo "$src"; fi >"$dest/SOURCE"
 du -sh "$dest"
 # Packed too (xz, about a fifth): two sets of programs unpacked outgrow what a command carries.

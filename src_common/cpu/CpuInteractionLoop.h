@@ -26,9 +26,12 @@ void CpuSubdomain::interactWith() {
   }
   if (nb > 0) {  // first: the fluid pass reads the walls' density (mDBC) and viscous velocity
     if (opt_.mdbcSlip > 0) {
+      withLanes(opt_.lanes, [&](auto lanes) {
 #pragma omp parallel for schedule(dynamic, 256) if (nb >= kOmpMinHeavy)
-      for (int a = 0; a < nb; ++a)
-        mdbcBoundParticle<F::kernel>(a, v, bGhost_.data(), opt_.mdbcSlip, bRho_.data(), bViscVel_.data());
+        for (int a = 0; a < nb; ++a)
+          mdbcBoundParticle<F::kernel, decltype(lanes)::value>(a, v, bGhost_.data(), opt_.mdbcSlip,
+                                                               bRho_.data(), bViscVel_.data());
+      });
 #pragma omp parallel for schedule(static) if (nb >= kOmpMinLight)
       for (int i = 0; i < nb; ++i)
         bPress_[i] = momentumPressure(bRho_[i], p_.rho0, p_.B, p_.gamma, p_.pBackground);
