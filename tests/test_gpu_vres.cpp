@@ -56,6 +56,18 @@ std::vector<VresCase> cases() {
          c.params.slipMode = 1;
        },
        100},
+      // The same with RhopOutMax just below the deepest water's density: the box's particles by the
+      // bottom are excluded (56 in 100 steps, all in the box), so the corrector's transitions and
+      // exclusion flags (one pass on the GPU, two on the CPU) and their compaction are compared.
+      {"BoxThroughTheWallMdbcExcluding", "examples/vres2d/vres_tank2d.xml",
+       [](CaseDef& c) {
+         c.vres.boxes[0].point.z = real(-0.1);
+         c.vres.boxes[0].size.z = real(0.5);
+         c.params.boundary = BoundaryMethod::MDBC;
+         c.params.slipMode = 1;
+         c.params.rhopOutMax = real(1002.5);
+       },
+       100},
       // Local time stepping (the box at half the root's step): the coupling at the fine side's
       // step ends and the root's predictor, creation and removal at each side's own step ends.
       {"UniformFlowLts", "examples/vres2d/vres_periodic2d.xml", [](CaseDef& c) { c.lts.active = true; }, 75},
@@ -203,6 +215,23 @@ TEST(VresTwinCases, UniformFlowCreatesRemovesAndConverts) {
     EXPECT_GT(e.sampled, 0u);  // every fill samples the buffer it refills
     EXPECT_LE(e.lowered, e.sampled);
   }
+}
+
+// CPU only: the excluding case excludes particles of the box (subdomain 1) and no more than a few
+// per step (a run that excludes more than 5% at once stops as unstable).
+TEST(VresTwinCases, ExcludingCaseExcludesInTheBox) {
+  const std::vector<VresCase> all = cases();
+  const auto spec = std::find_if(all.begin(), all.end(), [](const VresCase& c) {
+    return std::string(c.name) == "BoxThroughTheWallMdbcExcluding";
+  });
+  ASSERT_NE(spec, all.end());
+  Prepared p = prepare(*spec);
+  Solver s = makeCpuSolver(p.c, p.g);
+  advance(s, spec->steps);
+  const std::size_t inRoot = s.subdomains[0]->takeExcluded().size();
+  const std::size_t inBox = s.subdomains[1]->takeExcluded().size();
+  std::printf("excluded in %d steps: root %zu, box %zu\n", spec->steps, inRoot, inBox);
+  EXPECT_GT(inBox, 10u);
 }
 
 // CPU only: a coupler state saved before the fill's sample counts (12 values per interface) or
