@@ -86,14 +86,14 @@ template <int kOrder, int kLanes>
 constexpr int kFillLanes = kOrder == 2 ? 1 : kLanes;
 
 /// Refills the buffer or margin particles list[0..*count) (all of one role, sampled at order kOrder)
-/// from the partner; keep[i] = 0 for those to remove. The list's length stays on the device (the
-/// selection wrote it): the launch covers the whole subdomain, and warps past the list leave at
-/// once, which costs less than the round trip that would size the launch (docs/results/lts.md,
-/// "Launch overhead"). velStart/rhoStart (the stored start of the
-/// step) are set only at a mid-step, where nothing is removed (vresRefillMidStep). A launch over
-/// the list rather than over the subdomain: buffer particles are a thin shell among the fluid, so
-/// a thread per particle would leave most lanes of a sampling warp idle; kFillLanes threads split
-/// each particle's neighbours, for the same reason.
+/// from the partner; keep[i] = 0 for those to remove. velStart/rhoStart (the stored start of the
+/// step) are set only at a mid-step, where nothing is removed (vresRefillMidStep). Threads work
+/// through the list, not the subdomain: buffer particles are a thin shell among the fluid, so a
+/// thread per particle would leave most lanes of a sampling warp idle; kFillLanes threads split
+/// each particle's neighbours, for the same reason. The list's length stays on the device (the
+/// selection wrote it): the grid is sized for the whole subdomain and the warps past the list
+/// leave at once, which costs less than the round trip that would size it (docs/results/lts.md,
+/// "Launch overhead").
 template <KernelType K, int kOrder, int kLanes>
 __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
     fillKernel(CouplingSource s, const int* __restrict__ list, const int* __restrict__ count,

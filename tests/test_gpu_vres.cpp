@@ -41,6 +41,14 @@ struct VresCase {
   int steps;
 };
 
+// The tank's box moved down through its bottom wall, mDBC walls at both resolutions.
+void boxThroughTheWallMdbc(CaseDef& c) {
+  c.vres.boxes[0].point.z = real(-0.1);
+  c.vres.boxes[0].size.z = real(0.5);
+  c.params.boundary = BoundaryMethod::MDBC;
+  c.params.slipMode = 1;
+}
+
 std::vector<VresCase> cases() {
   return {
       // Flow through both interfaces: creation upstream, removal downstream, conversions.
@@ -48,23 +56,13 @@ std::vector<VresCase> cases() {
       // Still water around an interior box, DBC walls in the root only.
       {"StillTank", "examples/vres2d/vres_tank2d.xml", [](CaseDef&) {}, 150},
       // A box through the tank's bottom, mDBC walls at both resolutions.
-      {"BoxThroughTheWallMdbc", "examples/vres2d/vres_tank2d.xml",
-       [](CaseDef& c) {
-         c.vres.boxes[0].point.z = real(-0.1);
-         c.vres.boxes[0].size.z = real(0.5);
-         c.params.boundary = BoundaryMethod::MDBC;
-         c.params.slipMode = 1;
-       },
-       100},
+      {"BoxThroughTheWallMdbc", "examples/vres2d/vres_tank2d.xml", boxThroughTheWallMdbc, 100},
       // The same with RhopOutMax just below the deepest water's density: the box's particles by the
       // bottom are excluded (56 in 100 steps, all in the box), so the corrector's transitions and
       // exclusion flags (one pass on the GPU, two on the CPU) and their compaction are compared.
       {"BoxThroughTheWallMdbcExcluding", "examples/vres2d/vres_tank2d.xml",
        [](CaseDef& c) {
-         c.vres.boxes[0].point.z = real(-0.1);
-         c.vres.boxes[0].size.z = real(0.5);
-         c.params.boundary = BoundaryMethod::MDBC;
-         c.params.slipMode = 1;
+         boxThroughTheWallMdbc(c);
          c.params.rhopOutMax = real(1002.5);
        },
        100},
