@@ -110,12 +110,13 @@ class TimedSubdomain : public Subdomain {
   void setIdAllocator(IdAllocator* ids) override { s_.setIdAllocator(ids); }
   CouplingSource couplingSource() override { return s_.couplingSource(); }
   int addSamplePoints(const std::vector<Real3>& x) override { return s_.addSamplePoints(x); }
-  const std::vector<InterfaceSample>& sampleFluid(int set) override { return s_.sampleFluid(set); }
+  void requestSamples(int set) override { s_.requestSamples(set); }
+  const InterfaceSample* sampleFluid(int set) override { return s_.sampleFluid(set); }
   void addBufferParticles(const std::vector<Real3>& x, int iface) override {
     s_.addBufferParticles(x, iface);
   }
-  BufferFill fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override {
-    return s_.fillBuffer(partner, iface, mode);
+  void fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override {
+    s_.fillBuffer(partner, iface, mode);
   }
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return s_.takeInterfaceEvents(); }
   void couplingWritten() override { s_.couplingWritten(); }

@@ -16,7 +16,7 @@ foreach(VRSPH_K ${VRSPH_GPU_KERNELS})
 endforeach()
 
 add_library(vrsph_gpu STATIC
-  DeviceArray.cu GpuDevice.cu GpuCellSort.cu GpuInteraction.cu GpuOpenBoundary.cu GpuSubdomain.cu
+  DeviceArray.cu DeviceCopyBatch.cu DeviceEvent.cu GpuDevice.cu GpuCellSort.cu GpuInteraction.cu GpuOpenBoundary.cu GpuSubdomain.cu
   GpuSubdomainState.cu GpuVres.cu
   ${VRSPH_GPU_VARIANT_SOURCES})
 target_link_libraries(vrsph_gpu PUBLIC vrsph_lib CUDA::cudart)

@@ -12,12 +12,16 @@ void* deviceAlloc(std::size_t bytes);  // throws std::runtime_error naming the s
 void deviceFree(void* p) noexcept;
 void copyHostToDevice(void* dst, const void* src, std::size_t bytes);
 void copyDeviceToHost(void* dst, const void* src, std::size_t bytes);
+// Queued on the default stream, returns at once: dst must be page-locked (PinnedVector) and is
+// read only after a later synchronising call or a DeviceEvent's wait.
+void copyDeviceToHostAsync(void* dst, const void* src, std::size_t bytes);
 void copyDeviceToDevice(void* dst, const void* src, std::size_t bytes);
 void deviceZero(void* p, std::size_t bytes);
-/// Page-locks host memory the program owns (cudaHostRegister), so that copies to and from it run
-/// at the link's speed without a staging copy; hostUnpin undoes it.
-void hostPin(void* p, std::size_t bytes);
-void hostUnpin(void* p) noexcept;
+/// Page-locked host memory (cudaMallocHost): copies to and from it run at the link's speed without
+/// a staging copy, and a queued copy returns at once. Its own pages: registering memory the
+/// program already owns fails where two buffers share a page.
+void* hostAlloc(std::size_t bytes);
+void hostFree(void* p) noexcept;
 
 template <class T>
 class DeviceArray {
@@ -51,12 +55,16 @@ class DeviceArray {
     }
     n_ = n;
   }
+  /// New size, contents not kept (no copy when the allocation grows).
+  void resizeDiscarding(std::size_t n) {
+    n_ = 0;
+    resize(n);
+  }
   void zero() {
     if (n_ > 0) deviceZero(p_, n_ * sizeof(T));
   }
   void upload(const std::vector<T>& host) {
-    n_ = 0;  // nothing to keep
-    resize(host.size());
+    resizeDiscarding(host.size());
     if (n_ > 0) copyHostToDevice(p_, host.data(), n_ * sizeof(T));
   }
   std::vector<T> download() const {
@@ -65,8 +73,7 @@ class DeviceArray {
     return host;
   }
   void copyFrom(const DeviceArray& o) {
-    n_ = 0;
-    resize(o.n_);
+    resizeDiscarding(o.n_);
     if (n_ > 0) copyDeviceToDevice(p_, o.p_, n_ * sizeof(T));
   }
   void swap(DeviceArray& o) noexcept {

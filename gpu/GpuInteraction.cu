@@ -91,6 +91,7 @@ void GpuSubdomain::computePressure() {
 
 void GpuSubdomain::interact(Phase phase) {
   phase_ = phase;
+  critHostFresh_ = false;  // the pass folds its maxima into crit_
   if (phase == Phase::IP) {
     sortIfStale();  // a coupler may have sorted since the step's end (a stable sort: same order)
     if (!zones_.empty()) updateBuffers();
@@ -136,7 +137,8 @@ void GpuSubdomain::interact(Phase phase) {
   }
 }
 
-/// One CUB sum per body into bodySums_, then the one copy of all sums to the host.
+/// One CUB sum per body into bodySums_, then the copy of all sums to the host, queued: COR's
+/// read-back completes it (takeBodyLoads), so the force phase costs no round trip.
 void GpuSubdomain::sumBodyLoads() {
   const std::size_t nBody = opt_.bodies.size();
   for (std::size_t k = 0; k < nBody; ++k) {
@@ -149,14 +151,27 @@ void GpuSubdomain::sumBodyLoads() {
     VRSPH_CUDA_CHECK(cub::DeviceReduce::Reduce(temp_.data(), bytes, bodyTerms_.data() + from,
                                                bodySums_.data() + k, n, SumBodyTerms{}, BodyTerm{}));
   }
-  std::vector<BodyTerm> sums(nBody);
-  copyDeviceToHost(sums.data(), bodySums_.data(), nBody * sizeof(BodyTerm));
+  bodySumsHost_.resize(nBody);
+  copyDeviceToHostAsync(bodySumsHost_.data(), bodySums_.data(), nBody * sizeof(BodyTerm));
+  bodySumsCopied_.record();
+  loadsPending_ = true;
+}
+
+void GpuSubdomain::takeBodyLoads(double time) {
+  bodySumsCopied_.wait();
+  const std::size_t nBody = opt_.bodies.size();
+  const BodyTerm* sums = bodySumsHost_.data();
   loads_.resize(nBody);
   for (std::size_t k = 0; k < nBody; ++k)
-    loads_[k] = BodyLoad{opt_.bodies[k].mk, 0, sums[k].force, sums[k].moment};
+    loads_[k] = BodyLoad{opt_.bodies[k].mk, time, sums[k].force, sums[k].moment};
+  loadsPending_ = false;
 }
 
 StabilityCriteria GpuSubdomain::criteria() const {
+  if (critHostFresh_) {
+    critCopied_.wait();
+    return critHost_[0];
+  }
   StabilityCriteria c;
   copyDeviceToHost(&c, crit_.data(), sizeof c);
   return c;
@@ -164,6 +179,7 @@ StabilityCriteria GpuSubdomain::criteria() const {
 
 void GpuSubdomain::resetCriteria() {
   crit_.zero();
+  critHostFresh_ = false;
 }
 
 std::uint64_t GpuSubdomain::takePairCount() {

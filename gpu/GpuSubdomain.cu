@@ -345,8 +345,18 @@ void GpuSubdomain::predict(real dt) {
 }
 
 void GpuSubdomain::correct(real dt, double tEnd) {
+  // The step's stability maxima are final (only the interactions fold into crit_): their copy
+  // goes ahead of the corrector's read-back, which then brings it, and the loads', for free.
+  critHost_.resize(1);
+  copyDeviceToHostAsync(critHost_.data(), crit_.data(), sizeof(StabilityCriteria));
+  critCopied_.record();
+  critHostFresh_ = true;
+  correctState(dt, tEnd);
+  if (loadsPending_) takeBodyLoads(opt_.integrator == Integrator::Verlet ? tEnd - dt : tEnd - dt / 2);
+}
+
+void GpuSubdomain::correctState(real dt, double tEnd) {
   sortStale_ = true;
-  for (BodyLoad& l : loads_) l.time = opt_.integrator == Integrator::Verlet ? tEnd - dt : tEnd - dt / 2;
   if (opt_.integrator == Integrator::Verlet) {  // one-stage integrator: the step ended in PRE
     if (!zones_.empty()) applyZoneTransitions(tEnd);
     if (opt_.interfaces.empty())

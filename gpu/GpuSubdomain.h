@@ -1,20 +1,23 @@
 // The CUDA backend of one subdomain, the GPU twin of cpu/CpuSubdomain: the same phases calling
 // the same host-device physics, one thread per particle. Particle data stays on the device between
-// steps; within a step only a few scalars cross to the host (the exclusion count at COR, the
-// stability maxima when the driver asks for the time step, the body loads at the force phase and
-// the open-boundary event counts). snapshot/saveState/loadState copy
+// steps; within a step only a few scalars cross to the host (the exclusion count at COR, with the
+// stability maxima and the body loads queued ahead of it so that they need no round trip of their
+// own, and the open-boundary event counts). snapshot/saveState/loadState copy
 // to and from the host, so writers and checkpoints are those of the CPU backend.
 // Plain C++ header (no CUDA types): the app includes it without nvcc.
 #pragma once
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "case/ParticleSet.h"
 #include "core/SolverOptions.h"
 #include "core/Subdomain.h"
 #include "gpu/DeviceArray.h"
+#include "gpu/DeviceCopyBatch.h"
+#include "gpu/DeviceEvent.h"
 #include "gpu/GpuCellSort.h"
 #include "gpu/GpuInteraction.h"
 #include "gpu/PinnedVector.h"
@@ -57,9 +60,10 @@ class GpuSubdomain : public Subdomain {
   // per-interface counts cross to the host.
   CouplingSource couplingSource() override;
   int addSamplePoints(const std::vector<Real3>& points) override;
-  const std::vector<InterfaceSample>& sampleFluid(int set) override;
+  void requestSamples(int set) override;
+  const InterfaceSample* sampleFluid(int set) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
-  BufferFill fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override;
+  void fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
   void couplingWritten() override;
 
@@ -94,7 +98,9 @@ class GpuSubdomain : public Subdomain {
   [[noreturn]] void reportNonFinite(const char* where) const;
   void sortBoundary(bool applyOrder);
   void buildBodyIndex();
-  void sumBodyLoads();
+  void sumBodyLoads();                      // queues the sums' copy to bodySumsHost_
+  void takeBodyLoads(double time);          // loads_ from that copy, once it has completed
+  void correctState(real dt, double tEnd);  // correct() less the read-backs it gathers
   void updateBuffers();
   void applyZoneTransitions(double tEnd);
   void assignVresRoles(const std::vector<Real3>& pos, std::vector<std::uint8_t>& zone);
@@ -160,18 +166,33 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<ParticleId> bornId_;
   DeviceArray<std::uint8_t> bornZone_;
   // Variable resolution: per-interface transition counts {toBuffer, toFluid, removed} and the
-  // removal count of a refill, read back once per call; the points a coupler samples.
+  // removal count of a refill, read back once per call, and the fills' counts since the last step
+  // end (gpu/GpuVres.cu says the layout); the points a coupler samples.
   DeviceArray<int> vresCounts_;
   DeviceArray<int> fillList_;                     // fillBuffer: the margin's particles when its order differs
   std::vector<DeviceArray<Real3>> samplePoints_;  // addSamplePoints' sets, uploaded once
-  DeviceArray<InterfaceSample> samples_;
-  PinnedVector<InterfaceSample> hostSamples_;  // sampleFluid's last answer
-  std::vector<InterfaceEvents> ifaceEvents_;   // per interface, since the last take
-  std::int32_t vresMk_ = 0;                    // mk given to particles created at interfaces
-  bool sortStale_ = true;                      // positions or particles changed since the last sort
+  DeviceArray<InterfaceSample> samples_;          // the latest request's (the copies follow in stream order)
+  // Per set: its last samples, copied back behind samplesCopied_, and whether they are not yet taken.
+  std::vector<std::unique_ptr<PinnedVector<InterfaceSample>>> hostSamples_;
+  std::vector<char> requested_;
+  DeviceEvent samplesCopied_;  // after the latest request's copy
+  // The fills' counts since the last takeInterfaceEvents, copied back behind each fill; whether a
+  // fill ran since (fillsQueued_) and a step-end fill has marked keep_ (fillMarking_).
+  PinnedVector<int> fillCounts_;
+  DeviceEvent fillCountsCopied_;
+  bool fillsQueued_ = false, fillMarking_ = false;
+  std::vector<InterfaceEvents> ifaceEvents_;  // per interface, since the last take
+  std::int32_t vresMk_ = 0;                   // mk given to particles created at interfaces
+  bool sortStale_ = true;                     // positions or particles changed since the last sort
 
   // Stability maxima since the last reset: the fluid pass's blocks fold theirs in atomically.
   DeviceArray<StabilityCriteria> crit_;
+  // Their copy queued by the corrector ahead of its own read-back (the LTS guard asks after every
+  // local step, the driver for the next step: no round trip of their own); fresh until an
+  // interaction, a reset or a restore changes crit_.
+  PinnedVector<StabilityCriteria> critHost_;
+  DeviceEvent critCopied_;
+  bool critHostFresh_ = false;
   // Exclusion: per-particle reason, keep flags and their exclusive sum, and the counts
   // {non-finite, excluded} read back at COR.
   DeviceArray<int> why_, keep_, dst_, counts_;
@@ -179,6 +200,10 @@ class GpuSubdomain : public Subdomain {
   DeviceArray<unsigned char> temp_;  // CUB temporary storage
 
   std::vector<BodyLoad> loads_;
+  PinnedVector<BodyTerm> bodySumsHost_;  // the force phase's sums, read at COR (takeBodyLoads)
+  DeviceEvent bodySumsCopied_;
+  bool loadsPending_ = false;
+  DeviceCopyBatch copies_;  // keepState's and restoreKeptState's
   Phase phase_ = Phase::IP;
   IdAllocator ownIds_;  // used until setIdAllocator
   IdAllocator* ids_ = nullptr;
@@ -216,6 +241,7 @@ class GpuSubdomain : public Subdomain {
     DeviceArray<ParticleId> id;
     DeviceArray<std::uint8_t> zone;
     DeviceArray<StabilityCriteria> crit;
+    DeviceArray<int> vresCounts;
     std::int64_t stepCount = 0;
     std::uint64_t excludedCount = 0, created = 0, removed = 0;
     double time = 0;

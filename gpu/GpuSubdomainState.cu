@@ -12,6 +12,7 @@
 #include "core/FieldConvert.h"
 #include "core/InstabilityError.h"
 #include "core/SnapshotAssembly.h"
+#include "gpu/DeviceCopyBatch.h"
 #include "gpu/GpuCheck.cuh"
 #include "gpu/GpuExclusion.cuh"
 #include "gpu/GpuKernels.cuh"
@@ -181,6 +182,7 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   fluidPressFresh_ = keysReady_ = false;
   sortStale_ = true;
   copyHostToDevice(crit_.data(), &st.criteria, sizeof st.criteria);
+  critHostFresh_ = false;
   excludedCount_ = st.excludedCount;
   if (st.zone.size() != (zone_.empty() ? 0 : pos_.size()))
     throw std::runtime_error("checkpoint: open-boundary zones do not match the case");
@@ -196,20 +198,23 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
 
 void GpuSubdomain::keepState() {
   Kept& k = kept_;
-  k.pos.copyFrom(pos_);
-  k.vel.copyFrom(vel_);
-  k.rho.copyFrom(rho_);
-  k.mk.copyFrom(mk_);
-  k.id.copyFrom(id_);
-  k.zone.copyFrom(zone_);
-  k.bVel.copyFrom(bVel_);
-  k.bRho.copyFrom(bRho_);
+  DeviceCopyBatch& c = copies_;  // one launch for the arrays (a launch each was 27 per global step)
+  c.add(k.pos, pos_);
+  c.add(k.vel, vel_);
+  c.add(k.rho, rho_);
+  c.add(k.mk, mk_);
+  c.add(k.id, id_);
+  c.add(k.zone, zone_);
+  c.add(k.bVel, bVel_);
+  c.add(k.bRho, bRho_);
   if (opt_.integrator == Integrator::Verlet) {
-    k.velM1.copyFrom(velM1_);
-    k.rhoM1.copyFrom(rhoM1_);
-    k.bRhoM1.copyFrom(bRhoM1_);
+    c.add(k.velM1, velM1_);
+    c.add(k.rhoM1, rhoM1_);
+    c.add(k.bRhoM1, bRhoM1_);
   }
-  k.crit.copyFrom(crit_);
+  c.add(k.crit, crit_);
+  c.add(k.vresCounts, vresCounts_);  // the mid-step fills' counts not yet read back
+  c.run();
   k.stepCount = stepCount_;
   k.excludedCount = excludedCount_;
   k.created = created_;
@@ -220,21 +225,26 @@ void GpuSubdomain::keepState() {
 
 void GpuSubdomain::restoreKeptState() {
   const Kept& k = kept_;
-  pos_.copyFrom(k.pos);
-  vel_.copyFrom(k.vel);
-  rho_.copyFrom(k.rho);
-  mk_.copyFrom(k.mk);
-  id_.copyFrom(k.id);
-  zone_.copyFrom(k.zone);
-  bVel_.copyFrom(k.bVel);
-  bViscVel_.copyFrom(k.bVel);  // as loadState: rewritten by the next boundary pass
-  bRho_.copyFrom(k.bRho);
+  DeviceCopyBatch& c = copies_;
+  c.add(pos_, k.pos);
+  c.add(vel_, k.vel);
+  c.add(rho_, k.rho);
+  c.add(mk_, k.mk);
+  c.add(id_, k.id);
+  c.add(zone_, k.zone);
+  c.add(bVel_, k.bVel);
+  c.add(bViscVel_, k.bVel);  // as loadState: rewritten by the next boundary pass
+  c.add(bRho_, k.bRho);
   if (opt_.integrator == Integrator::Verlet) {
-    velM1_.copyFrom(k.velM1);
-    rhoM1_.copyFrom(k.rhoM1);
-    bRhoM1_.copyFrom(k.bRhoM1);
+    c.add(velM1_, k.velM1);
+    c.add(rhoM1_, k.rhoM1);
+    c.add(bRhoM1_, k.bRhoM1);
   }
-  crit_.copyFrom(k.crit);
+  c.add(crit_, k.crit);
+  c.add(vresCounts_, k.vresCounts);
+  c.run();
+  critHostFresh_ = false;
+  fillsQueued_ = fillMarking_ = false;  // (a VR takes its fills' events before it ends)
   stepCount_ = k.stepCount;
   excludedCount_ = k.excludedCount;
   created_ = k.created;

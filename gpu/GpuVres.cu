@@ -27,12 +27,21 @@ namespace {
 
 using VresTable = KernelTable<VresBox, kMaxVresInterfaces>;  // the interfaces by value
 
-/// counts[3 j + e - 1] for event e (VresEvent) at interface j, then the removals in all.
+/// counts[3 j + e - 1] for event e (VresEvent) at interface j, then the removals in all: zeroed
+/// by the corrector, which reads them (kCalls).
 constexpr int kRemovedAt = 3 * kMaxVresInterfaces;
-constexpr int kLoweredAt = kRemovedAt + 1;  // fillKernel's count of samples below their order
-constexpr int kListsAt = kRemovedAt + 2;    // the counts of a fill's two lists (buffer, margin)
-constexpr int kFlagsAt = kListsAt + 2;      // the exclusion flags' {non-finite, excluded} at COR
-constexpr int kCounts = kFlagsAt + 2;
+constexpr int kFlagsAt = kRemovedAt + 1;  // the exclusion flags' {non-finite, excluded} at COR
+constexpr int kCalls = kFlagsAt + 2;
+constexpr int kListsAt = kCalls;  // the lengths of a fill's two lists (buffer, margin)
+/// Then per interface j the fills' {sampled, lowered, removed} since the last takeInterfaceEvents,
+/// which reads them back once for all the fills of a VR.
+constexpr int kFillStatsAt = kListsAt + 2;
+constexpr int kFillStats = 3;
+constexpr int kCounts = kFillStatsAt + kFillStats * kMaxVresInterfaces;
+
+void zeroCalls(DeviceArray<int>& counts) {
+  deviceZero(counts.data(), kCalls * sizeof(int));
+}
 
 /// The interfaces' step-end rule of fluid-array particle i, then, for a particle that stays, the
 /// exclusion flags and the periodic wrap (GpuExclusion.cuh): the CPU's transitions and its
@@ -86,7 +95,8 @@ template <int kOrder, int kLanes>
 constexpr int kFillLanes = kOrder == 2 ? 1 : kLanes;
 
 /// Refills the buffer or margin particles list[0..*count) (all of one role, sampled at order kOrder)
-/// from the partner; keep[i] = 0 for those to remove. velStart/rhoStart (the stored start of the
+/// from the partner; keep[i] = 0 for those to remove; stats (the interface's {sampled, lowered,
+/// removed}) accumulate. velStart/rhoStart (the stored start of the
 /// step) are set only at a mid-step, where nothing is removed (vresRefillMidStep). Threads work
 /// through the list, not the subdomain: buffer particles are a thin shell among the fluid, so a
 /// thread per particle would leave most lanes of a sampling warp idle; kFillLanes threads split
@@ -99,10 +109,11 @@ __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
     fillKernel(CouplingSource s, const int* __restrict__ list, const int* __restrict__ count,
                const Real3* __restrict__ pos, real w, Freal3* __restrict__ vel, freal* __restrict__ rho,
                Freal3* __restrict__ velStart, freal* __restrict__ rhoStart, int* __restrict__ keep,
-               int* __restrict__ counts) {
+               int* __restrict__ stats) {
   constexpr int kL = kFillLanes<kOrder, kLanes>;
   const int t = blockIdx.x * blockDim.x + threadIdx.x;
   const int n = *count;
+  if (t == 0 && n > 0) atomicAdd(&stats[0], n);
   // Whole warps only: a lane group's shuffles below name every lane of the warp.
   if ((t & ~31) / kL >= n) return;
   const int k = t / kL, lane = t % kL;
@@ -119,12 +130,12 @@ __global__ void __launch_bounds__(kBlock, kOrder == 2 ? 1 : kCouplingMinBlocks)
     if (k >= n || lane != 0) return;
     p = L::finish(sums, s.params);
   }
-  if (p.order < kOrder) atomicAdd(&counts[kLoweredAt], 1);
+  if (p.order < kOrder) atomicAdd(&stats[1], 1);
   if (velStart != nullptr) {
     vresRefillMidStep(p, w, vel[i], rho[i], velStart[i], rhoStart[i]);
   } else if (!vresRefill(p, w, vel[i], rho[i])) {
     keep[i] = 0;
-    atomicAdd(&counts[kRemovedAt], 1);
+    atomicAdd(&stats[2], 1);
   }
 }
 
@@ -168,6 +179,7 @@ void GpuSubdomain::assignVresRoles(const std::vector<Real3>& pos, std::vector<st
   vresAssignRoles(opt_.interfaces.data(), static_cast<int>(opt_.interfaces.size()), p_.dim, pos.data(),
                   zone.data(), zone.size());
   vresCounts_.resize(kCounts);
+  vresCounts_.zero();
 }
 
 void GpuSubdomain::applyVresTransitionsAndExclude(double tEnd, const char* finiteCheck) {
@@ -176,13 +188,14 @@ void GpuSubdomain::applyVresTransitionsAndExclude(double tEnd, const char* finit
   why_.resize(nf);
   keep_.resize(nf);
   dst_.resize(nf);
-  vresCounts_.zero();
+  zeroCalls(vresCounts_);
   vresTransitionFlagKernel<<<blocksFor(nf), kBlock>>>(
       kernelTable<kMaxVresInterfaces>(opt_.interfaces), nf, p_, finiteCheck != nullptr, pos_.data(),
       vel_.data(), rho_.data(), zone_.data(),
       FlagOut{why_.data(), keep_.data(), vresCounts_.data() + kFlagsAt}, vresCounts_.data());
   VRSPH_CUDA_LAUNCHED(vresTransitionFlagKernel);
-  const std::vector<int> c = vresCounts_.download();  // the one round trip of this corrector
+  int c[kCalls];  // the one round trip of this corrector
+  copyDeviceToHost(c, vresCounts_.data(), sizeof c);
   for (std::size_t j = 0; j < ifaceEvents_.size(); ++j) {
     InterfaceEvents& e = ifaceEvents_[j];
     e.toBuffer += static_cast<std::uint64_t>(c[3 * j + kVresToBuffer - 1]);
@@ -211,16 +224,22 @@ CouplingSource GpuSubdomain::couplingSource() {
 
 int GpuSubdomain::addSamplePoints(const std::vector<Real3>& points) {
   samplePoints_.emplace_back(points);
+  hostSamples_.push_back(std::make_unique<PinnedVector<InterfaceSample>>());
+  hostSamples_.back()->resize(points.size());
+  requested_.push_back(0);
   return static_cast<int>(samplePoints_.size()) - 1;
 }
 
-const std::vector<InterfaceSample>& GpuSubdomain::sampleFluid(int set) {
-  const DeviceArray<Real3>& points = samplePoints_.at(static_cast<std::size_t>(set));
+void GpuSubdomain::requestSamples(int set) {
+  const std::size_t k = static_cast<std::size_t>(set);
+  const DeviceArray<Real3>& points = samplePoints_.at(k);
   const int n = static_cast<int>(points.size());
-  hostSamples_.resize(points.size());
-  if (n == 0) return hostSamples_.vector();
+  requested_[k] = 1;
+  if (n == 0) return;
   const CouplingSource s = couplingSource();
-  samples_.resize(points.size());
+  // Grown once to the largest set: a later request's kernel writes it only after this request's
+  // copy has read it (stream order).
+  if (points.size() > samples_.size()) samples_.resize(points.size());
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
     withLanes(opt_.lanes, [&](auto lanes) {
       constexpr int kL = decltype(lanes)::value;
@@ -229,8 +248,16 @@ const std::vector<InterfaceSample>& GpuSubdomain::sampleFluid(int set) {
     });
   });
   VRSPH_CUDA_LAUNCHED(sampleKernel);
-  copyDeviceToHost(hostSamples_.data(), samples_.data(), hostSamples_.size() * sizeof(InterfaceSample));
-  return hostSamples_.vector();
+  copyDeviceToHostAsync(hostSamples_[k]->data(), samples_.data(), points.size() * sizeof(InterfaceSample));
+  samplesCopied_.record();
+}
+
+const InterfaceSample* GpuSubdomain::sampleFluid(int set) {
+  const std::size_t k = static_cast<std::size_t>(set);
+  if (!requested_.at(k)) requestSamples(set);
+  requested_[k] = 0;
+  samplesCopied_.wait();  // at once for all sets requested together
+  return hostSamples_[k]->data();
 }
 
 void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int iface) {
@@ -262,13 +289,17 @@ void GpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   keysReady_ = false;
 }
 
-Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, FillMode mode) {
+void GpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, FillMode mode) {
   const int nf = static_cast<int>(pos_.size());
-  if (nf == 0) return {};
+  if (nf == 0) return;
   keep_.resize(nf);
   dst_.resize(nf);
-  vresCounts_.zero();
-  if (!mode.midStep) setAll(keep_, nf, 1);  // a mid-step removes nothing: keep_ is not read then
+  // The VR's first step-end fill here: nothing marked yet (a mid-step removes nothing: keep_ is
+  // not read then).
+  if (!mode.midStep && !fillMarking_) {
+    setAll(keep_, nf, 1);
+    fillMarking_ = true;
+  }
   // The particles to sample, in index order (cell order, as the sampling reads the partner's
   // cells): buffer and margin in one list into dst_ (free until compactFluid) when they take the
   // same order, else the buffer's there and the margin's into fillList_; the counts at kListsAt.
@@ -279,6 +310,7 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
   if (order[0] != order[1]) fillList_.resize(nf);  // else one list: no second array held
   int* lists[2] = {dst_.data(), fillList_.data()};
   int* counts = vresCounts_.data() + kListsAt;
+  int* stats = vresCounts_.data() + kFillStatsAt + kFillStats * iface;
   const thrust::counting_iterator<int> index(0);
   std::size_t bytes = 0;
   const auto select = [&](void* temp) {
@@ -296,10 +328,10 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
     dispatchKernel(partner.kernel, [&](auto kernelTag) {
       constexpr KernelType K = decltype(kernelTag)::value;
       auto launch = [&](auto kernel, int lanes) {
-        kernel<<<blocksFor(nf * lanes), kBlock>>>(
-            partner, lists[l], counts + l, pos_.data(), mode.weight, vel_.data(), rho_.data(),
-            mode.midStep ? vel0_.data() : nullptr, mode.midStep ? rho0_.data() : nullptr, keep_.data(),
-            vresCounts_.data());
+        kernel<<<blocksFor(nf * lanes), kBlock>>>(partner, lists[l], counts + l, pos_.data(), mode.weight,
+                                                  vel_.data(), rho_.data(),
+                                                  mode.midStep ? vel0_.data() : nullptr,
+                                                  mode.midStep ? rho0_.data() : nullptr, keep_.data(), stats);
       };
       if (order[l] == 2) return launch(fillKernel<K, 2, 1>, 1);
       withLanes(opt_.lanes, [&](auto lanes) {
@@ -312,17 +344,36 @@ Subdomain::BufferFill GpuSubdomain::fillBuffer(const CouplingSource& partner, in
     });
     VRSPH_CUDA_LAUNCHED(fillKernel);
   }
-  int c[4] = {0, 0, 0, 0};  // removed, lowered, the two lists' lengths: adjacent, one round trip
-  copyDeviceToHost(c, vresCounts_.data() + kRemovedAt, sizeof c);
-  if (c[0] > 0) {
-    compactFluid(nf, nf - c[0]);
-    sortStale_ = true;
-  }
-  return {static_cast<std::uint64_t>(c[2] + c[3]), static_cast<std::uint64_t>(c[0]),
-          static_cast<std::uint64_t>(c[1])};
+  // Every interface's counts so far, queued back: takeInterfaceEvents reads the latest copy.
+  fillCounts_.resize(kFillStats * kMaxVresInterfaces);
+  copyDeviceToHostAsync(fillCounts_.data(), vresCounts_.data() + kFillStatsAt,
+                        fillCounts_.size() * sizeof(int));
+  fillCountsCopied_.record();
+  fillsQueued_ = true;
 }
 
 std::vector<Subdomain::InterfaceEvents> GpuSubdomain::takeInterfaceEvents() {
+  if (fillsQueued_) {
+    // The first subdomain's wait ends when every fill of the VR has, on every subdomain (they were
+    // all queued before any take).
+    fillCountsCopied_.wait();
+    const int* c = fillCounts_.data();
+    int removed = 0;
+    for (std::size_t j = 0; j < ifaceEvents_.size(); ++j) {
+      InterfaceEvents& e = ifaceEvents_[j];
+      e.sampled += static_cast<std::uint64_t>(c[kFillStats * j]);
+      e.lowered += static_cast<std::uint64_t>(c[kFillStats * j + 1]);
+      e.removed += static_cast<std::uint64_t>(c[kFillStats * j + 2]);
+      removed += c[kFillStats * j + 2];
+    }
+    deviceZero(vresCounts_.data() + kFillStatsAt, fillCounts_.size() * sizeof(int));
+    const int nf = static_cast<int>(pos_.size());
+    if (removed > 0) {
+      compactFluid(nf, nf - removed);
+      sortStale_ = true;
+    }
+    fillsQueued_ = fillMarking_ = false;
+  }
   std::vector<InterfaceEvents> e = ifaceEvents_;
   std::fill(ifaceEvents_.begin(), ifaceEvents_.end(), InterfaceEvents{});
   return e;

@@ -1,9 +1,10 @@
-// A host vector whose storage is page-locked (gpu/DeviceArray.h, hostPin) for the copies that
-// cross the link every VR (the interface samples): a pageable copy goes through a staging buffer
-// at a fraction of the link's speed. Pinned again only when its capacity grows.
+// Page-locked host storage (gpu/DeviceArray.h, hostAlloc) for what crosses the link at every step
+// or VR (the interface samples, the counts and maxima read back behind queued copies): a pageable
+// copy goes through a staging buffer, and only a copy into page-locked memory can be queued
+// without the host waiting. Reallocated only when its capacity grows; the contents are not kept
+// then (every user overwrites all of it).
 #pragma once
 #include <cstddef>
-#include <vector>
 
 #include "gpu/DeviceArray.h"
 
@@ -15,28 +16,25 @@ class PinnedVector {
   PinnedVector() = default;
   PinnedVector(const PinnedVector&) = delete;
   PinnedVector& operator=(const PinnedVector&) = delete;
-  ~PinnedVector() { unpin(); }
+  ~PinnedVector() { hostFree(p_); }
 
   void resize(std::size_t n) {
-    if (n > v_.capacity()) {
-      unpin();
-      v_.reserve(n);
-      hostPin(v_.data(), v_.capacity() * sizeof(T));
-      pinned_ = v_.data();
+    if (n > cap_) {
+      hostFree(p_);
+      p_ = nullptr;
+      p_ = static_cast<T*>(hostAlloc(n * sizeof(T)));
+      cap_ = n;
     }
-    v_.resize(n);
+    n_ = n;
   }
-  T* data() { return v_.data(); }
-  std::size_t size() const { return v_.size(); }
-  const std::vector<T>& vector() const { return v_; }
+  T* data() { return p_; }
+  const T* data() const { return p_; }
+  std::size_t size() const { return n_; }
+  const T& operator[](std::size_t i) const { return p_[i]; }
 
  private:
-  void unpin() noexcept {
-    if (pinned_ != nullptr) hostUnpin(pinned_);
-    pinned_ = nullptr;
-  }
-  std::vector<T> v_;
-  T* pinned_ = nullptr;
+  T* p_ = nullptr;
+  std::size_t n_ = 0, cap_ = 0;
 };
 
 }  // namespace vrsph::gpu

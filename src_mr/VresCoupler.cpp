@@ -81,8 +81,7 @@ void VresCoupler::fill(const CouplingEvent& e) {
       const std::int64_t half = std::int64_t(1) << e.level[f.sd];
       mode.weight = static_cast<real>(half) / static_cast<real>(e.stateTick[f.partner] - e.tick + half);
     }
-    const Subdomain::BufferFill b = sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j, mode);
-    stats_[k].removed += b.removed, stats_[k].sampled += b.sampled, stats_[k].lowered += b.lowered;
+    sd_[f.sd]->fillBuffer(sd_[f.partner]->couplingSource(), f.j, mode);
   }
   for (std::size_t s = 0; s < sd_.size(); ++s) {
     if (!e.atTick[s]) continue;
@@ -91,18 +90,28 @@ void VresCoupler::fill(const CouplingEvent& e) {
       if (ifaces_[k].sd != static_cast<int>(s) || ifaces_[k].j >= static_cast<int>(ev.size())) continue;
       const Subdomain::InterfaceEvents& c = ev[static_cast<std::size_t>(ifaces_[k].j)];
       stats_[k].toBuffer += c.toBuffer, stats_[k].toFluid += c.toFluid, stats_[k].removed += c.removed;
+      stats_[k].sampled += c.sampled, stats_[k].lowered += c.lowered;
     }
     sd_[s]->couplingWritten();
   }
 }
 
 void VresCoupler::couple(const CouplingEvent& e) {
+  const auto inflows = [&](const Interface& f) {
+    return e.atTick[f.sd] && !e.predicted[f.sd] && e.atTick[f.partner];
+  };
+  // Every interface's points are sampled from the state at the VR's start, all before any new
+  // particle: a device backend queues them and waits once.
+  const double tRequest = wallSeconds();
+  for (const Interface& f : ifaces_)
+    if (inflows(f)) sd_[f.partner]->requestSamples(f.pointSet);
+  profile_.sample += wallSeconds() - tRequest;
   for (std::size_t k = 0; k < ifaces_.size(); ++k) {
     Interface& f = ifaces_[k];
-    if (!e.atTick[f.sd] || e.predicted[f.sd] || !e.atTick[f.partner]) continue;
+    if (!inflows(f)) continue;
     const double dt = e.time - lastTime_[f.sd];
     const double t0 = wallSeconds();
-    const std::vector<InterfaceSample>& at = sd_[f.partner]->sampleFluid(f.pointSet);
+    const InterfaceSample* at = sd_[f.partner]->sampleFluid(f.pointSet);
     const double t1 = wallSeconds();
     profile_.sample += t1 - t0;
     // Threads over fixed chunks of points, combined in chunk order: the same sums and the same

@@ -66,10 +66,10 @@ class RecordingSubdomain : public Subdomain {
   void setIdAllocator(IdAllocator*) override {}
   CouplingSource couplingSource() override { return {}; }
   int addSamplePoints(const std::vector<Real3>&) override { return 0; }
-  const std::vector<InterfaceSample>& sampleFluid(int) override { return noSamples; }
-  std::vector<InterfaceSample> noSamples;
+  void requestSamples(int) override {}
+  const InterfaceSample* sampleFluid(int) override { return nullptr; }
   void addBufferParticles(const std::vector<Real3>&, int) override {}
-  BufferFill fillBuffer(const CouplingSource&, int, FillMode) override { return {}; }
+  void fillBuffer(const CouplingSource&, int, FillMode) override {}
   std::vector<InterfaceEvents> takeInterfaceEvents() override { return {}; }
   void couplingWritten() override {}
   SnapshotData snapshot(double, std::int64_t) const override { return {}; }

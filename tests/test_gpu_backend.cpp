@@ -56,6 +56,7 @@
 #include "core/GridGeometry.h"
 #include "cpu/CellSort.h"
 #ifdef VRSPH_HAVE_CUDA
+#include "gpu/DeviceCopyBatch.h"
 #include "gpu/GpuCellSort.h"
 #include "gpu/GpuSubdomain.h"
 #endif
@@ -533,6 +534,50 @@ TEST(GpuRunCommand, WritesTheUsualOutput) {
   EXPECT_TRUE(std::filesystem::exists(out / "run.json"));
   EXPECT_TRUE(std::filesystem::exists(out / "checkpoint.vrc"));
   std::filesystem::remove_all(out);
+}
+
+// One launch for many copies (the LTS guard's state): segments of any length, more than one
+// launch's worth of them, and one that starts off the 8-byte words, each copied to the byte and
+// nothing written past its end.
+TEST(GpuCopyBatch, CopiesSegmentsOfAnyLengthAndAlignment) {
+#ifdef VRSPH_HAVE_CUDA
+  const std::string w = why();
+  if (!w.empty()) GTEST_SKIP() << "no CUDA device: " << w;
+  std::mt19937 rng(7u);
+  const std::vector<std::size_t> lengths = {1,  7,  8,       9, 255, 4096, 100003, 3,  0, 17,
+                                            64, 65, 1 << 20, 5, 6,   11,   12,     13, 2};
+  std::vector<gpu::DeviceArray<unsigned char>> src, dst;
+  std::vector<std::vector<unsigned char>> want;
+  gpu::DeviceCopyBatch batch;
+  for (std::size_t n : lengths) {
+    std::vector<unsigned char> v(n + 16);
+    for (unsigned char& b : v) b = static_cast<unsigned char>(rng());
+    src.emplace_back(v);
+    dst.emplace_back(std::vector<unsigned char>(n + 16, 0xAB));
+    want.push_back(v);
+  }
+  for (std::size_t k = 0; k < lengths.size(); ++k) {
+    const std::size_t off = k == 3 ? 1 : 0;  // a segment off the 8-byte words on both sides
+    batch.add(dst[k].data() + off, src[k].data() + off, lengths[k]);
+  }
+  batch.run();
+  for (std::size_t k = 0; k < lengths.size(); ++k) {
+    const std::size_t off = k == 3 ? 1 : 0;
+    const std::vector<unsigned char> got = dst[k].download();
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      const bool copied = i >= off && i < off + lengths[k];
+      ASSERT_EQ(got[i], copied ? want[k][i] : 0xAB)
+          << "segment " << k << " (" << lengths[k] << " bytes), byte " << i;
+    }
+  }
+  // The typed form sizes the destination to the source.
+  gpu::DeviceArray<double> a(std::vector<double>{1.5, -2.25, 3.0}), b;
+  batch.add(b, a);
+  batch.run();
+  EXPECT_EQ(b.download(), (std::vector<double>{1.5, -2.25, 3.0}));
+#else
+  GTEST_SKIP() << "no CUDA device: built without the CUDA backend";
+#endif
 }
 
 // The GPU cell table against the CPU's, for clumps with runs of empty cells both short and long

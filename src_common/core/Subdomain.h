@@ -68,32 +68,35 @@ class Subdomain {
   /// Registers a fixed set of points (an interface's points) to sample at every VR; returns its
   /// handle for sampleFluid. A device backend keeps them there.
   virtual int addSamplePoints(const std::vector<Real3>& points) = 0;
-  /// The fluid (role 0 donors) sampled at the points of set `set`, in their order; the reference
-  /// stays valid until the next sampleFluid call.
-  virtual const std::vector<InterfaceSample>& sampleFluid(int set) = 0;
+  /// Samples the fluid (role 0 donors) at the points of set `set` as it is now; sampleFluid(set)
+  /// returns them. A coupler requests every set a VR needs before it changes any subdomain, so
+  /// that a device backend queues the samplings and their copies back and waits once for all.
+  virtual void requestSamples(int set) = 0;
+  /// The samples of the last requestSamples(set) not yet taken, else of the fluid as it is now, one
+  /// per point in the points' order; valid until the next request or sampling of that set.
+  virtual const InterfaceSample* sampleFluid(int set) = 0;
   /// Appends buffer particles of interface iface at the given points (values from the next fill).
   virtual void addBufferParticles(const std::vector<Real3>& points, int iface) = 0;
   /// Sets velocity and density of the buffer particles of interface iface by corrected
-  /// interpolation of partner's fluid at their positions; removes those whose Shepard sum is
-  /// below 0.05. mode.midStep: this subdomain is between its predictor and corrector; the stored
-  /// start of the step takes the values too and nothing is removed (physics/VresZone.h,
-  /// vresRefillMidStep). mode.weight < 1: the values move that share of the way to the sample's
-  /// (the partner is ahead in time: VResMidStepRefill).
+  /// interpolation of partner's fluid at their positions; those whose Shepard sum is below 0.05
+  /// go at the next takeInterfaceEvents(), so that every fill of a VR reads its partners as the VR
+  /// found them (and a device backend waits once for all of them). mode.midStep: this subdomain is between
+  /// its predictor and corrector; the stored start of the step takes the values too and nothing is removed
+  /// (physics/VresZone.h, vresRefillMidStep). mode.weight < 1: the values move that share of the way to the
+  /// sample's (the partner is ahead in time: VResMidStepRefill).
   struct FillMode {
     bool midStep = false;
     real weight = 1;
   };
-  /// What one fill did: buffer and margin particles sampled, of which removed, and those whose
+  virtual void fillBuffer(const CouplingSource& partner, int iface, FillMode mode) = 0;
+  /// Per interface since the last take: the step ends' conversions and removals (the fills'
+  /// removals among them), the buffer and margin particles the fills sampled, and those whose
   /// sample came out below the order asked (vresBufferOrder: an ill-conditioned correction matrix
   /// falls back to Shepard's zeroth order, an empty support to none).
-  struct BufferFill {
-    std::uint64_t sampled = 0, removed = 0, lowered = 0;
-  };
-  virtual BufferFill fillBuffer(const CouplingSource& partner, int iface, FillMode mode) = 0;
-  /// What the last step ends did at each interface: conversions and removals (then reset).
   struct InterfaceEvents {
-    std::uint64_t toBuffer = 0, toFluid = 0, removed = 0;
+    std::uint64_t toBuffer = 0, toFluid = 0, removed = 0, sampled = 0, lowered = 0;
   };
+  /// Removes what the fills since the last take marked, then returns and resets the events.
   virtual std::vector<InterfaceEvents> takeInterfaceEvents() = 0;
   /// Called once after a VR phase wrote buffers or added particles: drops whatever the backend
   /// cached from the state before (sort order, pressures).

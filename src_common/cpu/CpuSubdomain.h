@@ -40,9 +40,10 @@ class CpuSubdomain : public Subdomain {
 
   CouplingSource couplingSource() override;
   int addSamplePoints(const std::vector<Real3>& points) override;
-  const std::vector<InterfaceSample>& sampleFluid(int set) override;
+  void requestSamples(int set) override;
+  const InterfaceSample* sampleFluid(int set) override;
   void addBufferParticles(const std::vector<Real3>& points, int iface) override;
-  BufferFill fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override;
+  void fillBuffer(const CouplingSource& partner, int iface, FillMode mode) override;
   std::vector<InterfaceEvents> takeInterfaceEvents() override;
   /// Nothing to invalidate: the pressure is computed at every interaction and sortStale_ follows
   /// the positions and the particle set, which the coupling's writes mark themselves.
@@ -105,11 +106,13 @@ class CpuSubdomain : public Subdomain {
   // Role of each fluid-array particle (physics/BufferRole.h): open-boundary and variable-resolution
   // buffers; empty without either.
   std::vector<std::uint8_t> zone_;
-  std::vector<InterfaceEvents> ifaceEvents_;      // per interface, since the last take
-  std::vector<std::vector<Real3>> samplePoints_;  // addSamplePoints' sets
-  std::vector<InterfaceSample> samples_;          // sampleFluid's last answer
-  std::int32_t vresMk_ = 0;                       // mk given to particles created at interfaces
-  bool sortStale_ = true;                         // positions or particles changed since the last sort
+  std::vector<InterfaceEvents> ifaceEvents_;           // per interface, since the last take
+  std::vector<std::vector<Real3>> samplePoints_;       // addSamplePoints' sets
+  std::vector<std::vector<InterfaceSample>> samples_;  // per set: its last samples
+  std::vector<char> requested_;                        // per set: requested, not yet taken
+  std::vector<char> fillOut_;  // the fills' removals since the last takeInterfaceEvents (empty: none marked)
+  std::int32_t vresMk_ = 0;    // mk given to particles created at interfaces
+  bool sortStale_ = true;      // positions or particles changed since the last sort
   std::vector<OpenZone> zones_;
   CellSort sort_;
   std::vector<Real3> scratchP_;

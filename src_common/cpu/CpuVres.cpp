@@ -59,25 +59,36 @@ CouplingSource CpuSubdomain::couplingSource() {
 
 int CpuSubdomain::addSamplePoints(const std::vector<Real3>& points) {
   samplePoints_.push_back(points);
+  samples_.emplace_back();
+  requested_.push_back(0);
   return static_cast<int>(samplePoints_.size()) - 1;
 }
 
-const std::vector<InterfaceSample>& CpuSubdomain::sampleFluid(int set) {
-  const std::vector<Real3>& points = samplePoints_.at(static_cast<std::size_t>(set));
-  samples_.resize(points.size());
-  if (points.empty()) return samples_;
+void CpuSubdomain::requestSamples(int set) {
+  const std::size_t k = static_cast<std::size_t>(set);
+  const std::vector<Real3>& points = samplePoints_.at(k);
+  std::vector<InterfaceSample>& out = samples_[k];
+  requested_[k] = 1;
+  out.resize(points.size());
+  if (points.empty()) return;
   const CouplingSource s = couplingSource();
   const int n = static_cast<int>(points.size());
   dispatchKernel(opt_.kernel, [&](auto kernelTag) {
     withLanes(opt_.lanes, [&](auto lanes) {
       constexpr KernelType K = decltype(kernelTag)::value;
 #pragma omp parallel for schedule(static) if (n >= kOmpMinLight)
-      for (int k = 0; k < n; ++k)
-        samples_[k] = interfaceSampleOf(vresInterfaceSample<K, decltype(lanes)::value>(
-            points[k], s.grid, s.rho, s.vel, s.params, s.role));
+      for (int q = 0; q < n; ++q)
+        out[q] = interfaceSampleOf(vresInterfaceSample<K, decltype(lanes)::value>(points[q], s.grid, s.rho,
+                                                                                  s.vel, s.params, s.role));
     });
   });
-  return samples_;
+}
+
+const InterfaceSample* CpuSubdomain::sampleFluid(int set) {
+  const std::size_t k = static_cast<std::size_t>(set);
+  if (!requested_.at(k)) requestSamples(set);
+  requested_[k] = 0;
+  return samples_[k].data();
 }
 
 void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int iface) {
@@ -95,10 +106,11 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
   sortStale_ = true;
 }
 
-Subdomain::BufferFill CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, FillMode mode) {
+void CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, FillMode mode) {
   const int nf = static_cast<int>(pos_.size());
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
-  std::vector<char> out(nf, 0);
+  if (fillOut_.empty()) fillOut_.assign(static_cast<std::size_t>(nf), 0);
+  std::vector<char>& out = fillOut_;
   int nOut = 0, nSampled = 0, nLowered = 0;
   dispatchKernel(partner.kernel, [&](auto kernelTag) {
     withLanes(opt_.lanes, [&](auto lanes) {
@@ -118,15 +130,18 @@ Subdomain::BufferFill CpuSubdomain::fillBuffer(const CouplingSource& partner, in
       }
     });
   });
-  if (nOut > 0) {
-    compactFluid(out);
-    sortStale_ = true;
-  }
-  return {static_cast<std::uint64_t>(nSampled), static_cast<std::uint64_t>(nOut),
-          static_cast<std::uint64_t>(nLowered)};
+  InterfaceEvents& e = ifaceEvents_[static_cast<std::size_t>(iface)];
+  e.sampled += static_cast<std::uint64_t>(nSampled);
+  e.lowered += static_cast<std::uint64_t>(nLowered);
+  e.removed += static_cast<std::uint64_t>(nOut);
 }
 
 std::vector<Subdomain::InterfaceEvents> CpuSubdomain::takeInterfaceEvents() {
+  if (std::find(fillOut_.begin(), fillOut_.end(), 1) != fillOut_.end()) {
+    compactFluid(fillOut_);
+    sortStale_ = true;
+  }
+  fillOut_.clear();
   std::vector<InterfaceEvents> e = ifaceEvents_;
   std::fill(ifaceEvents_.begin(), ifaceEvents_.end(), InterfaceEvents{});
   return e;
