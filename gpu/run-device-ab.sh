@@ -7,6 +7,9 @@
 # then carry .gpu-deps, .device-bin-a.tar.xz and .device-bin-b.tar.xz:
 #   A=.device-bin-a B=.device-bin-b bash gpu/run-device-ab.sh
 # About 100 s of device time. Results (the bench tables, the runs' run.json) under $OUT.
+# BACKEND=1 also runs B's test_gpu_backend (the single-resolution twins, ~60 s); HEADLINE=1 also
+# runs bench/lts-speedup.py on the cylinder to t = 4 with the uniform D/dx 40 run, for B then A
+# (the headline ratio, ~50 s each).
 mkdir -p /tmp/deps; for f in .gpu-deps/*.deb; do dpkg -x "$f" /tmp/deps; done
 export LD_LIBRARY_PATH=/tmp/deps/usr/lib/x86_64-linux-gnu
 set -u
@@ -41,3 +44,14 @@ for d in "$A" "$B"; do
   echo "== $(basename "$d")"
   grep "^| periodic" "$OUT/vres_$(basename "$d").md"
 done
+if [ "${BACKEND:-0}" = 1 ]; then
+  timeout 150 "$B/tests/test_gpu_backend" >"$OUT/test_gpu_backend.log" 2>&1
+  echo "$(basename "$B"): test_gpu_backend rc=$? $(grep -E '^\[  (PASSED|FAILED)' "$OUT/test_gpu_backend.log" | tr '\n' ' ')"
+fi
+if [ "${HEADLINE:-0}" = 1 ]; then
+  for d in "$B" "$A"; do
+    echo "== headline $(basename "$d")"
+    timeout 130 python3 bench/lts-speedup.py examples/cylinder2d/cylinder2d_vres3_re100.xml --vrsph "$d/vrsph" --gpu \
+      --timemax 4 --uniform examples/cylinder2d/cylinder2d_re100.xml --json "$OUT/headline_$(basename "$d").json" 2>&1 | tail -6
+  done
+fi
