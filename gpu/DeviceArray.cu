@@ -5,14 +5,22 @@
 
 namespace vrsph::gpu {
 
-void* deviceAlloc(std::size_t bytes) {
+namespace {
+/// alloc(&p, bytes) (cudaMalloc, cudaMallocHost) or an error naming the size and the memory.
+template <class Alloc>
+void* allocOrThrow(Alloc alloc, std::size_t bytes, const char* what) {
   if (bytes == 0) return nullptr;
   void* p = nullptr;
-  const cudaError_t e = cudaMalloc(&p, bytes);
+  const cudaError_t e = alloc(&p, bytes);
   if (e != cudaSuccess)
-    throw std::runtime_error("GPU: cannot allocate " + std::to_string(bytes) +
-                             " bytes of device memory: " + cudaGetErrorString(e));
+    throw std::runtime_error("GPU: cannot allocate " + std::to_string(bytes) + " bytes of " + what + ": " +
+                             cudaGetErrorString(e));
   return p;
+}
+}  // namespace
+
+void* deviceAlloc(std::size_t bytes) {
+  return allocOrThrow([](void** p, std::size_t n) { return cudaMalloc(p, n); }, bytes, "device memory");
 }
 
 void deviceFree(void* p) noexcept {
@@ -35,13 +43,8 @@ void deviceZero(void* p, std::size_t bytes) {
   VRSPH_CUDA_CHECK(cudaMemset(p, 0, bytes));
 }
 void* hostAlloc(std::size_t bytes) {
-  if (bytes == 0) return nullptr;
-  void* p = nullptr;
-  const cudaError_t e = cudaMallocHost(&p, bytes);
-  if (e != cudaSuccess)
-    throw std::runtime_error("GPU: cannot allocate " + std::to_string(bytes) +
-                             " bytes of page-locked host memory: " + cudaGetErrorString(e));
-  return p;
+  return allocOrThrow([](void** p, std::size_t n) { return cudaMallocHost(p, n); }, bytes,
+                      "page-locked host memory");
 }
 void hostFree(void* p) noexcept {
   if (p) cudaFreeHost(p);

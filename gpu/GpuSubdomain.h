@@ -204,6 +204,8 @@ class GpuSubdomain : public Subdomain {
   DeviceEvent bodySumsCopied_;
   bool loadsPending_ = false;
   DeviceCopyBatch copies_;  // keepState's and restoreKeptState's
+  template <class F>
+  void forKeptArrays(F&& f);  // f(kept_'s array, the live one) for each array the guard keeps
   Phase phase_ = Phase::IP;
   IdAllocator ownIds_;  // used until setIdAllocator
   IdAllocator* ids_ = nullptr;

@@ -196,25 +196,31 @@ void GpuSubdomain::loadState(const SubdomainState& st) {
   sortBoundary(false);
 }
 
+template <class F>
+void GpuSubdomain::forKeptArrays(F&& f) {
+  Kept& k = kept_;
+  f(k.pos, pos_);
+  f(k.vel, vel_);
+  f(k.rho, rho_);
+  f(k.mk, mk_);
+  f(k.id, id_);
+  f(k.zone, zone_);
+  f(k.bVel, bVel_);
+  f(k.bRho, bRho_);
+  if (opt_.integrator == Integrator::Verlet) {
+    f(k.velM1, velM1_);
+    f(k.rhoM1, rhoM1_);
+    f(k.bRhoM1, bRhoM1_);
+  }
+  f(k.crit, crit_);
+  f(k.vresCounts, vresCounts_);  // the fills' counts (zero between VRs: the copy keeps it exact)
+}
+
 void GpuSubdomain::keepState() {
   Kept& k = kept_;
-  DeviceCopyBatch& c = copies_;  // one launch for the arrays (a launch each was 27 per global step)
-  c.add(k.pos, pos_);
-  c.add(k.vel, vel_);
-  c.add(k.rho, rho_);
-  c.add(k.mk, mk_);
-  c.add(k.id, id_);
-  c.add(k.zone, zone_);
-  c.add(k.bVel, bVel_);
-  c.add(k.bRho, bRho_);
-  if (opt_.integrator == Integrator::Verlet) {
-    c.add(k.velM1, velM1_);
-    c.add(k.rhoM1, rhoM1_);
-    c.add(k.bRhoM1, bRhoM1_);
-  }
-  c.add(k.crit, crit_);
-  c.add(k.vresCounts, vresCounts_);  // the mid-step fills' counts not yet read back
-  c.run();
+  // One launch for all the arrays (a launch each was 27 per global step).
+  forKeptArrays([&](auto& kept, const auto& live) { copies_.add(kept, live); });
+  copies_.run();
   k.stepCount = stepCount_;
   k.excludedCount = excludedCount_;
   k.created = created_;
@@ -225,24 +231,9 @@ void GpuSubdomain::keepState() {
 
 void GpuSubdomain::restoreKeptState() {
   const Kept& k = kept_;
-  DeviceCopyBatch& c = copies_;
-  c.add(pos_, k.pos);
-  c.add(vel_, k.vel);
-  c.add(rho_, k.rho);
-  c.add(mk_, k.mk);
-  c.add(id_, k.id);
-  c.add(zone_, k.zone);
-  c.add(bVel_, k.bVel);
-  c.add(bViscVel_, k.bVel);  // as loadState: rewritten by the next boundary pass
-  c.add(bRho_, k.bRho);
-  if (opt_.integrator == Integrator::Verlet) {
-    c.add(velM1_, k.velM1);
-    c.add(rhoM1_, k.rhoM1);
-    c.add(bRhoM1_, k.bRhoM1);
-  }
-  c.add(crit_, k.crit);
-  c.add(vresCounts_, k.vresCounts);
-  c.run();
+  forKeptArrays([&](const auto& kept, auto& live) { copies_.add(live, kept); });
+  copies_.add(bViscVel_, k.bVel);  // as loadState: rewritten by the next boundary pass
+  copies_.run();
   critHostFresh_ = false;
   fillsQueued_ = fillMarking_ = false;  // (a VR takes its fills' events before it ends)
   stepCount_ = k.stepCount;

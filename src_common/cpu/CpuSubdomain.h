@@ -111,6 +111,7 @@ class CpuSubdomain : public Subdomain {
   std::vector<std::vector<InterfaceSample>> samples_;  // per set: its last samples
   std::vector<char> requested_;                        // per set: requested, not yet taken
   std::vector<char> fillOut_;  // the fills' removals since the last takeInterfaceEvents (empty: none marked)
+  int fillOutCount_ = 0;       // how many of them
   std::int32_t vresMk_ = 0;    // mk given to particles created at interfaces
   bool sortStale_ = true;      // positions or particles changed since the last sort
   std::vector<OpenZone> zones_;

@@ -109,7 +109,8 @@ void CpuSubdomain::addBufferParticles(const std::vector<Real3>& points, int ifac
 void CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, FillMode mode) {
   const int nf = static_cast<int>(pos_.size());
   const bool shepardMargin = vresShepardMargin(opt_.interfaces[static_cast<std::size_t>(iface)], p_.support);
-  if (fillOut_.empty()) fillOut_.assign(static_cast<std::size_t>(nf), 0);
+  // The VR's first step-end fill here marks from a clean slate; a mid-step removes nothing.
+  if (!mode.midStep && fillOut_.empty()) fillOut_.assign(static_cast<std::size_t>(nf), 0);
   std::vector<char>& out = fillOut_;
   int nOut = 0, nSampled = 0, nLowered = 0;
   dispatchKernel(partner.kernel, [&](auto kernelTag) {
@@ -134,14 +135,16 @@ void CpuSubdomain::fillBuffer(const CouplingSource& partner, int iface, FillMode
   e.sampled += static_cast<std::uint64_t>(nSampled);
   e.lowered += static_cast<std::uint64_t>(nLowered);
   e.removed += static_cast<std::uint64_t>(nOut);
+  fillOutCount_ += nOut;
 }
 
 std::vector<Subdomain::InterfaceEvents> CpuSubdomain::takeInterfaceEvents() {
-  if (std::find(fillOut_.begin(), fillOut_.end(), 1) != fillOut_.end()) {
+  if (fillOutCount_ > 0) {
     compactFluid(fillOut_);
     sortStale_ = true;
   }
   fillOut_.clear();
+  fillOutCount_ = 0;
   std::vector<InterfaceEvents> e = ifaceEvents_;
   std::fill(ifaceEvents_.begin(), ifaceEvents_.end(), InterfaceEvents{});
   return e;
