@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <vector>
 
@@ -44,19 +45,26 @@ inline void thickenDamBreakWalls(CaseDef& c, real extra) {
 }
 
 /// The case at root dp `dp` (its walls thickened in proportion where dp is coarser than the
-/// example's), with its box or without it (uniform at dp / refine), run to kDamEnd.
-inline DamBreakSeries runDamBreak(double dp, bool vres, int refine) {
+/// example's), with its box or without it (uniform at dp / refine), run to kDamEnd; its fluid
+/// lattice jittered by `jitter` dp (case/LatticeJitter.h) when that is not 0.
+inline DamBreakSeries runDamBreak(double dp, bool vres, int refine, double jitter = 0,
+                                  std::uint32_t seed = 1) {
   const double dpExample = 0.01;
   char label[64];
   if (vres)
     std::snprintf(label, sizeof label, "VRes %g / %g", dp, dp / 2);
   else
     std::snprintf(label, sizeof label, "uniform dp %g", dp / refine);
-  Sim s = makeSim("examples/vres2d/vres_dambreak2d.xml", [&](CaseDef& c) {
-    if (!vres) c.vres = VresDef{};
-    if (dp > dpExample) thickenDamBreakWalls(c, real(0.04 * (dp / dpExample - 1)));
-    c.dp = real(dp / refine);
-  });
+  Sim s = makeSim(
+      "examples/vres2d/vres_dambreak2d.xml",
+      [&](CaseDef& c) {
+        if (!vres) c.vres = VresDef{};
+        if (dp > dpExample) thickenDamBreakWalls(c, real(0.04 * (dp / dpExample - 1)));
+        c.dp = real(dp / refine);
+      },
+      [&](GeneratedCase& g) {
+        if (jitter > 0) jitterFluid(g, jitter, seed);
+      });
   DamBreakSeries d;
   double next = 0, sampling = 0;  // seconds spent sampling, left out of the solver's wall time
   const auto t0 = std::chrono::steady_clock::now();
@@ -115,6 +123,17 @@ inline double peakPressure(const DamBreakSeries& d) {
   return *std::max_element(d.press.begin(), d.press.end());
 }
 
+/// The largest mean of the probe's pressure over `n` consecutive 1 ms samples (n = 5: the 5 ms mean).
+inline double peakMeanPressure(const DamBreakSeries& d, std::size_t n) {
+  double best = 0;
+  for (std::size_t k = 0; k + n <= d.press.size(); ++k) {
+    double s = 0;
+    for (std::size_t j = k; j < k + n; ++j) s += d.press[j];
+    best = std::max(best, s / static_cast<double>(n));
+  }
+  return best;
+}
+
 /// The pressure impulse of the impact: the integral of the probe's pressure over 0.38 .. 0.5 s.
 inline double impulse(const DamBreakSeries& d) {
   double s = 0;
@@ -138,6 +157,12 @@ inline void printDamBreakComparison(const DamBreakSeries& coarse, const DamBreak
   std::printf(
       "dam break peak wall pressure: VRes %.0f Pa, uniform fine %.0f (%+.1f%%), coarse %.0f (%+.1f%%)\n", pv,
       pf, 100 * (pv - pf) / pf, pc, 100 * (pc - pf) / pf);
+  const double mf = peakMeanPressure(fine, 5), mv = peakMeanPressure(vres, 5),
+               mc = peakMeanPressure(coarse, 5);
+  std::printf(
+      "dam break peak of the 5 ms mean wall pressure: VRes %.0f Pa, uniform fine %.0f (%+.1f%%), coarse %.0f "
+      "(%+.1f%%)\n",
+      mv, mf, 100 * (mv - mf) / mf, mc, 100 * (mc - mf) / mf);
   const double jf = impulse(fine), jv = impulse(vres), jc = impulse(coarse);
   std::printf(
       "dam break impulse 0.38-0.5 s: VRes %.1f Pa s, uniform fine %.1f (%+.1f%%), coarse %.1f (%+.1f%%)\n",
