@@ -70,7 +70,12 @@ if(VRSPH_PYTHON3)
            COMMAND ${VRSPH_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/stress/run-stress.py --groups jitter
                    --only taylorgreen_jit0.1 --jobs 1 --vrsph $<TARGET_FILE:vrsph>
                    --out ${CMAKE_CURRENT_BINARY_DIR}/stress_smoke)
-  set_tests_properties(stress_suite_smoke PROPERTIES LABELS physics)
+  set_tests_properties(stress_suite_smoke PROPERTIES LABELS physics FIXTURES_SETUP stress_smoke)
+  # --report on the same folder: the tables rebuilt from the run's stress.json without running it.
+  add_test(NAME stress_suite_report
+           COMMAND ${VRSPH_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/stress/run-stress.py --report --groups jitter
+                   --only taylorgreen_jit0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/stress_smoke)
+  set_tests_properties(stress_suite_report PROPERTIES LABELS physics FIXTURES_REQUIRED stress_smoke)
 endif()
 
 # The accuracy-against-cost suite's script end to end on its smoke set (one resolution of each

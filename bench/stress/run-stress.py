@@ -28,9 +28,15 @@ with a checkpoint after S wall seconds (exit code 5, verdict "stopped at the wal
 command again, with the same --out, continues every run so stopped from its checkpoint (`vrsph run
 --restart`) to the end time it was given, adding up its wall time.
 
+A cylinder run that survives past --stats-from + 10 (the wake sheds from about t = 25) also gets its
+force statistics over t >= --stats-from from `vrsph-post forces` (Cd mean, Cl rms, St by the PSD peak
+and by zero crossings) in its row, a second table, and with --plot a PNG of Cd and St against CFL
+and c0. --report rebuilds the tables and the plot from the runs' folders under --out without
+running anything (e.g. on a machine with matplotlib, from runs brought back from the GPU machine).
+
 Usage: bench/stress/run-stress.py [--set small|full] [--groups cfl,c0,jitter,long] [--only TEXT]
        [--jobs N] [--gpu] [--vrsph build/vrsph] [--out out/stress] [--timeout 3600] [--cyl-time 6] [--long-steps N]
-       [--wall-limit S]
+       [--wall-limit S] [--stats-from 30] [--vrsph-post PATH] [--plot FILE.png] [--report]
 """
 import argparse
 import concurrent.futures
@@ -278,6 +284,72 @@ def execute(a, r):
     return row
 
 
+def force_stats(a, r):
+    """Cd, Cl and St of a cylinder run that reached the shedding, from vrsph-post forces (the one
+    implementation of the Welch PSD and the peak refinement); {} where there is nothing to take."""
+    out = os.path.join(a.out, r["name"])
+    forces = os.path.join(out, "forces.csv")
+    if (not r["name"].startswith("cylinder") or r["verdict"] != "survived" or r["time"] < a.stats_from + 10
+            or not os.path.exists(forces) or not os.path.exists(a.vrsph_post)):
+        return {}
+    js = os.path.join(out, "forces_stats.json")
+    p = subprocess.run([a.vrsph_post, "forces", forces, "--from", repr(a.stats_from), "--length", "1",
+                        "--velocity", "1", "--json", js], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                       text=True)
+    if p.returncode != 0:
+        return {"stats_error": p.stderr.strip()[-200:]}
+    with open(js) as f:
+        j = json.load(f)
+    return {"cd_mean": j["cd_mean"], "cl_rms": j["cl_rms"], "cl_amplitude": j["cl_amplitude"], "st": j["st"],
+            "st_zero_crossings": j["zero_crossings"]["st"], "stats_from": a.stats_from}
+
+
+def stats_table(rows):
+    rows = [r for r in rows if "cd_mean" in r]
+    if not rows:
+        return ""
+    lines = ["", f"Force statistics over t >= {rows[0]['stats_from']:g} of the cylinder runs through the shedding:", "",
+             "| group | CFL | c0 | global steps | Cd mean | Cl rms | Cl amplitude | St (PSD) | St (zero crossings) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['group']} | {r['cfl']:g} | {r['c0']} | {r['global_steps']} | {r['cd_mean']:.4f} | "
+                     f"{r['cl_rms']:.3f} | {r['cl_amplitude']:.3f} | {r['st']:.4f} | {r['st_zero_crossings']:.4f} |")
+    return "\n".join(lines) + "\n"
+
+
+def plot(rows, path):
+    """Cd and St of the cylinder runs against CFL (the cfl group) and c0 (the c0 group)."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("--plot: matplotlib is missing (use /usr/bin/python3); no plot", file=sys.stderr)
+        return
+    cyl = [r for r in rows if "cd_mean" in r]
+    if not cyl:
+        print("--plot: no cylinder run with force statistics; no plot", file=sys.stderr)
+        return
+    fig, ax = plt.subplots(2, 2, figsize=(9, 6), sharey="row")
+    for col, (group, key, label) in enumerate([("cfl", "cfl", "CFL number (c0 = 15 U)"),
+                                               ("c0", "c0", "c0 / U (CFL 0.2)")]):
+        # Each panel takes the other group's run at its own setting too (CFL 0.2, c0 15 U).
+        g = sorted((float(str(r[key]).split()[0]), r) for r in cyl
+                   if r["group"] == group or (group == "c0" and r["cfl"] == 0.2 and r["c0"] == "15 U"))
+        x = [v for v, _ in g]
+        ax[0][col].plot(x, [r["cd_mean"] for _, r in g], "o-")
+        ax[1][col].plot(x, [r["st"] for _, r in g], "o-", label="PSD peak")
+        ax[1][col].plot(x, [r["st_zero_crossings"] for _, r in g], "s--", label="zero crossings")
+        ax[1][col].set_xlabel(label)
+    ax[0][0].set_ylabel("Cd mean")
+    ax[1][0].set_ylabel("St")
+    ax[1][0].legend()
+    fig.suptitle(f"Reduced cylinder D/dx 10 through its shedding (t >= {cyl[0]['stats_from']:g})")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}", file=sys.stderr)
+
+
 def table(rows):
     lines = ["| group | case | CFL | c0 | stepping | jitter (dp) | verdict | t reached | global steps | LTS repeats | "
              "excluded | mass drift | dt floor hits | wall (s) |",
@@ -319,13 +391,28 @@ def main():
     ap.add_argument("--max-mass-drift", type=float, default=0.03)
     ap.add_argument("--wall-limit", type=float, default=0,
                     help="stop each run with a checkpoint after this many wall seconds; run again to continue")
+    ap.add_argument("--stats-from", type=float, default=30.0, help="start of the cylinder's force statistics")
+    ap.add_argument("--vrsph-post", default="", help="vrsph-post (default: postprocessing/ beside --vrsph)")
+    ap.add_argument("--plot", default="", help="PNG of the cylinder runs' Cd and St against CFL and c0")
+    ap.add_argument("--report", action="store_true",
+                    help="rebuild the tables (and --plot) from the runs under --out; run nothing")
     a = ap.parse_args()
-    if not os.path.exists(a.vrsph):
+    a.vrsph_post = a.vrsph_post or os.path.join(os.path.dirname(os.path.abspath(a.vrsph)), "postprocessing",
+                                                "vrsph-post")
+    if not a.report and not os.path.exists(a.vrsph):
         sys.exit(f"{a.vrsph}: no vrsph program (build it, or give --vrsph)")
     os.makedirs(a.out, exist_ok=True)
     runs = [r for r in plan(a) if a.only in r.name]
-    print(f"{len(runs)} runs, {a.jobs} at a time", file=sys.stderr)
     rows = [None] * len(runs)
+    if a.report:
+        for k, r in enumerate(runs):
+            try:
+                with open(os.path.join(a.out, r.name, "stress.json")) as f:
+                    rows[k] = json.load(f)
+            except OSError as e:
+                sys.exit(f"--report: {r.name} has not run under {a.out} ({e.strerror})")
+        return report(a, rows)
+    print(f"{len(runs)} runs, {a.jobs} at a time", file=sys.stderr)
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         futures = {pool.submit(execute, a, r): k for k, r in enumerate(runs)}
         for fut in concurrent.futures.as_completed(futures):
@@ -334,9 +421,17 @@ def main():
             r = rows[k]
             print(f"{r['name']}: {r['verdict']} (t = {r['time']:.4g}, {r['global_steps']} steps, {r['wall']:.0f} s)",
                   file=sys.stderr)
+    return report(a, rows)
+
+
+def report(a, rows):
+    for r in rows:
+        r.update(force_stats(a, r))
     with open(os.path.join(a.out, "stress.json"), "w") as f:
         json.dump(rows, f, indent=1)
-    md = table(rows)
+    if a.plot:
+        plot(rows, a.plot)
+    md = table(rows) + stats_table(rows)
     with open(os.path.join(a.out, "stress.md"), "w") as f:
         f.write(md)
     print(md)
