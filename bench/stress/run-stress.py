@@ -15,6 +15,12 @@ Groups (each run is a modified copy of an example, run with `vrsph run`):
   edge     past those ranges, to find the first failure: the dam break at CFL 0.6 .. 1.0, c0 = 3
            and 5 sqrt(g H), jitter 0.4 and 0.5 dp; the cylinder at CFL 0.8 and c0 = 5 U (not in the
            default --groups)
+  cfl-vres, c0-vres
+           the 3-level cylinder (examples/cylinder2d/make_case.py --ddx 5 with the boxes of
+           cylinder2d_vres3_re100.xml: finest D/dx 20, 37,000 particles) to --cyl-time, LTS with
+           both level rules at CFL 0.1 .. 0.5 and uniform stepping at 0.2, and LTS round at CFL 0.2
+           with c0 = 10 .. 40 U (not in the default --groups: about 4 minutes of CPU per simulated
+           second; on a GPU, --cyl-time 60 takes about a minute a run)
   long     examples/hydrostatic2d for --long-steps global steps (1e5 in the small set, 1e6 in the
            full), and in the full set the VRes still tank (examples/vres2d/vres_tank2d.xml) as long
 Bounds for a run that ends: exit code 0, no nan or inf in diagnostics.csv, at most --max-excluded
@@ -141,6 +147,35 @@ def cylinder_runs(group, cfls, c0s, t_end):
     return runs
 
 
+def vres_cylinder_case(a):
+    """The 3-level cylinder at root D/dx 5 (finest 20), written once under --out."""
+    path = os.path.abspath(os.path.join(a.out, "cylinder3lv_root5.xml"))
+    if not os.path.exists(path):
+        os.makedirs(a.out, exist_ok=True)
+        with open(path, "w") as f:
+            subprocess.run([sys.executable, os.path.join(ROOT, "examples/cylinder2d/make_case.py"), "--ddx", "5",
+                            "--vres=-3:10:3", "--vres=-1.5:4:1.5"], stdout=f, check=True)
+    return path
+
+
+def vres_cylinder_runs(a, group, cfls, c0s, rules, t_end):
+    runs = []
+    for cfl in cfls:
+        for c0 in c0s:
+            for rule in rules:
+                def edits(root, cfl=cfl, c0=c0, rule=rule):
+                    set_param(root, "CFLnumber", cfl)
+                    set_constant(root, "cflnumber", cfl, only_if_present=True)
+                    set_constant(root, "speedsound", c0, auto="false")
+                    set_param(root, "TimeOut", 1)
+                    set_lts(root, "round" if rule == "off" else rule)
+                runs.append(Run(group, f"cylinder3lv_cfl{cfl:g}_c{c0:g}_{rule}", vres_cylinder_case(a), t_end, edits,
+                                lts="off" if rule == "off" else "on",
+                                params={"case": "3-level cylinder D/dx 5-20", "cfl": cfl, "c0": f"{c0:g} U",
+                                        "stepping": rule, "jitter": 0.0}))
+    return runs
+
+
 def plan(a):
     runs = []
     cfls = [0.1, 0.2, 0.3, 0.4, 0.5]
@@ -151,6 +186,11 @@ def plan(a):
     if "c0" in groups:
         runs += dambreak_runs("c0", [0.2], [10, 30, 40], ["off", "floor", "round"])
         runs += cylinder_runs("c0", [0.2], [10, 20, 30, 40], a.cyl_time)
+    if "cfl-vres" in groups:
+        runs += vres_cylinder_runs(a, "cfl-vres", [0.2], [15], ["off"], a.cyl_time)
+        runs += vres_cylinder_runs(a, "cfl-vres", cfls, [15], ["floor", "round"], a.cyl_time)
+    if "c0-vres" in groups:
+        runs += vres_cylinder_runs(a, "c0-vres", [0.2], [10, 20, 30, 40], ["round"], a.cyl_time)
     if "jitter" in groups:
         jit = [0.1, 0.2, 0.3]
         runs += dambreak_runs("jitter", [0.2], [20], ["off", "round"], jit)
@@ -330,21 +370,27 @@ def plot(rows, path):
     if not cyl:
         print("--plot: no cylinder run with force statistics; no plot", file=sys.stderr)
         return
-    fig, ax = plt.subplots(2, 2, figsize=(9, 6), sharey="row")
-    for col, (group, key, label) in enumerate([("cfl", "cfl", "CFL number (c0 = 15 U)"),
-                                               ("c0", "c0", "c0 / U (CFL 0.2)")]):
-        # Each panel takes the other group's run at its own setting too (CFL 0.2, c0 15 U).
-        g = sorted((float(str(r[key]).split()[0]), r) for r in cyl
-                   if r["group"] == group or (group == "c0" and r["cfl"] == 0.2 and r["c0"] == "15 U"))
-        x = [v for v, _ in g]
-        ax[0][col].plot(x, [r["cd_mean"] for _, r in g], "o-")
-        ax[1][col].plot(x, [r["st"] for _, r in g], "o-", label="PSD peak")
-        ax[1][col].plot(x, [r["st_zero_crossings"] for _, r in g], "s--", label="zero crossings")
+    fig, ax = plt.subplots(2, 2, figsize=(10, 7), sharey="row")
+    for col, (param, label) in enumerate([("cfl", "CFL number (c0 = 15 U)"), ("c0", "c0 / U (CFL 0.2)")]):
+        # A curve per case and stepping; each panel takes the runs at the other panel's setting too.
+        curves = {}
+        for r in cyl:
+            at = r["c0"] == "15 U" if param == "cfl" else r["cfl"] == 0.2
+            if at and r["group"].split("-")[0] in ("cfl", "c0"):
+                curves.setdefault((r["case"], r["stepping"]), {})[float(str(r[param]).split()[0])] = r
+        for (case, stepping), pts in sorted(curves.items()):
+            if len(pts) < 2:
+                continue
+            x = sorted(pts)
+            tag = case + ("" if stepping == "uniform" else f", {stepping}")
+            ax[0][col].plot(x, [pts[v]["cd_mean"] for v in x], "o-", label=tag)
+            (line,) = ax[1][col].plot(x, [pts[v]["st"] for v in x], "o-", label=tag + " (PSD)")
+            ax[1][col].plot(x, [pts[v]["st_zero_crossings"] for v in x], "s:", alpha=0.6, color=line.get_color())
         ax[1][col].set_xlabel(label)
     ax[0][0].set_ylabel("Cd mean")
-    ax[1][0].set_ylabel("St")
-    ax[1][0].legend()
-    fig.suptitle(f"Reduced cylinder D/dx 10 through its shedding (t >= {cyl[0]['stats_from']:g})")
+    ax[1][0].set_ylabel("St (PSD peak; dotted: zero crossings)")
+    ax[0][0].legend(fontsize=8)
+    fig.suptitle(f"The cylinder at Re = 100 through its shedding (t >= {cyl[0]['stats_from']:g})")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     print(f"wrote {path}", file=sys.stderr)
@@ -386,7 +432,8 @@ def main():
     ap.add_argument("--cyl-time", type=float, default=6.0, help="simulated time of the cylinder runs")
     ap.add_argument("--long-steps", type=int, default=0, help="global steps of the long runs (default by --set)")
     ap.add_argument("--gpu", action="store_true", help="run on the CUDA backend (vrsph run --gpu)")
-    ap.add_argument("--only", default="", help="run only the runs whose name contains this text")
+    ap.add_argument("--only", default="",
+                    help="run only the runs whose name contains this text (or one of these, comma-separated)")
     ap.add_argument("--max-excluded", type=float, default=0.01)
     ap.add_argument("--max-mass-drift", type=float, default=0.03)
     ap.add_argument("--wall-limit", type=float, default=0,
@@ -402,7 +449,7 @@ def main():
     if not a.report and not os.path.exists(a.vrsph):
         sys.exit(f"{a.vrsph}: no vrsph program (build it, or give --vrsph)")
     os.makedirs(a.out, exist_ok=True)
-    runs = [r for r in plan(a) if a.only in r.name]
+    runs = [r for r in plan(a) if any(o in r.name for o in a.only.split(","))]
     rows = [None] * len(runs)
     if a.report:
         for k, r in enumerate(runs):
