@@ -371,6 +371,7 @@ def plot(rows, path):
         print("--plot: no cylinder run with force statistics; no plot", file=sys.stderr)
         return
     fig, ax = plt.subplots(2, 2, figsize=(10, 7), sharey="row")
+    colour = {k: f"C{i}" for i, k in enumerate(sorted({(r["case"], r["stepping"]) for r in cyl}))}
     for col, (param, label) in enumerate([("cfl", "CFL number (c0 = 15 U)"), ("c0", "c0 / U (CFL 0.2)")]):
         # A curve per case and stepping; each panel takes the runs at the other panel's setting too.
         curves = {}
@@ -383,9 +384,10 @@ def plot(rows, path):
                 continue
             x = sorted(pts)
             tag = case + ("" if stepping == "uniform" else f", {stepping}")
-            ax[0][col].plot(x, [pts[v]["cd_mean"] for v in x], "o-", label=tag)
-            (line,) = ax[1][col].plot(x, [pts[v]["st"] for v in x], "o-", label=tag + " (PSD)")
-            ax[1][col].plot(x, [pts[v]["st_zero_crossings"] for v in x], "s:", alpha=0.6, color=line.get_color())
+            c = colour[(case, stepping)]
+            ax[0][col].plot(x, [pts[v]["cd_mean"] for v in x], "o-", label=tag, color=c)
+            ax[1][col].plot(x, [pts[v]["st"] for v in x], "o-", label=tag + " (PSD)", color=c)
+            ax[1][col].plot(x, [pts[v]["st_zero_crossings"] for v in x], "s:", alpha=0.6, color=c)
         ax[1][col].set_xlabel(label)
     ax[0][0].set_ylabel("Cd mean")
     ax[1][0].set_ylabel("St (PSD peak; dotted: zero crossings)")
