@@ -132,15 +132,20 @@ def dambreak_runs(group, cfls, coefsounds, rules, jitters=(0.0,)):
     return runs
 
 
+def set_cylinder_step(root, cfl, c0):
+    """A cylinder case's CFL number and speed of sound (c0 in units of U = 1), a snapshot per unit time."""
+    set_param(root, "CFLnumber", cfl)
+    set_constant(root, "cflnumber", cfl, only_if_present=True)
+    set_constant(root, "speedsound", c0, auto="false")
+    set_param(root, "TimeOut", 1)
+
+
 def cylinder_runs(group, cfls, c0s, t_end):
     runs = []
     for cfl in cfls:
         for c0 in c0s:
             def edits(root, cfl=cfl, c0=c0):
-                set_param(root, "CFLnumber", cfl)
-                set_constant(root, "cflnumber", cfl, only_if_present=True)
-                set_constant(root, "speedsound", c0, auto="false")
-                set_param(root, "TimeOut", 1)
+                set_cylinder_step(root, cfl, c0)
             runs.append(Run(group, f"cylinder_cfl{cfl:g}_c{c0:g}", CYLINDER, t_end, edits,
                             params={"case": "reduced cylinder D/dx 10", "cfl": cfl, "c0": f"{c0:g} U",
                                     "stepping": "uniform", "jitter": 0.0}))
@@ -164,10 +169,7 @@ def vres_cylinder_runs(a, group, cfls, c0s, rules, t_end):
         for c0 in c0s:
             for rule in rules:
                 def edits(root, cfl=cfl, c0=c0, rule=rule):
-                    set_param(root, "CFLnumber", cfl)
-                    set_constant(root, "cflnumber", cfl, only_if_present=True)
-                    set_constant(root, "speedsound", c0, auto="false")
-                    set_param(root, "TimeOut", 1)
+                    set_cylinder_step(root, cfl, c0)
                     set_lts(root, "round" if rule == "off" else rule)
                 runs.append(Run(group, f"cylinder3lv_cfl{cfl:g}_c{c0:g}_{rule}", vres_cylinder_case(a), t_end, edits,
                                 lts="off" if rule == "off" else "on",
